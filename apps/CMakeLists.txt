@@ -1,0 +1,22 @@
+# The app layer: data sources, outputs, logging, progress. Mains stay thin.
+add_library(gbaram_apps STATIC
+  common/src/ScanSource.cpp
+  common/src/CarmenLogReader.cpp
+  common/src/RawlogScanSource.cpp
+  common/src/RelationsFile.cpp
+  common/src/AtomicFile.cpp
+  common/src/Progress.cpp
+  common/src/OutputFolder.cpp
+  common/src/SlamApp.cpp
+)
+target_include_directories(gbaram_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(gbaram_apps PUBLIC mrpt_gbaram mrpt::io mrpt::img PRIVATE gbaram_warnings)
+target_compile_definitions(gbaram_apps PUBLIC GBARAM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+add_executable(gbaram-slam gbaram-slam/main.cpp)
+target_link_libraries(gbaram-slam PRIVATE gbaram_apps gbaram_warnings)
+install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gbaram-eval gbaram-eval/main.cpp)
+target_link_libraries(gbaram-eval PRIVATE gbaram_apps gbaram_warnings)
+install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

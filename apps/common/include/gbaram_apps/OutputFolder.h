@@ -1,0 +1,40 @@
+/* gbaram_apps — the map folder gbaram-slam writes: trajectory.txt,
+ * grid.gridmap.gz, grid.png, trajectory.png, map.simplemap, summary.json and
+ * config.ini. Every file is written atomically. */
+#pragma once
+
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gbaram_apps
+{
+/** The figures of one run, as written to summary.json. */
+struct RunSummary
+{
+	std::string version, input, config_file;
+	std::size_t scans = 0;	//!< laser scans read from the input
+	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
+	std::size_t keyframes = 0;
+	double data_duration_s = 0, wall_s = 0, realtime_factor = 0;
+	double scan_ms_median = 0, scan_ms_p95 = 0;
+	uint64_t seed = 0;
+	bool odometry = false, truncated = false, interrupted = false;
+	mrpt_gbaram::BeamCounts beams;
+	std::vector<std::string> warnings;
+
+	std::string toJson() const;
+};
+
+/** Writes the whole folder (created if needed). `configText` is the INI
+ * actually used. Returns the paths written. */
+std::vector<std::string> writeMapFolder(
+	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
+	const RunSummary& summary, const std::string& configText);
+
+/** The trajectory file: one line per scan, `timestamp x y theta`. */
+std::string trajectoryText(const mrpt_gbaram::Trajectory& traj);
+
+}  // namespace gbaram_apps

@@ -1,0 +1,40 @@
+/* gbaram_apps — text files of the evaluation: Kümmerle relations, MRPT
+ * simulated ground-truth paths, and our own trajectory.txt.
+ *
+ * All loaders skip blank lines and lines whose first non-blank character is
+ * '#', and throw std::runtime_error with a one-line message
+ * "<file>:<line>: <what>" on a bad line (too few / too many fields, a field
+ * that is not a number, NaN or infinity, time going backwards), or
+ * "<file>: cannot open file" if the file cannot be read. */
+#pragma once
+
+#include <mrpt_gbaram/RelationMetric.h>
+#include <mrpt_gbaram/Trajectory.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace gbaram_apps
+{
+/** Relations, one a line: `t1 t2 x y z roll pitch yaw` (exactly 8 fields;
+ * seconds, metres, radians). Only x, y and yaw are kept (delta). Order is
+ * kept as in the file (relations need not be sorted). */
+std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path);
+
+/** MRPT simulated ground truth (`<dataset>.rawlog.GT.txt` of
+ * graphslam-engine-demos): `timestamp x y phi` per line (seconds, metres,
+ * radians). Extra numeric columns after the fourth (up to 64 fields in all)
+ * are read and ignored. Timestamps must be non-decreasing. Checked against
+ * simul.rawlog.GT.txt and range_030_bearing_015.rawlog.GT.txt of MRPT 2.5:
+ * both have exactly these 4 columns, no header. */
+mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path);
+
+/** Our trajectory.txt: `timestamp x y theta [place_id]` (4 or 5 fields; the
+ * optional place_id is ignored). Timestamps must be non-decreasing. */
+mrpt_gbaram::Trajectory loadTrajectoryTxt(const std::string& path);
+
+/** Writes `t x y theta` as "%.6f %.6f %.6f %.6f\n" per pose, no header. */
+void writeTrajectoryTxt(std::ostream& out, const mrpt_gbaram::Trajectory& traj);
+
+}  // namespace gbaram_apps

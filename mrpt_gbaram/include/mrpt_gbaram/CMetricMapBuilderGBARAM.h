@@ -1,0 +1,156 @@
+/* mrpt_gbaram — the SLAM front end as an MRPT map builder: a drop-in where
+ * mrpt::slam::CMetricMapBuilderICP is used. Each laser scan is aligned to
+ * the occupancy grid by the SSGA (no odometry unless enabled) and then
+ * inserted into the grid. */
+#pragma once
+
+#include <mrpt/maps/CMultiMetricMap.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/slam/CMetricMapBuilder.h>
+#include <mrpt_gbaram/GridMapper.h>
+#include <mrpt_gbaram/MotionPrior.h>
+#include <mrpt_gbaram/ScanMatcher.h>
+#include <mrpt_gbaram/Trajectory.h>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+
+namespace mrpt_gbaram
+{
+/** Builder options. INI section [GBARAM]; angles in degrees in the file. */
+struct TBuilderOptions : public mrpt::config::CLoadableOptions
+{
+	/** Use the odometry increment as motion prior when the input has it.
+	 * Default off: the paper localizes without odometry. */
+	bool use_odometry = false;
+	/** Constant-velocity prior: fraction of the last step extrapolated, and
+	 * the longest gap extrapolated over [s]. */
+	double cv_damping = 1.0;
+	double cv_max_dt = 1.0;
+	/** Insert a scan into the grid only after moving this much since the
+	 * last insertion [m], [rad] (0, 0: every scan). */
+	double insertion_lin_distance = 0.10;
+	double insertion_ang_distance = mrpt::DEG2RAD(3.0);
+	/** Add a keyframe to the CSimpleMap after this much motion [m], [rad]. */
+	double keyframe_lin_distance = 1.0;
+	double keyframe_ang_distance = mrpt::DEG2RAD(30.0);
+	/** Scans with fewer valid beams are not matched nor inserted. */
+	unsigned min_valid_beams = 10;
+	/** A match scoring below this (fitness / beams) is not inserted. */
+	double min_insert_score = 0.0;
+	/** The laser to use (empty: the first 2D scan seen fixes it). */
+	std::string sensor_label;
+	/** Seed of the one random generator; same seed, same map. */
+	uint64_t seed = 1;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void validate() const;
+};
+
+/** All options of the builder, one INI section each. */
+struct TGBARAMParams
+{
+	TBuilderOptions builder;  //!< [GBARAM]
+	TGridOptions grid;	//!< [GRID]
+	TSSGAOptions ssga;	//!< [SSGA]
+	TMatcherOptions matcher;  //!< [MATCHER]
+
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
+	void validate() const;
+	/** The paper's method: Table I grid, literal eq. 6, mu = 1000,
+	 * lambda = 500, no refinement, no recovery, insertion every scan. */
+	static TGBARAMParams paperPreset();
+	/** Section names used in INI files. */
+	static std::vector<std::string> sectionNames();
+};
+
+/** What happened to one scan (for logs, progress and tests). */
+struct ScanOutcome
+{
+	bool used = false;	//!< matched (or first scan) and added to trajectory
+	bool inserted = false;	//!< inserted into the grid
+	MatchResult match;
+	BeamCounts beams;
+};
+
+class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
+{
+   public:
+	CMetricMapBuilderGBARAM();
+	explicit CMetricMapBuilderGBARAM(const TGBARAMParams& p);
+
+	/** Sets all options (validated) and resets the map. */
+	void setParams(const TGBARAMParams& p);
+	const TGBARAMParams& params() const { return params_; }
+
+	// ---- mrpt::slam::CMetricMapBuilder interface ----
+	void initialize(
+		const mrpt::maps::CSimpleMap& initialMap = mrpt::maps::CSimpleMap(),
+		const mrpt::poses::CPosePDF* x0 = nullptr) override;
+	mrpt::poses::CPose3DPDF::Ptr getCurrentPoseEstimation() const override;
+	void processActionObservation(
+		mrpt::obs::CActionCollection& action,
+		mrpt::obs::CSensoryFrame& observations) override;
+	void getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const override;
+	unsigned int getCurrentlyBuiltMapSize() override;
+	const mrpt::maps::CMultiMetricMap* getCurrentlyBuiltMetricMap() const override;
+	void saveCurrentEstimationToImage(
+		const std::string& file, bool formatEMF_BMP = true) override;
+
+	/** Observation-only input (as CMetricMapBuilderICP::processObservation):
+	 * 2D scans are processed, odometry observations feed the prior. */
+	void processObservation(const mrpt::obs::CObservation::Ptr& obs);
+
+	/** The core step: one scan, with the odometry pose at its time if
+	 * known. Returns what was done. */
+	ScanOutcome processScan(
+		const mrpt::obs::CObservation2DRangeScan& scan,
+		const std::optional<mrpt::poses::CPose2D>& odometry = std::nullopt);
+
+	// ---- results ----
+	const Trajectory& trajectory() const { return trajectory_; }
+	mrpt::math::TPose2D currentPose() const { return pose_; }
+	const GridMapper& mapper() const { return mapper_; }
+	const mrpt::maps::COccupancyGridMap2D& grid() const { return mapper_.grid(); }
+	/** Beams dropped (NaN, inf, <= 0, max range) over all scans. */
+	const BeamCounts& beamCounts() const { return beam_counts_; }
+	std::size_t scansProcessed() const { return scans_; }
+	std::size_t scansSkipped() const { return skipped_; }
+	std::size_t recoveries() const { return recoveries_; }
+	/** The label of the laser in use (fixed by the first scan if unset). */
+	const std::string& sensorLabel() const { return label_; }
+
+	/** Logs every option in use (MRPT style), at INFO level. */
+	void logOptions();
+
+   private:
+	void insertKeyframeIfNeeded(const mrpt::obs::CObservation2DRangeScan& scan);
+
+	TGBARAMParams params_;
+	GridMapper mapper_;
+	ScanMatcher matcher_;
+	MotionPrior prior_;
+	std::mt19937_64 rng_;
+	mrpt::maps::CMultiMetricMap metric_map_;  //!< holds mapper_'s grid
+	mrpt::maps::CSimpleMap keyframes_;
+
+	mrpt::math::TPose2D pose_{0, 0, 0};
+	mrpt::math::CMatrixDouble33 cov_;
+	mrpt::math::TPose2D initial_pose_{0, 0, 0};
+	std::optional<mrpt::math::TPose2D> last_insert_, last_keyframe_;
+	std::optional<mrpt::poses::CPose2D> odometry_;	//!< latest odometry seen
+	Trajectory trajectory_;
+	BeamCounts beam_counts_;
+	std::string label_;
+	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0;
+};
+
+}  // namespace mrpt_gbaram

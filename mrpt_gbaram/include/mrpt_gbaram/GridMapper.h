@@ -1,0 +1,95 @@
+/* mrpt_gbaram — the metric map: an MRPT occupancy grid updated either by
+ * the paper's Table I (Algorithm 1) or by MRPT's own Bayesian insertion,
+ * with the match field that the fitness reads kept in step. */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/TPose2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt_gbaram/MatchField.h>
+#include <mrpt_gbaram/ScanBeams.h>
+
+namespace mrpt_gbaram
+{
+enum class GridUpdateMode
+{
+	TableI,	 //!< Algorithm 1 / Table I (ternary + partial states)
+	Bayes	//!< MRPT's log-odds insertion (COccupancyGridMap2D::insertObservation)
+};
+enum class FitnessMode
+{
+	Paper,	//!< eq. 6 on the grid's paper values
+	Field	//!< eq. 6 on the smoothed match field
+};
+
+/** Grid and fitness options. INI section [GRID]. */
+struct TGridOptions : public mrpt::config::CLoadableOptions
+{
+	double resolution = 0.05;  //!< cell size [m]
+	GridUpdateMode grid_update = GridUpdateMode::Bayes;
+	/** Algorithm 1 samples per metre along a beam (alpha_Res); 0: one per
+	 * cell (1 / resolution). */
+	double alpha_res = 0;
+	FitnessMode fitness = FitnessMode::Field;
+	double field_sigma = 0.10;	//!< match-field Gaussian std [m]
+	/** A cell stamps the match field once its paper value reaches this
+	 * (Table I: 0.5 partial, 1 occupied; Bayes: any value in (0, 1]). */
+	double field_min_value = 0.25;
+	/** Bayes mode: MRPT's maxDistanceInsertion [m] and
+	 * maxOccupancyUpdateCertainty. */
+	double max_insert_range = 15.0;
+	double occupancy_certainty = 0.65;
+	/** Beams shorter than this are ignored (robot body) [m]. */
+	double min_range = 0.05;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void validate() const;
+};
+
+class GridMapper
+{
+   public:
+	explicit GridMapper(const TGridOptions& o = {});
+
+	/** Empties the grid (a small unknown grid around the origin). */
+	void clear();
+	/** Sets options; clears the map. */
+	void setOptions(const TGridOptions& o);
+	const TGridOptions& options() const { return opts_; }
+
+	/** Inserts a scan (its valid beams `beams`) taken at `pose`. */
+	void insert(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams,
+		const mrpt::math::TPose2D& pose);
+
+	/** Fitness (eq. 6) of the beams at `pose`, in the configured mode. */
+	double fitness(const ScanBeams& beams, const mrpt::math::TPose2D& pose) const;
+	/** Bilinear match-field fitness and its gradient (Field mode only). */
+	double fitnessWithGradient(
+		const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+		double grad[3]) const;
+	/** Highest fitness a scan of n beams can reach. */
+	static double maxFitness(std::size_t n) { return static_cast<double>(n); }
+
+	/** Replaces the grid (e.g. loaded from disk) and rebuilds the field. */
+	void setGrid(const mrpt::maps::COccupancyGridMap2D& g);
+
+	const mrpt::maps::COccupancyGridMap2D& grid() const { return *grid_; }
+	mrpt::maps::COccupancyGridMap2D::Ptr gridPtr() const { return grid_; }
+	const MatchField& field() const { return field_; }
+	std::size_t insertedScans() const { return inserted_; }
+
+   private:
+	void stampEndpoints(const ScanBeams& beams, const mrpt::math::TPose2D& p);
+
+	TGridOptions opts_;
+	mrpt::maps::COccupancyGridMap2D::Ptr grid_;
+	MatchField field_;
+	std::size_t inserted_ = 0;
+};
+
+}  // namespace mrpt_gbaram

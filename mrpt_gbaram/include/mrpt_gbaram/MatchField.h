@@ -1,0 +1,76 @@
+/* mrpt_gbaram — a smoothed fitness field kept beside the occupancy grid.
+ *
+ * A literal eq. 6 scores a beam endpoint only when it lands exactly on an
+ * occupied cell, which gives the SSGA a fitness landscape one cell wide: on
+ * sparse 5 Hz logs the robot loses track. The match field replaces the cell
+ * value by a Gaussian of the distance to the nearest occupied cell (a
+ * likelihood field), so a candidate a few cells off still scores, and the
+ * landscape has a basin the GA and the local refinement can descend.
+ * It is updated incrementally: each cell that becomes occupied stamps its
+ * kernel once (max-combined). The field has the grid's own geometry and is
+ * re-laid out when the grid grows. */
+#pragma once
+
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace mrpt_gbaram
+{
+class MatchField
+{
+   public:
+	/** sigma: the Gaussian's std [m]; the kernel reaches 3 sigma. */
+	explicit MatchField(double sigma = 0.1);
+
+	/** Sets the kernel width; clears the field. */
+	void setSigma(double sigma);
+	double sigma() const { return sigma_; }
+
+	/** Adopts the grid's geometry, keeping values already stamped. */
+	void syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid);
+
+	/** Stamps the kernel around grid cell (cx, cy) unless already done. */
+	void stamp(int cx, int cy);
+
+	/** Clears and re-stamps every cell of `grid` whose paper value is at
+	 * least `min_paper_value` (e.g. 0.5: partially occupied or occupied). */
+	void rebuildFrom(
+		const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value);
+
+	/** Field value at cell (cx, cy); 0 outside. */
+	float at(int cx, int cy) const
+	{
+		if (cx < 0 || cy < 0 || cx >= sx_ || cy >= sy_) return 0.0f;
+		return data_[static_cast<std::size_t>(cx + cy * sx_)];
+	}
+	/** Bilinear interpolation at world (x, y), with the gradient. */
+	float bilinear(double x, double y, double& gx, double& gy) const;
+
+	int sizeX() const { return sx_; }
+	int sizeY() const { return sy_; }
+	double xMin() const { return x0_; }
+	double yMin() const { return y0_; }
+	double resolution() const { return res_; }
+	const float* data() const { return data_.data(); }
+	std::size_t stampedCount() const { return stamped_count_; }
+
+   private:
+	struct KernelCell
+	{
+		int dx, dy;
+		float v;
+	};
+	void buildKernel();
+
+	double sigma_;
+	double x0_ = 0, y0_ = 0, res_ = 0;
+	int sx_ = 0, sy_ = 0;
+	std::vector<float> data_;
+	std::vector<uint8_t> stamped_;
+	std::vector<KernelCell> kernel_;
+	std::size_t stamped_count_ = 0;
+};
+
+}  // namespace mrpt_gbaram

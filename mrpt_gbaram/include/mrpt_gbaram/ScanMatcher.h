@@ -1,0 +1,83 @@
+/* mrpt_gbaram — scan-to-grid matching: the SSGA (eq. 5, eq. 6) around a
+ * predicted pose, a wider search when the fit is poor, and an optional
+ * Gauss-Newton refinement on the bilinear match field. */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/math/CMatrixFixed.h>
+#include <mrpt/math/TPose2D.h>
+#include <mrpt_gbaram/GridMapper.h>
+#include <mrpt_gbaram/SSGA.h>
+#include <mrpt_gbaram/ScanBeams.h>
+
+#include <random>
+
+namespace mrpt_gbaram
+{
+/** Matcher options. INI section [MATCHER]. */
+struct TMatcherOptions : public mrpt::config::CLoadableOptions
+{
+	/** Polish the SSGA's best with Gauss-Newton on the bilinear field
+	 * (needs fitness = field). */
+	bool refine = true;
+	unsigned refine_iterations = 10;
+	/** Normalized fitness (fitness / beams, in [0, 1] for the field) below
+	 * which the SSGA is re-run with wider initial spreads. 0: never. */
+	double recovery_score = 0.45;
+	double recovery_spread_xy = 3.0;  //!< factor on init_sigma_xy
+	double recovery_spread_phi = 4.0;  //!< factor on init_sigma_phi
+	/** Score the SSGA on every n-th beam (refinement uses all). */
+	unsigned ga_decimation = 1;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void validate() const;
+};
+
+struct MatchResult
+{
+	mrpt::math::TPose2D pose;
+	mrpt::math::CMatrixDouble33 cov;  //!< from the final SSGA population
+	double fitness = 0;	 //!< eq. 6 at `pose` on all beams
+	double score = 0;  //!< fitness / beams
+	unsigned evaluations = 0;
+	unsigned generations = 0;
+	bool recovered = false;	 //!< the wide search ran
+	bool refined = false;  //!< Gauss-Newton moved the pose
+};
+
+class ScanMatcher
+{
+   public:
+	ScanMatcher() = default;
+	ScanMatcher(const TSSGAOptions& ga, const TMatcherOptions& m)
+		: ga_(ga), opts_(m)
+	{
+	}
+	void setOptions(const TSSGAOptions& ga, const TMatcherOptions& m)
+	{
+		ga_.setOptions(ga);
+		opts_ = m;
+	}
+
+	/** Aligns `beams` to the map around `predicted`. `seeds` are extra
+	 * candidate poses (absolute) for the initial population. */
+	MatchResult match(
+		const GridMapper& map, const ScanBeams& beams,
+		const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
+		const std::vector<mrpt::math::TPose2D>& seeds = {}) const;
+
+	/** Gauss-Newton on the bilinear match field from `start`; returns the
+	 * refined pose (or `start` if no step improved the fitness). */
+	mrpt::math::TPose2D refine(
+		const MatchField& field, const ScanBeams& beams,
+		const mrpt::math::TPose2D& start) const;
+
+   private:
+	SSGA ga_;
+	TMatcherOptions opts_;
+};
+
+}  // namespace mrpt_gbaram

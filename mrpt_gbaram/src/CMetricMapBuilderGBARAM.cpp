@@ -1,0 +1,354 @@
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+#include <mrpt/system/datetime.h>
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+#include <mrpt_gbaram/MapImage.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace mrpt_gbaram
+{
+// ---------------------------------------------------------------- options
+void TBuilderOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	use_odometry = c.read_bool(s, "use_odometry", use_odometry);
+	cv_damping = c.read_double(s, "cv_damping", cv_damping);
+	cv_max_dt = c.read_double(s, "cv_max_dt", cv_max_dt);
+	insertion_lin_distance =
+		c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
+	insertion_ang_distance = mrpt::DEG2RAD(c.read_double(
+		s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
+	keyframe_lin_distance =
+		c.read_double(s, "keyframe_lin_distance", keyframe_lin_distance);
+	keyframe_ang_distance = mrpt::DEG2RAD(c.read_double(
+		s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
+	min_valid_beams = c.read_uint64_t(s, "min_valid_beams", min_valid_beams);
+	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
+	sensor_label = c.read_string(s, "sensor_label", sensor_label);
+	seed = c.read_uint64_t(s, "seed", seed);
+	validate();
+}
+
+void TBuilderOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(s, "use_odometry", use_odometry, np, vp,
+			"Use odometry as motion prior when present (default off)");
+	c.write(s, "cv_damping", cv_damping, np, vp,
+			"Constant-velocity prior: fraction of the last step [0,1]");
+	c.write(s, "cv_max_dt", cv_max_dt, np, vp,
+			"Constant-velocity prior: longest gap extrapolated [s]");
+	c.write(s, "insertion_lin_distance", insertion_lin_distance, np, vp,
+			"Insert into the grid after moving this far [m]");
+	c.write(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance),
+			np, vp, "... or turning this much [deg]");
+	c.write(s, "keyframe_lin_distance", keyframe_lin_distance, np, vp,
+			"New CSimpleMap keyframe after moving this far [m]");
+	c.write(s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance),
+			np, vp, "... or turning this much [deg]");
+	c.write(s, "min_valid_beams", min_valid_beams, np, vp,
+			"Scans with fewer valid beams are skipped");
+	c.write(s, "min_insert_score", min_insert_score, np, vp,
+			"Matches scoring below this (fitness/beams) are not inserted");
+	c.write(s, "sensor_label", sensor_label, np, vp,
+			"Laser sensor label (empty: first 2D scan seen)");
+	c.write(s, "seed", seed, np, vp, "Random seed: same seed, same map");
+}
+
+void TBuilderOptions::validate() const
+{
+	auto bad = [](const char* key, const std::string& why) {
+		throw std::invalid_argument(std::string("[GBARAM] ") + key + ": " + why);
+	};
+	if (!(cv_damping >= 0 && cv_damping <= 1)) bad("cv_damping", "must be in [0, 1]");
+	if (!(cv_max_dt >= 0)) bad("cv_max_dt", "must be >= 0");
+	if (!(insertion_lin_distance >= 0)) bad("insertion_lin_distance", "must be >= 0");
+	if (!(insertion_ang_distance >= 0))
+		bad("insertion_ang_distance_deg", "must be >= 0");
+	if (!(keyframe_lin_distance >= 0)) bad("keyframe_lin_distance", "must be >= 0");
+	if (!(keyframe_ang_distance >= 0))
+		bad("keyframe_ang_distance_deg", "must be >= 0");
+	if (!(min_insert_score >= 0 && min_insert_score <= 1))
+		bad("min_insert_score", "must be in [0, 1]");
+}
+
+void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
+{
+	builder.loadFromConfigFile(c, "GBARAM");
+	grid.loadFromConfigFile(c, "GRID");
+	ssga.loadFromConfigFile(c, "SSGA");
+	matcher.loadFromConfigFile(c, "MATCHER");
+}
+
+void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
+{
+	builder.saveToConfigFile(c, "GBARAM");
+	grid.saveToConfigFile(c, "GRID");
+	ssga.saveToConfigFile(c, "SSGA");
+	matcher.saveToConfigFile(c, "MATCHER");
+}
+
+void TGBARAMParams::validate() const
+{
+	builder.validate();
+	grid.validate();
+	ssga.validate();
+	matcher.validate();
+}
+
+TGBARAMParams TGBARAMParams::paperPreset()
+{
+	TGBARAMParams p;
+	p.grid.grid_update = GridUpdateMode::TableI;
+	p.grid.fitness = FitnessMode::Paper;
+	p.ssga = TSSGAOptions::paperPreset();
+	p.matcher.refine = false;
+	p.matcher.recovery_score = 0;
+	p.builder.insertion_lin_distance = 0;
+	p.builder.insertion_ang_distance = 0;
+	return p;
+}
+
+std::vector<std::string> TGBARAMParams::sectionNames()
+{
+	return {"GBARAM", "GRID", "SSGA", "MATCHER"};
+}
+
+// ---------------------------------------------------------------- builder
+CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM()
+	: CMetricMapBuilderGBARAM(TGBARAMParams())
+{
+}
+
+CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM(const TGBARAMParams& p)
+{
+	setLoggerName("CMetricMapBuilderGBARAM");
+	setParams(p);
+}
+
+void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
+{
+	p.validate();
+	params_ = p;
+	mapper_.setOptions(p.grid);
+	matcher_.setOptions(p.ssga, p.matcher);
+	prior_.configure(p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt);
+	initialize();
+}
+
+void CMetricMapBuilderGBARAM::initialize(
+	const mrpt::maps::CSimpleMap& initialMap, const mrpt::poses::CPosePDF* x0)
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	mapper_.clear();
+	metric_map_.maps.clear();
+	metric_map_.maps.push_back(mapper_.gridPtr());
+	prior_.reset();
+	rng_.seed(params_.builder.seed);
+	keyframes_.clear();
+	trajectory_.clear();
+	beam_counts_ = {};
+	label_ = params_.builder.sensor_label;
+	scans_ = skipped_ = recoveries_ = 0;
+	last_insert_.reset();
+	last_keyframe_.reset();
+	odometry_.reset();
+	cov_.setDiagonal(1e-6);
+
+	initial_pose_ = {0, 0, 0};
+	// An initial map: its scans go into the grid at their keyframe poses.
+	for (std::size_t i = 0; i < initialMap.size(); i++)
+	{
+		const auto [pdf, sf] = initialMap.get(i);
+		if (!pdf || !sf) continue;
+		const auto pose = mrpt::poses::CPose2D(pdf->getMeanVal()).asTPose();
+		for (const auto& o : *sf)
+		{
+			auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o);
+			if (!scan) continue;
+			if (label_.empty()) label_ = scan->sensorLabel;
+			if (scan->sensorLabel != label_) continue;
+			mapper_.insert(*scan, makeScanBeams(*scan, params_.grid.min_range), pose);
+		}
+		keyframes_.insert(*pdf, *sf);
+		initial_pose_ = pose;
+		last_insert_ = last_keyframe_ = pose;
+	}
+	metric_map_.maps.clear();
+	metric_map_.maps.push_back(mapper_.gridPtr());
+	if (x0) initial_pose_ = mrpt::poses::CPose2D(x0->getMeanVal()).asTPose();
+	pose_ = initial_pose_;
+	// With a prior map, the first scan is matched, not inserted blindly.
+	if (initialMap.size() > 0) prior_.update(0, pose_, std::nullopt);
+}
+
+ScanOutcome CMetricMapBuilderGBARAM::processScan(
+	const mrpt::obs::CObservation2DRangeScan& scan,
+	const std::optional<mrpt::poses::CPose2D>& odometry)
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	ScanOutcome out;
+	if (label_.empty()) label_ = scan.sensorLabel;
+	if (scan.sensorLabel != label_) return out;
+
+	const ScanBeams beams = makeScanBeams(scan, static_cast<float>(params_.grid.min_range));
+	out.beams = beams.counts;
+	beam_counts_ += beams.counts;
+	scans_++;
+	const double t = mrpt::Clock::toDouble(scan.timestamp);
+	// The very first scan defines the map frame, unless a prior map exists:
+	// then it is matched against that map around the initial pose.
+	const bool startsMap = !prior_.hasPose();
+
+	if (beams.size() < params_.builder.min_valid_beams)
+	{
+		// Too little to match: keep the prediction, insert nothing.
+		skipped_++;
+		if (!startsMap) pose_ = prior_.predict(t, odometry);
+		trajectory_.push_back({t, pose_});
+		return out;
+	}
+
+	if (startsMap)
+	{
+		pose_ = initial_pose_;
+		out.match.pose = pose_;
+		out.match.score = 1.0;
+	}
+	else
+	{
+		const auto predicted = prior_.predict(t, odometry);
+		std::vector<mrpt::math::TPose2D> seeds;
+		// The zero-motion hypothesis: constant velocity overshoots when the
+		// robot stops or turns back.
+		seeds.push_back(prior_.lastPose());
+		out.match = matcher_.match(mapper_, beams, predicted, rng_, seeds);
+		pose_ = out.match.pose;
+		cov_ = out.match.cov;
+		if (out.match.recovered) recoveries_++;
+		MRPT_LOG_DEBUG_FMT(
+			"scan %zu t=%.3f score=%.3f evals=%u%s", scans_, t, out.match.score,
+			out.match.evaluations, out.match.recovered ? " (wide search)" : "");
+	}
+	out.used = true;
+	prior_.update(t, pose_, odometry);
+	trajectory_.push_back({t, pose_});
+
+	const bool movedEnough = !last_insert_ ||
+		std::hypot(pose_.x - last_insert_->x, pose_.y - last_insert_->y) >=
+			params_.builder.insertion_lin_distance ||
+		std::abs(mrpt::math::wrapToPi(pose_.phi - last_insert_->phi)) >=
+			params_.builder.insertion_ang_distance;
+	if (options.enableMapUpdating && movedEnough &&
+		out.match.score >= params_.builder.min_insert_score)
+	{
+		mapper_.insert(scan, beams, pose_);
+		last_insert_ = pose_;
+		out.inserted = true;
+		// insert() may have replaced nothing, but keep the multimap in step.
+		if (metric_map_.maps.empty() || metric_map_.maps[0] != mapper_.gridPtr())
+		{
+			metric_map_.maps.clear();
+			metric_map_.maps.push_back(mapper_.gridPtr());
+		}
+	}
+	insertKeyframeIfNeeded(scan);
+	return out;
+}
+
+void CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
+	const mrpt::obs::CObservation2DRangeScan& scan)
+{
+	const auto& b = params_.builder;
+	if (last_keyframe_ &&
+		std::hypot(pose_.x - last_keyframe_->x, pose_.y - last_keyframe_->y) <
+			b.keyframe_lin_distance &&
+		std::abs(mrpt::math::wrapToPi(pose_.phi - last_keyframe_->phi)) <
+			b.keyframe_ang_distance)
+		return;
+	auto sf = mrpt::obs::CSensoryFrame::Create();
+	sf->insert(mrpt::obs::CObservation2DRangeScan::Create(scan));
+	auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
+	mrpt::poses::CPosePDFGaussian p2(mrpt::poses::CPose2D(pose_), cov_);
+	pdf->copyFrom(p2);
+	keyframes_.insert(pdf, sf);
+	last_keyframe_ = pose_;
+}
+
+void CMetricMapBuilderGBARAM::processActionObservation(
+	mrpt::obs::CActionCollection& action, mrpt::obs::CSensoryFrame& observations)
+{
+	if (auto mv = action.getBestMovementEstimation(); mv)
+	{
+		const auto inc = mv->poseChange->getMeanVal();
+		odometry_ = odometry_ ? (*odometry_ + inc) : inc;
+	}
+	for (const auto& o : observations)
+		if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
+			processScan(*scan, odometry_);
+}
+
+void CMetricMapBuilderGBARAM::processObservation(const mrpt::obs::CObservation::Ptr& obs)
+{
+	if (!obs) return;
+	if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs))
+		odometry_ = odo->odometry;
+	else if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs))
+		processScan(*scan, odometry_);
+}
+
+mrpt::poses::CPose3DPDF::Ptr CMetricMapBuilderGBARAM::getCurrentPoseEstimation() const
+{
+	auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
+	pdf->copyFrom(mrpt::poses::CPosePDFGaussian(mrpt::poses::CPose2D(pose_), cov_));
+	return pdf;
+}
+
+void CMetricMapBuilderGBARAM::getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const
+{
+	out_map = keyframes_;
+}
+
+unsigned int CMetricMapBuilderGBARAM::getCurrentlyBuiltMapSize()
+{
+	return static_cast<unsigned int>(keyframes_.size());
+}
+
+const mrpt::maps::CMultiMetricMap* CMetricMapBuilderGBARAM::getCurrentlyBuiltMetricMap() const
+{
+	return &metric_map_;
+}
+
+void CMetricMapBuilderGBARAM::saveCurrentEstimationToImage(
+	const std::string& file, [[maybe_unused]] bool formatEMF_BMP)
+{
+	// The base class makes this builder's one file output; the format
+	// follows the file extension (EMF is a Windows-only format: not made).
+	auto img = gridImage(mapper_.grid());
+	drawTrajectory(img, mapper_.grid(), trajectory_, mrpt::img::TColor(255, 0, 0), 1);
+	if (!img.saveToFile(file))
+		THROW_EXCEPTION_FMT("saveCurrentEstimationToImage: cannot write '%s'", file.c_str());
+}
+
+void CMetricMapBuilderGBARAM::logOptions()
+{
+	std::stringstream ss;
+	params_.builder.dumpToTextStream(ss);
+	params_.grid.dumpToTextStream(ss);
+	params_.ssga.dumpToTextStream(ss);
+	params_.matcher.dumpToTextStream(ss);
+	MRPT_LOG_INFO_STREAM("Options in use:\n" << ss.str());
+}
+
+}  // namespace mrpt_gbaram

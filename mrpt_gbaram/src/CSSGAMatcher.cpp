@@ -1,0 +1,113 @@
+#include <mrpt/maps/CMultiMetricMap.h>
+#include <mrpt/maps/CPointsMap.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+#include <mrpt/system/CTicTac.h>
+#include <mrpt_gbaram/CSSGAMatcher.h>
+
+#include <algorithm>
+#include <random>
+
+namespace mrpt_gbaram
+{
+CSSGAMatcher::CSSGAMatcher() : CSSGAMatcher(TOptions()) {}
+CSSGAMatcher::CSSGAMatcher(const TOptions& o) : options(o)
+{
+	setLoggerName("CSSGAMatcher");
+}
+
+GridMapper CSSGAMatcher::referenceFor(const mrpt::maps::CMetricMap* m1) const
+{
+	using namespace mrpt::maps;
+	GridMapper ref(options.grid);
+	const COccupancyGridMap2D* grid = dynamic_cast<const COccupancyGridMap2D*>(m1);
+	if (!grid)
+		if (auto mm = dynamic_cast<const CMultiMetricMap*>(m1); mm)
+			if (auto g = mm->mapByClass<COccupancyGridMap2D>(); g) grid = g.get();
+	if (grid)
+	{
+		ref.setGrid(*grid);
+		return ref;
+	}
+	const auto* pts = dynamic_cast<const CPointsMap*>(m1);
+	if (!pts)
+		THROW_EXCEPTION_FMT(
+			"CSSGAMatcher: the reference map (m1) is a %s; expected "
+			"COccupancyGridMap2D, CMultiMetricMap with a grid, or CPointsMap",
+			m1 ? m1->GetRuntimeClass()->className : "null pointer");
+	// Points as a reference: a grid whose cells under the points are
+	// occupied, all else unknown.
+	const auto& xs = pts->getPointsBufferRef_x();
+	const auto& ys = pts->getPointsBufferRef_y();
+	if (xs.empty()) THROW_EXCEPTION("CSSGAMatcher: the reference points map is empty");
+	const auto [x0, x1] = std::minmax_element(xs.begin(), xs.end());
+	const auto [y0, y1] = std::minmax_element(ys.begin(), ys.end());
+	const float m = 1.0f;
+	const auto res = static_cast<float>(options.grid.resolution);
+	COccupancyGridMap2D g(*x0 - m, *x1 + m, *y0 - m, *y1 + m, res);
+	for (std::size_t i = 0; i < xs.size(); i++)
+		g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
+	ref.setGrid(g);
+	return ref;
+}
+
+mrpt::poses::CPosePDF::Ptr CSSGAMatcher::AlignPDF(
+	const mrpt::maps::CMetricMap* m1, const mrpt::maps::CMetricMap* m2,
+	const mrpt::poses::CPosePDFGaussian& initialEstimationPDF,
+	mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo)
+{
+	mrpt::system::CTicTac timer;
+	const auto* scan = dynamic_cast<const mrpt::maps::CPointsMap*>(m2);
+	if (!scan)
+		THROW_EXCEPTION_FMT(
+			"CSSGAMatcher: the map to align (m2) is a %s; expected a CPointsMap",
+			m2 ? m2->GetRuntimeClass()->className : "null pointer");
+	const GridMapper ref = referenceFor(m1);
+	const ScanBeams beams = makeScanBeams(*scan);
+	if (beams.empty()) THROW_EXCEPTION("CSSGAMatcher: the points map to align is empty");
+
+	std::mt19937_64 rng(options.seed);
+	const ScanMatcher matcher(options.ssga, options.matcher);
+	const MatchResult r =
+		matcher.match(ref, beams, initialEstimationPDF.mean.asTPose(), rng);
+
+	auto out = mrpt::poses::CPosePDFGaussian::Create();
+	out->mean = mrpt::poses::CPose2D(r.pose);
+	out->cov = r.cov;
+	if (outInfo)
+	{
+		auto& info = outInfo.value().get();
+		info.executionTime = timer.Tac();
+		if (auto* ours = dynamic_cast<TReturnInfo*>(&info); ours)
+		{
+			ours->fitness = r.fitness;
+			ours->goodness = r.score;
+			ours->evaluations = r.evaluations;
+			ours->generations = r.generations;
+		}
+	}
+	return out;
+}
+
+mrpt::poses::CPose3DPDF::Ptr CSSGAMatcher::Align3DPDF(
+	const mrpt::maps::CMetricMap* m1, const mrpt::maps::CMetricMap* m2,
+	const mrpt::poses::CPose3DPDFGaussian& initialEstimationPDF,
+	mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo)
+{
+	const auto& m = initialEstimationPDF.mean;
+	mrpt::poses::CPosePDFGaussian init2d;
+	init2d.mean = mrpt::poses::CPose2D(m.x(), m.y(), m.yaw());
+	const auto pdf2 = AlignPDF(m1, m2, init2d, outInfo);
+	const auto& g2 = dynamic_cast<const mrpt::poses::CPosePDFGaussian&>(*pdf2);
+	auto out = mrpt::poses::CPose3DPDFGaussian::Create();
+	out->mean = mrpt::poses::CPose3D(
+		g2.mean.x(), g2.mean.y(), m.z(), g2.mean.phi(), m.pitch(), m.roll());
+	out->cov = initialEstimationPDF.cov;
+	// (x, y, yaw) block from the planar result; covariance order x y z yaw p r.
+	const int idx[3] = {0, 1, 3};
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++) out->cov(idx[a], idx[b]) = g2.cov(a, b);
+	return out;
+}
+
+}  // namespace mrpt_gbaram

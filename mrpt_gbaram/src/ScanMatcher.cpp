@@ -1,0 +1,165 @@
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/CMatrixFixed.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt_gbaram/Fitness.h>
+#include <mrpt_gbaram/ScanMatcher.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mrpt_gbaram
+{
+void TMatcherOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	refine = c.read_bool(s, "refine", refine);
+	refine_iterations = c.read_uint64_t(s, "refine_iterations", refine_iterations);
+	recovery_score = c.read_double(s, "recovery_score", recovery_score);
+	recovery_spread_xy = c.read_double(s, "recovery_spread_xy", recovery_spread_xy);
+	recovery_spread_phi =
+		c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
+	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
+	validate();
+}
+
+void TMatcherOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(s, "refine", refine, np, vp,
+			"Gauss-Newton polish of the SSGA best on the bilinear field");
+	c.write(s, "refine_iterations", refine_iterations, np, vp,
+			"Maximum Gauss-Newton iterations");
+	c.write(s, "recovery_score", recovery_score, np, vp,
+			"Re-run the SSGA wider when fitness/beams is below this (0: never)");
+	c.write(s, "recovery_spread_xy", recovery_spread_xy, np, vp,
+			"Wide search: factor on init_sigma_xy");
+	c.write(s, "recovery_spread_phi", recovery_spread_phi, np, vp,
+			"Wide search: factor on init_sigma_phi_deg");
+	c.write(s, "ga_decimation", ga_decimation, np, vp,
+			"The SSGA scores every n-th beam (1: all)");
+}
+
+void TMatcherOptions::validate() const
+{
+	auto bad = [](const char* key, const std::string& why) {
+		throw std::invalid_argument(std::string("[MATCHER] ") + key + ": " + why);
+	};
+	if (!(recovery_score >= 0 && recovery_score <= 1))
+		bad("recovery_score", "must be in [0, 1]");
+	if (!(recovery_spread_xy >= 1)) bad("recovery_spread_xy", "must be >= 1");
+	if (!(recovery_spread_phi >= 1)) bad("recovery_spread_phi", "must be >= 1");
+	if (ga_decimation < 1) bad("ga_decimation", "must be >= 1");
+}
+
+namespace
+{
+mrpt::math::TPose2D applyGene(
+	const mrpt::math::TPose2D& p, const std::array<double, 3>& g)
+{
+	return {p.x + g[0], p.y + g[1], mrpt::math::wrapToPi(p.phi + g[2])};
+}
+}  // namespace
+
+MatchResult ScanMatcher::match(
+	const GridMapper& map, const ScanBeams& beams,
+	const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
+	const std::vector<mrpt::math::TPose2D>& seeds) const
+{
+	MatchResult r;
+	r.pose = predicted;
+	r.cov.setDiagonal(1.0);
+	if (beams.empty()) return r;
+
+	const ScanBeams gaBeams = beams.decimated(opts_.ga_decimation);
+	const GeneFitness fit = [&](const std::array<double, 3>& g) {
+		return map.fitness(gaBeams, applyGene(predicted, g));
+	};
+	std::vector<std::array<double, 3>> seedGenes;
+	for (const auto& s : seeds)
+		seedGenes.push_back(
+			{s.x - predicted.x, s.y - predicted.y,
+			 mrpt::math::wrapToPi(s.phi - predicted.phi)});
+
+	SSGAResult ga = ga_.run(fit, rng, seedGenes);
+	r.evaluations = ga.evaluations;
+	r.generations = ga.generations;
+	const double n = static_cast<double>(gaBeams.size());
+	if (opts_.recovery_score > 0 && ga.best.fitness / n < opts_.recovery_score)
+	{
+		// Poor fit: search again, wider, keeping the better of the two.
+		seedGenes.push_back(ga.best.g);
+		SSGAResult wide = ga_.run(
+			fit, rng, seedGenes, opts_.recovery_spread_xy,
+			opts_.recovery_spread_phi);
+		r.evaluations += wide.evaluations;
+		r.generations += wide.generations;
+		r.recovered = true;
+		if (wide.best.fitness > ga.best.fitness) ga = wide;
+	}
+	r.pose = applyGene(predicted, ga.best.g);
+	r.cov = ga.cov;
+
+	if (opts_.refine && map.options().fitness == FitnessMode::Field)
+	{
+		const auto refined = refine(map.field(), beams, r.pose);
+		r.refined = refined != r.pose;
+		r.pose = refined;
+	}
+	r.fitness = map.fitness(beams, r.pose);
+	r.score = r.fitness / static_cast<double>(beams.size());
+	return r;
+}
+
+mrpt::math::TPose2D ScanMatcher::refine(
+	const MatchField& field, const ScanBeams& b,
+	const mrpt::math::TPose2D& start) const
+{
+	// Gauss-Newton on r_i = 1 - F(T(p) b_i), F the bilinear match field
+	// (Hector-style). A step is kept only if the summed field grows.
+	mrpt::math::TPose2D p = start;
+	double gradDummy[3];
+	double best = fitnessFieldWithGradient(field, b, p, gradDummy);
+	for (unsigned it = 0; it < opts_.refine_iterations; it++)
+	{
+		mrpt::math::CMatrixDouble33 H;
+		H.setZero();
+		double g[3] = {0, 0, 0};
+		const double c = std::cos(p.phi), s = std::sin(p.phi);
+		for (std::size_t i = 0; i < b.size(); i++)
+		{
+			const double lx = b.x[i], ly = b.y[i];
+			const double wx = p.x + c * lx - s * ly;
+			const double wy = p.y + s * lx + c * ly;
+			double fx, fy;
+			const double f = field.bilinear(wx, wy, fx, fy);
+			const double J[3] = {
+				fx, fy, fx * (-s * lx - c * ly) + fy * (c * lx - s * ly)};
+			const double res = 1.0 - f;
+			for (int a = 0; a < 3; a++)
+			{
+				g[a] += J[a] * res;
+				for (int k = 0; k < 3; k++) H(a, k) += J[a] * J[k];
+			}
+		}
+		for (int a = 0; a < 3; a++) H(a, a) = H(a, a) * 1.1 + 1e-9;
+		if (std::abs(H.det()) < 1e-18) break;
+		const auto Hi = H.inverse_LLt();
+		double d[3];
+		for (int a = 0; a < 3; a++)
+			d[a] = Hi(a, 0) * g[0] + Hi(a, 1) * g[1] + Hi(a, 2) * g[2];
+		const mrpt::math::TPose2D cand{
+			p.x + d[0], p.y + d[1], mrpt::math::wrapToPi(p.phi + d[2])};
+		const double f = fitnessFieldWithGradient(field, b, cand, gradDummy);
+		if (!(f > best)) break;
+		best = f;
+		p = cand;
+		if (std::abs(d[0]) + std::abs(d[1]) < 1e-4 && std::abs(d[2]) < 1e-4)
+			break;
+	}
+	return p;
+}
+
+}  // namespace mrpt_gbaram
