@@ -20,3 +20,7 @@ install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gbaram-eval gbaram-eval/main.cpp)
 target_link_libraries(gbaram-eval PRIVATE gbaram_apps gbaram_warnings)
 install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/main.cpp)  # local, uncommitted dev tool
+  add_executable(devprobe devprobe/main.cpp)
+  target_link_libraries(devprobe PRIVATE gbaram_apps)
+endif()

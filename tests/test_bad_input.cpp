@@ -173,9 +173,11 @@ TEST(BadInput, RawlogWithoutScans)
 		errorOf([&] { readAll(p); }), p + ": no 2D laser scans (label '')");
 	const std::string ro = "/usr/share/mrpt/datasets/RO-SLAM_demo.rawlog";
 	if (fs::exists(ro))	 // beacon ranges only
+	{
 		EXPECT_EQ(
 			errorOf([&] { readAll(ro); }),
 			ro + ": no 2D laser scans (label '')");
+	}
 }
 
 TEST(BadInput, MalformedMiddleLineNamesFileAndLine)

@@ -23,6 +23,10 @@ void TBuilderOptions::loadFromConfigFile(
 	use_odometry = c.read_bool(s, "use_odometry", use_odometry);
 	cv_damping = c.read_double(s, "cv_damping", cv_damping);
 	cv_max_dt = c.read_double(s, "cv_max_dt", cv_max_dt);
+	cv_max_speed = c.read_double(s, "cv_max_speed", cv_max_speed);
+	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
+	cv_max_turn_rate = mrpt::DEG2RAD(
+		c.read_double(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
 	insertion_lin_distance =
 		c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
 	insertion_ang_distance = mrpt::DEG2RAD(c.read_double(
@@ -49,6 +53,12 @@ void TBuilderOptions::saveToConfigFile(
 			"Constant-velocity prior: fraction of the last step [0,1]");
 	c.write(s, "cv_max_dt", cv_max_dt, np, vp,
 			"Constant-velocity prior: longest gap extrapolated [s]");
+	c.write(s, "seed_zero_motion", seed_zero_motion, np, vp,
+			"Also seed the SSGA with the last pose (robot stopped)");
+	c.write(s, "cv_max_speed", cv_max_speed, np, vp,
+			"Constant-velocity prior: speed cap [m/s]");
+	c.write(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
+			"Constant-velocity prior: turn rate cap [deg/s]");
 	c.write(s, "insertion_lin_distance", insertion_lin_distance, np, vp,
 			"Insert into the grid after moving this far [m]");
 	c.write(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance),
@@ -73,6 +83,8 @@ void TBuilderOptions::validate() const
 	};
 	if (!(cv_damping >= 0 && cv_damping <= 1)) bad("cv_damping", "must be in [0, 1]");
 	if (!(cv_max_dt >= 0)) bad("cv_max_dt", "must be >= 0");
+	if (!(cv_max_speed > 0)) bad("cv_max_speed", "must be > 0");
+	if (!(cv_max_turn_rate > 0)) bad("cv_max_turn_rate_deg", "must be > 0");
 	if (!(insertion_lin_distance >= 0)) bad("insertion_lin_distance", "must be >= 0");
 	if (!(insertion_ang_distance >= 0))
 		bad("insertion_ang_distance_deg", "must be >= 0");
@@ -115,6 +127,8 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.ssga = TSSGAOptions::paperPreset();
 	p.matcher.refine = false;
 	p.matcher.recovery_score = 0;
+	p.matcher.seed_rotation_span = 0;
+	p.matcher.prior_weight_xy = p.matcher.prior_weight_phi = 0;
 	p.builder.insertion_lin_distance = 0;
 	p.builder.insertion_ang_distance = 0;
 	return p;
@@ -143,7 +157,9 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	params_ = p;
 	mapper_.setOptions(p.grid);
 	matcher_.setOptions(p.ssga, p.matcher);
-	prior_.configure(p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt);
+	prior_.configure(
+		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt,
+		p.builder.cv_max_speed, p.builder.cv_max_turn_rate);
 	initialize();
 }
 
@@ -232,7 +248,8 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		std::vector<mrpt::math::TPose2D> seeds;
 		// The zero-motion hypothesis: constant velocity overshoots when the
 		// robot stops or turns back.
-		seeds.push_back(prior_.lastPose());
+		if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
+			seeds.push_back(prior_.lastPose());
 		out.match = matcher_.match(mapper_, beams, predicted, rng_, seeds);
 		pose_ = out.match.pose;
 		cov_ = out.match.cov;

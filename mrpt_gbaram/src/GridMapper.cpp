@@ -35,6 +35,7 @@ void TGridOptions::loadFromConfigFile(
 			"[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
 	field_sigma = c.read_double(s, "field_sigma", field_sigma);
 	field_min_value = c.read_double(s, "field_min_value", field_min_value);
+	field_rebuild_every = c.read_uint64_t(s, "field_rebuild_every", field_rebuild_every);
 	max_insert_range = c.read_double(s, "max_insert_range", max_insert_range);
 	occupancy_certainty =
 		c.read_double(s, "occupancy_certainty", occupancy_certainty);
@@ -59,6 +60,8 @@ void TGridOptions::saveToConfigFile(
 	c.write(s, "field_sigma", field_sigma, np, vp, "Match field Gaussian std [m]");
 	c.write(s, "field_min_value", field_min_value, np, vp,
 			"Paper value at which a cell stamps the match field (0,1]");
+	c.write(s, "field_rebuild_every", field_rebuild_every, np, vp,
+			"Rebuild the match field from the grid every N insertions (0: never)");
 	c.write(s, "max_insert_range", max_insert_range, np, vp,
 			"bayes: beams inserted up to this range [m]");
 	c.write(s, "occupancy_certainty", occupancy_certainty, np, vp,
@@ -142,9 +145,14 @@ void GridMapper::insert(
 			grid_->insertObservation(clean, mrpt::poses::CPose3D(pose));
 		}
 	}
-	field_.syncGeometry(*grid_);
-	stampEndpoints(beams, pose);
 	inserted_++;
+	if (opts_.field_rebuild_every > 0 && inserted_ % opts_.field_rebuild_every == 0)
+		field_.rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
+	else
+	{
+		field_.syncGeometry(*grid_);
+		stampEndpoints(beams, pose);
+	}
 }
 
 void GridMapper::stampEndpoints(const ScanBeams& b, const mrpt::math::TPose2D& p)

@@ -7,7 +7,8 @@ namespace mrpt_gbaram
 mrpt::img::CImage gridImage(const mrpt::maps::COccupancyGridMap2D& grid)
 {
 	mrpt::img::CImage img;
-	grid.getAsImage(img, /*verticalFlip=*/true, /*forceRGB=*/true);
+	// verticalFlip=false puts row 0 at the largest y (checked empirically).
+	grid.getAsImage(img, /*verticalFlip=*/false, /*forceRGB=*/true);
 	return img;
 }
 

@@ -2,12 +2,14 @@
 #include <mrpt_gbaram/MotionPrior.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace mrpt_gbaram
 {
 void MotionPrior::reset()
 {
 	n_ = 0;
+	has_vel_ = false;
 	last_odo_.reset();
 }
 
@@ -21,13 +23,10 @@ mrpt::math::TPose2D MotionPrior::predict(
 		const CPose2D inc = *odo - *last_odo_;	// odo_last^-1 (+) odo_now
 		return (CPose2D(last_) + inc).asTPose();
 	}
-	if (n_ < 2) return last_;
-	const double dtLast = t_last_ - t_prev_;
-	if (!(dtLast > 1e-6)) return last_;
-	const double dt = std::clamp(t - t_last_, 0.0, max_dt_);
-	const double k = damping_ * dt / dtLast;
-	const CPose2D inc = CPose2D(last_) - CPose2D(prev_);  // in prev's frame
-	const CPose2D step(k * inc.x(), k * inc.y(), k * inc.phi());
+	if (!has_vel_) return last_;
+	// Constant velocity: last (+) velocity * dt, dt capped after gaps.
+	const double k = damping_ * std::clamp(t - t_last_, 0.0, max_dt_);
+	const CPose2D step(k * vel_[0], k * vel_[1], k * vel_[2]);
 	return (CPose2D(last_) + step).asTPose();
 }
 
@@ -35,11 +34,33 @@ void MotionPrior::update(
 	double t, const mrpt::math::TPose2D& pose,
 	const std::optional<mrpt::poses::CPose2D>& odo)
 {
-	prev_ = last_;
-	t_prev_ = t_last_;
 	last_ = pose;
 	t_last_ = t;
-	n_ = std::min(n_ + 1, 2);
+	if (n_ == 0)
+	{
+		ref_ = pose;
+		t_ref_ = t;
+	}
+	else if (t - t_ref_ >= kMinDt)
+	{
+		const mrpt::poses::CPose2D inc =
+			mrpt::poses::CPose2D(pose) - mrpt::poses::CPose2D(ref_);
+		const double dt = t - t_ref_;
+		vel_[0] = inc.x() / dt;
+		vel_[1] = inc.y() / dt;
+		vel_[2] = inc.phi() / dt;
+		const double v = std::hypot(vel_[0], vel_[1]);
+		if (v > max_speed_)
+		{
+			vel_[0] *= max_speed_ / v;
+			vel_[1] *= max_speed_ / v;
+		}
+		vel_[2] = std::clamp(vel_[2], -max_turn_rate_, max_turn_rate_);
+		has_vel_ = true;
+		ref_ = pose;
+		t_ref_ = t;
+	}
+	n_ = 1;
 	if (odo) last_odo_ = odo;
 }
 

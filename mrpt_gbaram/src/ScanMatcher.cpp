@@ -20,6 +20,12 @@ void TMatcherOptions::loadFromConfigFile(
 	recovery_spread_phi =
 		c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
 	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
+	prior_weight_xy = c.read_double(s, "prior_weight_xy", prior_weight_xy);
+	prior_weight_phi = c.read_double(s, "prior_weight_phi", prior_weight_phi);
+	seed_rotation_span = mrpt::DEG2RAD(
+		c.read_double(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
+	seed_rotation_step = mrpt::DEG2RAD(
+		c.read_double(s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step)));
 	validate();
 }
 
@@ -40,6 +46,14 @@ void TMatcherOptions::saveToConfigFile(
 			"Wide search: factor on init_sigma_phi_deg");
 	c.write(s, "ga_decimation", ga_decimation, np, vp,
 			"The SSGA scores every n-th beam (1: all)");
+	c.write(s, "prior_weight_xy", prior_weight_xy, np, vp,
+			"Per-beam cost of straying from the prediction [1/m^2] (0: none)");
+	c.write(s, "prior_weight_phi", prior_weight_phi, np, vp,
+			"Per-beam cost of turning from the prediction [1/rad^2] (0: none)");
+	c.write(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span), np, vp,
+			"Seed the population with rotations up to +-this [deg] (0: none)");
+	c.write(s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step), np, vp,
+			"... in steps of this [deg]");
 }
 
 void TMatcherOptions::validate() const
@@ -52,6 +66,12 @@ void TMatcherOptions::validate() const
 	if (!(recovery_spread_xy >= 1)) bad("recovery_spread_xy", "must be >= 1");
 	if (!(recovery_spread_phi >= 1)) bad("recovery_spread_phi", "must be >= 1");
 	if (ga_decimation < 1) bad("ga_decimation", "must be >= 1");
+	if (!(prior_weight_xy >= 0)) bad("prior_weight_xy", "must be >= 0");
+	if (!(prior_weight_phi >= 0)) bad("prior_weight_phi", "must be >= 0");
+	if (!(seed_rotation_span >= 0 && seed_rotation_span <= M_PI))
+		bad("seed_rotation_span_deg", "must be in [0, 180]");
+	if (seed_rotation_span > 0 && !(seed_rotation_step > 0))
+		bad("seed_rotation_step_deg", "must be > 0");
 }
 
 namespace
@@ -74,14 +94,31 @@ MatchResult ScanMatcher::match(
 	if (beams.empty()) return r;
 
 	const ScanBeams gaBeams = beams.decimated(opts_.ga_decimation);
+	const double nGa = static_cast<double>(gaBeams.size());
+	const double wxy = opts_.prior_weight_xy, wphi = opts_.prior_weight_phi;
 	const GeneFitness fit = [&](const std::array<double, 3>& g) {
-		return map.fitness(gaBeams, applyGene(predicted, g));
+		return map.fitness(gaBeams, applyGene(predicted, g)) -
+			nGa * (wxy * (g[0] * g[0] + g[1] * g[1]) + wphi * g[2] * g[2]);
 	};
 	std::vector<std::array<double, 3>> seedGenes;
 	for (const auto& s : seeds)
 		seedGenes.push_back(
 			{s.x - predicted.x, s.y - predicted.y,
 			 mrpt::math::wrapToPi(s.phi - predicted.phi)});
+	if (opts_.seed_rotation_span > 0)
+	{
+		// Turned copies of the prediction and of every seed.
+		const std::size_t base = seedGenes.size();
+		const int k = static_cast<int>(opts_.seed_rotation_span / opts_.seed_rotation_step);
+		for (int i = -k; i <= k; i++)
+		{
+			if (i == 0) continue;
+			const double d = i * opts_.seed_rotation_step;
+			seedGenes.push_back({0, 0, d});
+			for (std::size_t j = 0; j < base; j++)
+				seedGenes.push_back({seedGenes[j][0], seedGenes[j][1], seedGenes[j][2] + d});
+		}
+	}
 
 	SSGAResult ga = ga_.run(fit, rng, seedGenes);
 	r.evaluations = ga.evaluations;
@@ -104,7 +141,7 @@ MatchResult ScanMatcher::match(
 
 	if (opts_.refine && map.options().fitness == FitnessMode::Field)
 	{
-		const auto refined = refine(map.field(), beams, r.pose);
+		const auto refined = refine(map.field(), beams, r.pose, predicted);
 		r.refined = refined != r.pose;
 		r.pose = refined;
 	}
@@ -113,15 +150,28 @@ MatchResult ScanMatcher::match(
 	return r;
 }
 
+double ScanMatcher::priorCost(
+	const mrpt::math::TPose2D& p, const mrpt::math::TPose2D& pred) const
+{
+	const double dx = p.x - pred.x, dy = p.y - pred.y;
+	const double dphi = mrpt::math::wrapToPi(p.phi - pred.phi);
+	return opts_.prior_weight_xy * (dx * dx + dy * dy) + opts_.prior_weight_phi * dphi * dphi;
+}
+
 mrpt::math::TPose2D ScanMatcher::refine(
-	const MatchField& field, const ScanBeams& b,
-	const mrpt::math::TPose2D& start) const
+	const MatchField& field, const ScanBeams& b, const mrpt::math::TPose2D& start,
+	const mrpt::math::TPose2D& pred) const
 {
 	// Gauss-Newton on r_i = 1 - F(T(p) b_i), F the bilinear match field
-	// (Hector-style). A step is kept only if the summed field grows.
+	// (Hector-style), plus the motion-prior residuals. A step is kept only
+	// if the objective (summed field minus prior cost) grows.
 	mrpt::math::TPose2D p = start;
 	double gradDummy[3];
-	double best = fitnessFieldWithGradient(field, b, p, gradDummy);
+	const double n = static_cast<double>(b.size());
+	auto objective = [&](const mrpt::math::TPose2D& q) {
+		return fitnessFieldWithGradient(field, b, q, gradDummy) - n * priorCost(q, pred);
+	};
+	double best = objective(p);
 	for (unsigned it = 0; it < opts_.refine_iterations; it++)
 	{
 		mrpt::math::CMatrixDouble33 H;
@@ -144,6 +194,16 @@ mrpt::math::TPose2D ScanMatcher::refine(
 				for (int k = 0; k < 3; k++) H(a, k) += J[a] * J[k];
 			}
 		}
+		// Prior residuals sqrt(n w) (p - pred).
+		const double wd[3] = {
+			n * opts_.prior_weight_xy, n * opts_.prior_weight_xy, n * opts_.prior_weight_phi};
+		const double dp[3] = {
+			p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
+		for (int a = 0; a < 3; a++)
+		{
+			H(a, a) += wd[a];
+			g[a] -= wd[a] * dp[a];
+		}
 		for (int a = 0; a < 3; a++) H(a, a) = H(a, a) * 1.1 + 1e-9;
 		if (std::abs(H.det()) < 1e-18) break;
 		const auto Hi = H.inverse_LLt();
@@ -152,7 +212,7 @@ mrpt::math::TPose2D ScanMatcher::refine(
 			d[a] = Hi(a, 0) * g[0] + Hi(a, 1) * g[1] + Hi(a, 2) * g[2];
 		const mrpt::math::TPose2D cand{
 			p.x + d[0], p.y + d[1], mrpt::math::wrapToPi(p.phi + d[2])};
-		const double f = fitnessFieldWithGradient(field, b, cand, gradDummy);
+		const double f = objective(cand);
 		if (!(f > best)) break;
 		best = f;
 		p = cand;

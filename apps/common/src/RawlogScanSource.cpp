@@ -122,8 +122,17 @@ mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(
 		done = true;
 		if (arch->bytesRead() == before) return nullptr;  // clean end
 		if (entry == 0)
+		{
+			// MRPT's "Exception while parsing typed object ..." says nothing
+			// more than our own message; other reasons (e.g. a class that is
+			// not registered) are worth showing.
+			const std::string why = shortMessage(e);
+			const bool useful = !why.empty() &&
+								why.rfind("Exception while parsing", 0) != 0;
 			throw std::runtime_error(
-				path + ": not a CARMEN log or rawlog (" + shortMessage(e) + ")");
+				path + ": not a CARMEN log or rawlog" +
+				(useful ? " (" + why + ")" : std::string()));
+		}
 		st.truncated = true;
 		st.warnings.push_back(
 			path + ":#" + std::to_string(entry) +

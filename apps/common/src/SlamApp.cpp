@@ -90,6 +90,7 @@ Options:
                      or [GBARAM] use_odometry)
   --max-scans N      stop after N scans
   --quiet            no progress line, no option dump
+  --verbose          log every scan's match (score, evaluations)
   --version          print the version
   -h, --help         this text
 
@@ -117,6 +118,8 @@ SlamAppArgs parseSlamArgs(int argc, const char* const* argv)
 			a.version = true;
 		else if (s == "--quiet" || s == "-q")
 			a.quiet = true;
+		else if (s == "--verbose" || s == "-v")
+			a.verbose = true;
 		else if (s == "--out")
 			a.out_dir = value(s);
 		else if (s == "--seed")
@@ -196,6 +199,7 @@ bool SlamApp::initialize(int argc, const char* const* argv)
 		return false;
 	}
 	if (args_.quiet) setMinLoggingLevel(mrpt::system::LVL_WARN);
+	if (args_.verbose) setMinLoggingLevel(mrpt::system::LVL_DEBUG);
 	loadConfig();
 	return true;
 }

@@ -31,6 +31,11 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	 * the longest gap extrapolated over [s]. */
 	double cv_damping = 1.0;
 	double cv_max_dt = 1.0;
+	/** Caps of the constant-velocity estimate [m/s], [rad/s]. */
+	double cv_max_speed = 1.5;
+	double cv_max_turn_rate = mrpt::DEG2RAD(120.0);
+	/** Also seed the SSGA with the last pose (the robot stopped). */
+	bool seed_zero_motion = true;
 	/** Insert a scan into the grid only after moving this much since the
 	 * last insertion [m], [rad] (0, 0: every scan). */
 	double insertion_lin_distance = 0.10;

@@ -36,9 +36,13 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	/** A cell stamps the match field once its paper value reaches this
 	 * (Table I: 0.5 partial, 1 occupied; Bayes: any value in (0, 1]). */
 	double field_min_value = 0.25;
+	/** Rebuild the match field from the grid every this many insertions, so
+	 * cells the grid has since cleared (people, smeared walls) stop
+	 * attracting scans. 0: never (stamps are permanent). */
+	unsigned field_rebuild_every = 0;
 	/** Bayes mode: MRPT's maxDistanceInsertion [m] and
 	 * maxOccupancyUpdateCertainty. */
-	double max_insert_range = 15.0;
+	double max_insert_range = 50.0;
 	double occupancy_certainty = 0.65;
 	/** Beams shorter than this are ignored (robot body) [m]. */
 	double min_range = 0.05;

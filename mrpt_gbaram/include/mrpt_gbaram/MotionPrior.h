@@ -15,15 +15,18 @@ class MotionPrior
    public:
 	/** damping in [0, 1] scales the constant-velocity step; max_dt [s] caps
 	 * the extrapolation after a gap in the data. */
-	MotionPrior(bool use_odometry = false, double damping = 1.0, double max_dt = 1.0)
-		: use_odo_(use_odometry), damping_(damping), max_dt_(max_dt)
-	{
-	}
-	void configure(bool use_odometry, double damping, double max_dt)
+	MotionPrior() = default;
+	/** max_speed [m/s] and max_turn_rate [rad/s] cap the velocity estimate:
+	 * one bad match must not throw the next prediction metres away. */
+	void configure(
+		bool use_odometry, double damping, double max_dt, double max_speed,
+		double max_turn_rate)
 	{
 		use_odo_ = use_odometry;
 		damping_ = damping;
 		max_dt_ = max_dt;
+		max_speed_ = max_speed;
+		max_turn_rate_ = max_turn_rate;
 	}
 	void reset();
 
@@ -44,11 +47,19 @@ class MotionPrior
 	}
 
    private:
-	bool use_odo_;
-	double damping_, max_dt_;
+	bool use_odo_ = false;
+	double damping_ = 1.0, max_dt_ = 1.0, max_speed_ = 2.0, max_turn_rate_ = M_PI;
 	int n_ = 0;
-	double t_last_ = 0, t_prev_ = 0;
-	mrpt::math::TPose2D last_, prev_;
+	double t_last_ = 0;
+	mrpt::math::TPose2D last_;
+	/** Velocity: the increment per second in the robot frame, measured
+	 * between poses at least kMinDt apart (logs repeat scans a few ms apart;
+	 * a velocity from such a pair would be noise times a huge factor). */
+	static constexpr double kMinDt = 0.05;
+	double t_ref_ = 0;
+	mrpt::math::TPose2D ref_;
+	double vel_[3] = {0, 0, 0};
+	bool has_vel_ = false;
 	std::optional<mrpt::poses::CPose2D> last_odo_;
 };
 

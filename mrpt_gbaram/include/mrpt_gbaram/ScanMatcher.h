@@ -28,6 +28,20 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	double recovery_spread_phi = 4.0;  //!< factor on init_sigma_phi
 	/** Score the SSGA on every n-th beam (refinement uses all). */
 	unsigned ga_decimation = 1;
+	/** Motion-prior weights: a candidate pays, per beam,
+	 * prior_weight_xy * (g_x^2 + g_y^2) + prior_weight_phi * g_r^2 for
+	 * straying from the prediction [1/m^2], [1/rad^2]. Along a featureless
+	 * corridor the fitness is flat; without this the best drifts at random
+	 * along it. 0: the paper's plain eq. 6. */
+	double prior_weight_xy = 0.0;
+	double prior_weight_phi = 0.0;
+	/** Rotational seeding: the initial population also holds the
+	 * prediction (and every extra seed) turned by +-k * step up to +-span
+	 * [rad]. A robot spinning in place at 5 scans/s turns 10-20 degrees
+	 * between scans, further than the SSGA's initial spread reaches.
+	 * span 0: none. */
+	double seed_rotation_span = mrpt::DEG2RAD(30.0);
+	double seed_rotation_step = mrpt::DEG2RAD(5.0);
 
 	void loadFromConfigFile(
 		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
@@ -73,7 +87,12 @@ class ScanMatcher
 	 * refined pose (or `start` if no step improved the fitness). */
 	mrpt::math::TPose2D refine(
 		const MatchField& field, const ScanBeams& beams,
-		const mrpt::math::TPose2D& start) const;
+		const mrpt::math::TPose2D& start,
+		const mrpt::math::TPose2D& predicted) const;
+
+	/** Per-beam motion-prior cost of a pose (see prior_weight_xy). */
+	double priorCost(
+		const mrpt::math::TPose2D& pose, const mrpt::math::TPose2D& predicted) const;
 
    private:
 	SSGA ga_;

@@ -22,7 +22,7 @@ struct SlamAppArgs
 	std::string config_file, dataset, out_dir;
 	std::optional<uint64_t> seed;
 	std::optional<bool> odometry;
-	bool quiet = false, help = false, version = false;
+	bool quiet = false, verbose = false, help = false, version = false;
 	std::optional<std::size_t> max_scans;
 };
 
