@@ -17,6 +17,7 @@ set(GBARAM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 include(GNUInstallDirs)
 
 find_package(mrpt-slam REQUIRED)
+find_package(mrpt-graphslam REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-poses REQUIRED)

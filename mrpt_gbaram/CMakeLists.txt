@@ -12,6 +12,7 @@ add_library(mrpt_gbaram
   src/ScanMatcher.cpp
   src/MotionPrior.cpp
   src/CSSGAMatcher.cpp
+  src/LoopCloser.cpp
   src/MapImage.cpp
   src/CMetricMapBuilderGBARAM.cpp
   src/RelationMetric.cpp
@@ -23,7 +24,7 @@ target_include_directories(mrpt_gbaram PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mrpt_gbaram
-  PUBLIC mrpt::slam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph
+  PUBLIC mrpt::slam mrpt::graphslam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph
   PRIVATE $<BUILD_INTERFACE:gbaram_warnings>)
 set_target_properties(mrpt_gbaram PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -37,6 +37,7 @@ void TBuilderOptions::loadFromConfigFile(
 		s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
 	min_valid_beams = c.read_uint64_t(s, "min_valid_beams", min_valid_beams);
 	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
+	max_insert_score = c.read_double(s, "max_insert_score", max_insert_score);
 	sensor_label = c.read_string(s, "sensor_label", sensor_label);
 	seed = c.read_uint64_t(s, "seed", seed);
 	validate();
@@ -71,6 +72,8 @@ void TBuilderOptions::saveToConfigFile(
 			"Scans with fewer valid beams are skipped");
 	c.write(s, "min_insert_score", min_insert_score, np, vp,
 			"Matches scoring below this (fitness/beams) are not inserted");
+	c.write(s, "max_insert_score", max_insert_score, np, vp,
+			"Matches scoring at/above this are not inserted: nothing new (1: off)");
 	c.write(s, "sensor_label", sensor_label, np, vp,
 			"Laser sensor label (empty: first 2D scan seen)");
 	c.write(s, "seed", seed, np, vp, "Random seed: same seed, same map");
@@ -93,6 +96,8 @@ void TBuilderOptions::validate() const
 		bad("keyframe_ang_distance_deg", "must be >= 0");
 	if (!(min_insert_score >= 0 && min_insert_score <= 1))
 		bad("min_insert_score", "must be in [0, 1]");
+	if (!(max_insert_score > min_insert_score && max_insert_score <= 1))
+		bad("max_insert_score", "must be in (min_insert_score, 1]");
 }
 
 void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
@@ -101,6 +106,7 @@ void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
 	grid.loadFromConfigFile(c, "GRID");
 	ssga.loadFromConfigFile(c, "SSGA");
 	matcher.loadFromConfigFile(c, "MATCHER");
+	loop.loadFromConfigFile(c, "LOOP_CLOSURE");
 }
 
 void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
@@ -109,6 +115,7 @@ void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 	grid.saveToConfigFile(c, "GRID");
 	ssga.saveToConfigFile(c, "SSGA");
 	matcher.saveToConfigFile(c, "MATCHER");
+	loop.saveToConfigFile(c, "LOOP_CLOSURE");
 }
 
 void TGBARAMParams::validate() const
@@ -117,6 +124,7 @@ void TGBARAMParams::validate() const
 	grid.validate();
 	ssga.validate();
 	matcher.validate();
+	loop.validate();
 }
 
 TGBARAMParams TGBARAMParams::paperPreset()
@@ -129,14 +137,16 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.matcher.recovery_score = 0;
 	p.matcher.seed_rotation_span = 0;
 	p.matcher.prior_weight_xy = p.matcher.prior_weight_phi = 0;
+	p.matcher.odometry_prior_weight_xy = p.matcher.odometry_prior_weight_phi = 0;
 	p.builder.insertion_lin_distance = 0;
 	p.builder.insertion_ang_distance = 0;
+	p.loop.enabled = false;
 	return p;
 }
 
 std::vector<std::string> TGBARAMParams::sectionNames()
 {
-	return {"GBARAM", "GRID", "SSGA", "MATCHER"};
+	return {"GBARAM", "GRID", "SSGA", "MATCHER", "LOOP_CLOSURE"};
 }
 
 // ---------------------------------------------------------------- builder
@@ -157,6 +167,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	params_ = p;
 	mapper_.setOptions(p.grid);
 	matcher_.setOptions(p.ssga, p.matcher);
+	loop_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
 	prior_.configure(
 		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt,
 		p.builder.cv_max_speed, p.builder.cv_max_turn_rate);
@@ -172,7 +183,10 @@ void CMetricMapBuilderGBARAM::initialize(
 	metric_map_.maps.push_back(mapper_.gridPtr());
 	prior_.reset();
 	rng_.seed(params_.builder.seed);
-	keyframes_.clear();
+	kfs_.clear();
+	loop_.clear();
+	scan_refs_.clear();
+	rebuilds_ = 0;
 	trajectory_.clear();
 	beam_counts_ = {};
 	label_ = params_.builder.sensor_label;
@@ -195,9 +209,16 @@ void CMetricMapBuilderGBARAM::initialize(
 			if (!scan) continue;
 			if (label_.empty()) label_ = scan->sensorLabel;
 			if (scan->sensorLabel != label_) continue;
-			mapper_.insert(*scan, makeScanBeams(*scan, params_.grid.min_range), pose);
+			Keyframe kf;
+			kf.t = mrpt::Clock::toDouble(scan->timestamp);
+			kf.pose = pose;
+			kf.beams = makeScanBeams(*scan, static_cast<float>(params_.grid.min_range));
+			kf.scan = scan;
+			mapper_.insert(*scan, kf.beams, pose);
+			kfs_.push_back(std::move(kf));
+			loop_.addKeyframe(kfs_, rng_, /*search=*/false);
+			break;	// one scan per keyframe
 		}
-		keyframes_.insert(*pdf, *sf);
 		initial_pose_ = pose;
 		last_insert_ = last_keyframe_ = pose;
 	}
@@ -232,6 +253,13 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		// Too little to match: keep the prediction, insert nothing.
 		skipped_++;
 		if (!startsMap) pose_ = prior_.predict(t, odometry);
+		if (kfs_.empty())
+			scan_refs_.push_back({t, std::string::npos, pose_});
+		else
+			scan_refs_.push_back(
+				{t, kfs_.size() - 1,
+				 (mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose))
+					 .asTPose()});
 		trajectory_.push_back({t, pose_});
 		return out;
 	}
@@ -250,7 +278,8 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		// robot stops or turns back.
 		if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
 			seeds.push_back(prior_.lastPose());
-		out.match = matcher_.match(mapper_, beams, predicted, rng_, seeds);
+		out.match = matcher_.match(
+			mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
 		pose_ = out.match.pose;
 		cov_ = out.match.cov;
 		if (out.match.recovered) recoveries_++;
@@ -260,7 +289,6 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 	}
 	out.used = true;
 	prior_.update(t, pose_, odometry);
-	trajectory_.push_back({t, pose_});
 
 	const bool movedEnough = !last_insert_ ||
 		std::hypot(pose_.x - last_insert_->x, pose_.y - last_insert_->y) >=
@@ -268,24 +296,30 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		std::abs(mrpt::math::wrapToPi(pose_.phi - last_insert_->phi)) >=
 			params_.builder.insertion_ang_distance;
 	if (options.enableMapUpdating && movedEnough &&
-		out.match.score >= params_.builder.min_insert_score)
+		out.match.score >= params_.builder.min_insert_score &&
+		(out.match.score < params_.builder.max_insert_score ||
+		 params_.builder.max_insert_score >= 1.0))
 	{
 		mapper_.insert(scan, beams, pose_);
 		last_insert_ = pose_;
 		out.inserted = true;
-		// insert() may have replaced nothing, but keep the multimap in step.
-		if (metric_map_.maps.empty() || metric_map_.maps[0] != mapper_.gridPtr())
-		{
-			metric_map_.maps.clear();
-			metric_map_.maps.push_back(mapper_.gridPtr());
-		}
 	}
-	insertKeyframeIfNeeded(scan);
+	const bool mapMoved = insertKeyframeIfNeeded(scan, beams, t);
+	// The scan's pose, relative to the newest keyframe (itself, if it just
+	// became one).
+	scan_refs_.push_back(
+		{t, kfs_.size() - 1,
+		 (mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose)).asTPose()});
+	if (mapMoved)
+		recomputeTrajectory();
+	else
+		trajectory_.push_back({t, pose_});
+	syncMetricMap();
 	return out;
 }
 
-void CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
-	const mrpt::obs::CObservation2DRangeScan& scan)
+bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t)
 {
 	const auto& b = params_.builder;
 	if (last_keyframe_ &&
@@ -293,14 +327,66 @@ void CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 			b.keyframe_lin_distance &&
 		std::abs(mrpt::math::wrapToPi(pose_.phi - last_keyframe_->phi)) <
 			b.keyframe_ang_distance)
-		return;
-	auto sf = mrpt::obs::CSensoryFrame::Create();
-	sf->insert(mrpt::obs::CObservation2DRangeScan::Create(scan));
-	auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
-	mrpt::poses::CPosePDFGaussian p2(mrpt::poses::CPose2D(pose_), cov_);
-	pdf->copyFrom(p2);
-	keyframes_.insert(pdf, sf);
+		return false;
+	Keyframe kf;
+	kf.t = t;
+	kf.pose = pose_;
+	kf.beams = beams;
+	kf.scan = mrpt::obs::CObservation2DRangeScan::Create(scan);
+	kfs_.push_back(std::move(kf));
 	last_keyframe_ = pose_;
+
+	const auto r = loop_.addKeyframe(kfs_, rng_);
+	if (r.tried)
+		MRPT_LOG_DEBUG_FMT(
+			"keyframe %zu: loop candidate %zu score %.3f%s", kfs_.size() - 1, r.candidate,
+			r.score, r.closed ? " -> closed" : "");
+	if (!r.closed) return false;
+	// The optimizer moved the keyframes: the robot moves with the newest.
+	const auto before = pose_;
+	pose_ = kfs_.back().pose;
+	last_keyframe_ = pose_;
+	prior_.relocate(before, pose_);
+	if (last_insert_) last_insert_ = pose_;
+	if (r.max_correction >= params_.loop.rebuild_min_correction && options.enableMapUpdating)
+	{
+		MRPT_LOG_DEBUG_FMT(
+			"loop closure moved the map by up to %.3f m: re-building the grid",
+			r.max_correction);
+		rebuildGrid();
+	}
+	return true;
+}
+
+void CMetricMapBuilderGBARAM::rebuildGrid()
+{
+	mapper_.clear();
+	for (const auto& kf : kfs_) mapper_.insert(*kf.scan, kf.beams, kf.pose);
+	mapper_.rebuildField(static_cast<float>(params_.loop.rebuild_field_min_value));
+	rebuilds_++;
+	syncMetricMap();
+}
+
+void CMetricMapBuilderGBARAM::recomputeTrajectory()
+{
+	trajectory_.resize(scan_refs_.size());
+	for (std::size_t i = 0; i < scan_refs_.size(); i++)
+	{
+		const auto& r = scan_refs_[i];
+		trajectory_[i].t = r.t;
+		trajectory_[i].pose = r.kf == std::string::npos
+			? r.rel
+			: (mrpt::poses::CPose2D(kfs_[r.kf].pose) + mrpt::poses::CPose2D(r.rel)).asTPose();
+	}
+}
+
+void CMetricMapBuilderGBARAM::syncMetricMap()
+{
+	if (metric_map_.maps.empty() || metric_map_.maps[0] != mapper_.gridPtr())
+	{
+		metric_map_.maps.clear();
+		metric_map_.maps.push_back(mapper_.gridPtr());
+	}
 }
 
 void CMetricMapBuilderGBARAM::processActionObservation(
@@ -334,12 +420,20 @@ mrpt::poses::CPose3DPDF::Ptr CMetricMapBuilderGBARAM::getCurrentPoseEstimation()
 
 void CMetricMapBuilderGBARAM::getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const
 {
-	out_map = keyframes_;
+	out_map.clear();
+	for (const auto& kf : kfs_)
+	{
+		auto sf = mrpt::obs::CSensoryFrame::Create();
+		sf->insert(kf.scan);
+		auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
+		pdf->copyFrom(mrpt::poses::CPosePDFGaussian(mrpt::poses::CPose2D(kf.pose), cov_));
+		out_map.insert(pdf, sf);
+	}
 }
 
 unsigned int CMetricMapBuilderGBARAM::getCurrentlyBuiltMapSize()
 {
-	return static_cast<unsigned int>(keyframes_.size());
+	return static_cast<unsigned int>(kfs_.size());
 }
 
 const mrpt::maps::CMultiMetricMap* CMetricMapBuilderGBARAM::getCurrentlyBuiltMetricMap() const
@@ -365,6 +459,7 @@ void CMetricMapBuilderGBARAM::logOptions()
 	params_.grid.dumpToTextStream(ss);
 	params_.ssga.dumpToTextStream(ss);
 	params_.matcher.dumpToTextStream(ss);
+	params_.loop.dumpToTextStream(ss);
 	MRPT_LOG_INFO_STREAM("Options in use:\n" << ss.str());
 }
 

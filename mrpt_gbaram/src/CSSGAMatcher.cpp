@@ -35,20 +35,10 @@ GridMapper CSSGAMatcher::referenceFor(const mrpt::maps::CMetricMap* m1) const
 			"CSSGAMatcher: the reference map (m1) is a %s; expected "
 			"COccupancyGridMap2D, CMultiMetricMap with a grid, or CPointsMap",
 			m1 ? m1->GetRuntimeClass()->className : "null pointer");
-	// Points as a reference: a grid whose cells under the points are
-	// occupied, all else unknown.
 	const auto& xs = pts->getPointsBufferRef_x();
-	const auto& ys = pts->getPointsBufferRef_y();
 	if (xs.empty()) THROW_EXCEPTION("CSSGAMatcher: the reference points map is empty");
-	const auto [x0, x1] = std::minmax_element(xs.begin(), xs.end());
-	const auto [y0, y1] = std::minmax_element(ys.begin(), ys.end());
-	const float m = 1.0f;
-	const auto res = static_cast<float>(options.grid.resolution);
-	COccupancyGridMap2D g(*x0 - m, *x1 + m, *y0 - m, *y1 + m, res);
-	for (std::size_t i = 0; i < xs.size(); i++)
-		g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
-	ref.setGrid(g);
-	return ref;
+	return makePointsReference(
+		xs.data(), pts->getPointsBufferRef_y().data(), xs.size(), options.grid);
 }
 
 mrpt::poses::CPosePDF::Ptr CSSGAMatcher::AlignPDF(

@@ -5,6 +5,7 @@
 #include <mrpt_gbaram/GridValues.h>
 #include <mrpt_gbaram/TableIUpdate.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -182,6 +183,23 @@ double GridMapper::fitnessWithGradient(
 	const ScanBeams& b, const mrpt::math::TPose2D& p, double grad[3]) const
 {
 	return fitnessFieldWithGradient(field_, b, p, grad);
+}
+
+GridMapper makePointsReference(
+	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts,
+	float margin)
+{
+	ASSERTMSG_(n > 0, "makePointsReference: no points");
+	const auto [x0, x1] = std::minmax_element(xs, xs + n);
+	const auto [y0, y1] = std::minmax_element(ys, ys + n);
+	mrpt::maps::COccupancyGridMap2D g(
+		*x0 - margin, *x1 + margin, *y0 - margin, *y1 + margin,
+		static_cast<float>(opts.resolution));
+	for (std::size_t i = 0; i < n; i++)
+		g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
+	GridMapper ref(opts);
+	ref.setGrid(g);
+	return ref;
 }
 
 }  // namespace mrpt_gbaram

@@ -64,4 +64,12 @@ void MotionPrior::update(
 	if (odo) last_odo_ = odo;
 }
 
+void MotionPrior::relocate(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to)
+{
+	using mrpt::poses::CPose2D;
+	const CPose2D T = CPose2D(to) + (-CPose2D(from));
+	last_ = (T + CPose2D(last_)).asTPose();
+	ref_ = (T + CPose2D(ref_)).asTPose();
+}
+
 }  // namespace mrpt_gbaram

@@ -22,6 +22,10 @@ void TMatcherOptions::loadFromConfigFile(
 	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
 	prior_weight_xy = c.read_double(s, "prior_weight_xy", prior_weight_xy);
 	prior_weight_phi = c.read_double(s, "prior_weight_phi", prior_weight_phi);
+	odometry_prior_weight_xy =
+		c.read_double(s, "odometry_prior_weight_xy", odometry_prior_weight_xy);
+	odometry_prior_weight_phi =
+		c.read_double(s, "odometry_prior_weight_phi", odometry_prior_weight_phi);
 	seed_rotation_span = mrpt::DEG2RAD(
 		c.read_double(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
 	seed_rotation_step = mrpt::DEG2RAD(
@@ -50,6 +54,10 @@ void TMatcherOptions::saveToConfigFile(
 			"Per-beam cost of straying from the prediction [1/m^2] (0: none)");
 	c.write(s, "prior_weight_phi", prior_weight_phi, np, vp,
 			"Per-beam cost of turning from the prediction [1/rad^2] (0: none)");
+	c.write(s, "odometry_prior_weight_xy", odometry_prior_weight_xy, np, vp,
+			"The same, when the prediction comes from odometry [1/m^2]");
+	c.write(s, "odometry_prior_weight_phi", odometry_prior_weight_phi, np, vp,
+			"The same, when the prediction comes from odometry [1/rad^2]");
 	c.write(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span), np, vp,
 			"Seed the population with rotations up to +-this [deg] (0: none)");
 	c.write(s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step), np, vp,
@@ -68,6 +76,8 @@ void TMatcherOptions::validate() const
 	if (ga_decimation < 1) bad("ga_decimation", "must be >= 1");
 	if (!(prior_weight_xy >= 0)) bad("prior_weight_xy", "must be >= 0");
 	if (!(prior_weight_phi >= 0)) bad("prior_weight_phi", "must be >= 0");
+	if (!(odometry_prior_weight_xy >= 0)) bad("odometry_prior_weight_xy", "must be >= 0");
+	if (!(odometry_prior_weight_phi >= 0)) bad("odometry_prior_weight_phi", "must be >= 0");
 	if (!(seed_rotation_span >= 0 && seed_rotation_span <= M_PI))
 		bad("seed_rotation_span_deg", "must be in [0, 180]");
 	if (seed_rotation_span > 0 && !(seed_rotation_step > 0))
@@ -86,7 +96,7 @@ mrpt::math::TPose2D applyGene(
 MatchResult ScanMatcher::match(
 	const GridMapper& map, const ScanBeams& beams,
 	const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
-	const std::vector<mrpt::math::TPose2D>& seeds) const
+	const std::vector<mrpt::math::TPose2D>& seeds, bool odometryPrediction) const
 {
 	MatchResult r;
 	r.pose = predicted;
@@ -95,7 +105,10 @@ MatchResult ScanMatcher::match(
 
 	const ScanBeams gaBeams = beams.decimated(opts_.ga_decimation);
 	const double nGa = static_cast<double>(gaBeams.size());
-	const double wxy = opts_.prior_weight_xy, wphi = opts_.prior_weight_phi;
+	const double wxy =
+		odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy;
+	const double wphi =
+		odometryPrediction ? opts_.odometry_prior_weight_phi : opts_.prior_weight_phi;
 	const GeneFitness fit = [&](const std::array<double, 3>& g) {
 		return map.fitness(gaBeams, applyGene(predicted, g)) -
 			nGa * (wxy * (g[0] * g[0] + g[1] * g[1]) + wphi * g[2] * g[2]);
@@ -141,7 +154,7 @@ MatchResult ScanMatcher::match(
 
 	if (opts_.refine && map.options().fitness == FitnessMode::Field)
 	{
-		const auto refined = refine(map.field(), beams, r.pose, predicted);
+		const auto refined = refine(map.field(), beams, r.pose, predicted, wxy, wphi);
 		r.refined = refined != r.pose;
 		r.pose = refined;
 	}
@@ -150,17 +163,36 @@ MatchResult ScanMatcher::match(
 	return r;
 }
 
+double ScanMatcher::translationConditioning(
+	const MatchField& field, const ScanBeams& b, const mrpt::math::TPose2D& p)
+{
+	const double c = std::cos(p.phi), s = std::sin(p.phi);
+	double a = 0, bb = 0, d = 0;  // [a b; b d] = sum g g^T
+	for (std::size_t i = 0; i < b.size(); i++)
+	{
+		double gx, gy;
+		field.bilinear(p.x + c * b.x[i] - s * b.y[i], p.y + s * b.x[i] + c * b.y[i], gx, gy);
+		a += gx * gx;
+		bb += gx * gy;
+		d += gy * gy;
+	}
+	const double tr = a + d, det = a * d - bb * bb;
+	const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+	const double l1 = tr / 2 + disc, l2 = tr / 2 - disc;
+	return l1 > 0 ? std::max(0.0, l2) / l1 : 0.0;
+}
+
 double ScanMatcher::priorCost(
-	const mrpt::math::TPose2D& p, const mrpt::math::TPose2D& pred) const
+	const mrpt::math::TPose2D& p, const mrpt::math::TPose2D& pred, double wxy, double wphi)
 {
 	const double dx = p.x - pred.x, dy = p.y - pred.y;
 	const double dphi = mrpt::math::wrapToPi(p.phi - pred.phi);
-	return opts_.prior_weight_xy * (dx * dx + dy * dy) + opts_.prior_weight_phi * dphi * dphi;
+	return wxy * (dx * dx + dy * dy) + wphi * dphi * dphi;
 }
 
 mrpt::math::TPose2D ScanMatcher::refine(
 	const MatchField& field, const ScanBeams& b, const mrpt::math::TPose2D& start,
-	const mrpt::math::TPose2D& pred) const
+	const mrpt::math::TPose2D& pred, double wxy, double wphi) const
 {
 	// Gauss-Newton on r_i = 1 - F(T(p) b_i), F the bilinear match field
 	// (Hector-style), plus the motion-prior residuals. A step is kept only
@@ -169,7 +201,8 @@ mrpt::math::TPose2D ScanMatcher::refine(
 	double gradDummy[3];
 	const double n = static_cast<double>(b.size());
 	auto objective = [&](const mrpt::math::TPose2D& q) {
-		return fitnessFieldWithGradient(field, b, q, gradDummy) - n * priorCost(q, pred);
+		return fitnessFieldWithGradient(field, b, q, gradDummy) -
+			n * priorCost(q, pred, wxy, wphi);
 	};
 	double best = objective(p);
 	for (unsigned it = 0; it < opts_.refine_iterations; it++)
@@ -195,8 +228,7 @@ mrpt::math::TPose2D ScanMatcher::refine(
 			}
 		}
 		// Prior residuals sqrt(n w) (p - pred).
-		const double wd[3] = {
-			n * opts_.prior_weight_xy, n * opts_.prior_weight_xy, n * opts_.prior_weight_phi};
+		const double wd[3] = {n * wxy, n * wxy, n * wphi};
 		const double dp[3] = {
 			p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
 		for (int a = 0; a < 3; a++)

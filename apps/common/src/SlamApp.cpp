@@ -160,7 +160,7 @@ std::vector<std::string> warnUnknownKeys(
 	for (const auto& sec : mrpt_gbaram::TGBARAMParams::sectionNames())
 	{
 		std::set<std::string> known;
-		for (const auto& k : keysOf(defaults, sec)) known.insert(lower(k));
+		for (const auto& k : keysOf(defaults, sec)) known.insert(lower(k.substr(0, k.find_last_not_of(" \t") + 1)));
 		for (const auto& k : keysOf(ini, sec))
 			if (!known.count(lower(k)))
 				warnings.push_back(

@@ -11,6 +11,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/slam/CMetricMapBuilder.h>
 #include <mrpt_gbaram/GridMapper.h>
+#include <mrpt_gbaram/LoopCloser.h>
 #include <mrpt_gbaram/MotionPrior.h>
 #include <mrpt_gbaram/ScanMatcher.h>
 #include <mrpt_gbaram/Trajectory.h>
@@ -41,12 +42,17 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	double insertion_lin_distance = 0.10;
 	double insertion_ang_distance = mrpt::DEG2RAD(3.0);
 	/** Add a keyframe to the CSimpleMap after this much motion [m], [rad]. */
-	double keyframe_lin_distance = 1.0;
-	double keyframe_ang_distance = mrpt::DEG2RAD(30.0);
+	double keyframe_lin_distance = 0.5;
+	double keyframe_ang_distance = mrpt::DEG2RAD(20.0);
 	/** Scans with fewer valid beams are not matched nor inserted. */
 	unsigned min_valid_beams = 10;
 	/** A match scoring below this (fitness / beams) is not inserted. */
 	double min_insert_score = 0.0;
+	/** A match scoring at or above this is not inserted either: the scan
+	 * adds nothing the map does not already hold, and on a revisit the old
+	 * map (consistent with itself) is kept free of a second, drifted copy
+	 * of the same walls. 1: insert regardless. */
+	double max_insert_score = 1.0;
 	/** The laser to use (empty: the first 2D scan seen fixes it). */
 	std::string sensor_label;
 	/** Seed of the one random generator; same seed, same map. */
@@ -66,6 +72,7 @@ struct TGBARAMParams
 	TGridOptions grid;	//!< [GRID]
 	TSSGAOptions ssga;	//!< [SSGA]
 	TMatcherOptions matcher;  //!< [MATCHER]
+	TLoopClosureOptions loop;  //!< [LOOP_CLOSURE]
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
@@ -136,8 +143,28 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	/** Logs every option in use (MRPT style), at INFO level. */
 	void logOptions();
 
+	/** Keyframes (pose graph nodes), with their current poses. */
+	const std::vector<Keyframe>& keyframes() const { return kfs_; }
+	std::size_t loopClosures() const { return loop_.loopClosures(); }
+	std::size_t mapRebuilds() const { return rebuilds_; }
+
    private:
-	void insertKeyframeIfNeeded(const mrpt::obs::CObservation2DRangeScan& scan);
+	/** Adds a keyframe when the robot moved enough; returns whether the
+	 * pose graph moved the map. */
+	bool insertKeyframeIfNeeded(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t);
+	void rebuildGrid();
+	void recomputeTrajectory();
+	void syncMetricMap();
+
+	/** A scan's pose, kept relative to its keyframe so that it follows
+	 * the keyframe when the graph is optimized. */
+	struct ScanRef
+	{
+		double t;
+		std::size_t kf;	 //!< keyframe index, or npos: `rel` is absolute
+		mrpt::math::TPose2D rel;
+	};
 
 	TGBARAMParams params_;
 	GridMapper mapper_;
@@ -145,7 +172,10 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	MotionPrior prior_;
 	std::mt19937_64 rng_;
 	mrpt::maps::CMultiMetricMap metric_map_;  //!< holds mapper_'s grid
-	mrpt::maps::CSimpleMap keyframes_;
+	std::vector<Keyframe> kfs_;
+	LoopCloser loop_;
+	std::vector<ScanRef> scan_refs_;
+	std::size_t rebuilds_ = 0;
 
 	mrpt::math::TPose2D pose_{0, 0, 0};
 	mrpt::math::CMatrixDouble33 cov_;

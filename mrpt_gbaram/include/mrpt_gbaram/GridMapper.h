@@ -32,10 +32,10 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	 * cell (1 / resolution). */
 	double alpha_res = 0;
 	FitnessMode fitness = FitnessMode::Field;
-	double field_sigma = 0.10;	//!< match-field Gaussian std [m]
+	double field_sigma = 0.15;	//!< match-field Gaussian std [m]
 	/** A cell stamps the match field once its paper value reaches this
 	 * (Table I: 0.5 partial, 1 occupied; Bayes: any value in (0, 1]). */
-	double field_min_value = 0.25;
+	double field_min_value = 0.6;
 	/** Rebuild the match field from the grid every this many insertions, so
 	 * cells the grid has since cleared (people, smeared walls) stop
 	 * attracting scans. 0: never (stamps are permanent). */
@@ -79,6 +79,10 @@ class GridMapper
 	/** Highest fitness a scan of n beams can reach. */
 	static double maxFitness(std::size_t n) { return static_cast<double>(n); }
 
+	/** Re-stamps the whole match field from the grid, stamping cells whose
+	 * paper value reaches `min_value`. */
+	void rebuildField(float min_value) { field_.rebuildFrom(*grid_, min_value); }
+
 	/** Replaces the grid (e.g. loaded from disk) and rebuilds the field. */
 	void setGrid(const mrpt::maps::COccupancyGridMap2D& g);
 
@@ -95,5 +99,12 @@ class GridMapper
 	MatchField field_;
 	std::size_t inserted_ = 0;
 };
+
+/** A reference map made of points (world frame): a grid whose cells under
+ * the points are occupied, the rest unknown, with its match field. Used to
+ * match against a points map (CSSGAMatcher) or a loop-closure submap. */
+GridMapper makePointsReference(
+	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts,
+	float margin = 1.0f);
 
 }  // namespace mrpt_gbaram

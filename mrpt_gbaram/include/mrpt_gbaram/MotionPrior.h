@@ -38,6 +38,10 @@ class MotionPrior
 		double t, const mrpt::math::TPose2D& pose,
 		const std::optional<mrpt::poses::CPose2D>& odo);
 
+	/** The map frame moved under the robot (loop closure): the last pose
+	 * `from` is now `to`; the stored poses move rigidly with it. */
+	void relocate(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to);
+
 	bool hasPose() const { return n_ > 0; }
 	const mrpt::math::TPose2D& lastPose() const { return last_; }
 	/** Whether the last prediction used odometry. */

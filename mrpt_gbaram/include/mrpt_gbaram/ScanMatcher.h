@@ -35,6 +35,10 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	 * along it. 0: the paper's plain eq. 6. */
 	double prior_weight_xy = 0.0;
 	double prior_weight_phi = 0.0;
+	/** The same weights when the prediction comes from odometry, which is
+	 * locally far better than constant velocity. */
+	double odometry_prior_weight_xy = 1.0;
+	double odometry_prior_weight_phi = 1.0;
 	/** Rotational seeding: the initial population also holds the
 	 * prediction (and every extra seed) turned by +-k * step up to +-span
 	 * [rad]. A robot spinning in place at 5 scans/s turns 10-20 degrees
@@ -81,18 +85,27 @@ class ScanMatcher
 	MatchResult match(
 		const GridMapper& map, const ScanBeams& beams,
 		const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
-		const std::vector<mrpt::math::TPose2D>& seeds = {}) const;
+		const std::vector<mrpt::math::TPose2D>& seeds = {},
+		bool odometry_prediction = false) const;
 
 	/** Gauss-Newton on the bilinear match field from `start`; returns the
 	 * refined pose (or `start` if no step improved the fitness). */
 	mrpt::math::TPose2D refine(
 		const MatchField& field, const ScanBeams& beams,
-		const mrpt::math::TPose2D& start,
-		const mrpt::math::TPose2D& predicted) const;
+		const mrpt::math::TPose2D& start, const mrpt::math::TPose2D& predicted,
+		double wxy = 0, double wphi = 0) const;
+
+	/** How well the match field constrains the translation at `pose`: the
+	 * ratio of the smaller to the larger eigenvalue of sum J J^T over the
+	 * beams' (x, y) field gradients. Near 0 along a featureless corridor,
+	 * near 1 in a corner. */
+	static double translationConditioning(
+		const MatchField& field, const ScanBeams& beams, const mrpt::math::TPose2D& pose);
 
 	/** Per-beam motion-prior cost of a pose (see prior_weight_xy). */
-	double priorCost(
-		const mrpt::math::TPose2D& pose, const mrpt::math::TPose2D& predicted) const;
+	static double priorCost(
+		const mrpt::math::TPose2D& pose, const mrpt::math::TPose2D& predicted, double wxy,
+		double wphi);
 
    private:
 	SSGA ga_;
