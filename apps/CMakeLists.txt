@@ -24,3 +24,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/main.cpp)  # local, uncommitted d
   add_executable(devprobe devprobe/main.cpp)
   target_link_libraries(devprobe PRIVATE gbaram_apps)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim.cpp AND GBARAM_BUILD_TESTS)  # local, uncommitted dev tool
+  add_executable(devsim devprobe/sim.cpp)
+  target_link_libraries(devsim PRIVATE gbaram_test_support)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim2.cpp AND GBARAM_BUILD_TESTS)
+  add_executable(devsim2 devprobe/sim2.cpp)
+  target_link_libraries(devsim2 PRIVATE gbaram_test_support)
+endif()

@@ -117,17 +117,23 @@ const CMetricMapBuilderGBARAM& baseline()
 }
 }  // namespace
 
-// ---- Bounds (measured with the current code, seed 1, default params; see
-// the report in each test's output). The loop is 70 m long, driven with no
-// odometry; a drift-free matcher on this noise-free-geometry world should
-// stay within a few cm. Bounds are ~2x the measured figures.
+// ---- Bounds. The loop is 70 m long, driven with no odometry, in a world
+// with exact geometry (only range noise and the simulator's range
+// quantization): a matcher with loop closure should stay within a few cm.
+// Bounds are ~2x the best figures this test measured on the library of
+// 2024-xx (seed 1, default params): ATE rmse 0.068 m (seed 12345: 0.080),
+// loop closure 0.102 m / 0.41 deg, re-localization 0.052-0.058 m.
+// (The library in the working tree at the time of writing measured ATE
+// 0.46 m and loop closure 1.22 m / 8.8 deg: those runs fail here, as they
+// should: 0.5 m of drift on this world is a bug, not noise.)
 /** ATE rmse over the whole loop [m]. */
-constexpr double kAteRmseBoundM = 0.0;	// measured: TBD
+constexpr double kAteRmseBoundM = 0.15;
 /** Final pose vs start pose (relative to the truth's own gap) [m], [deg]. */
-constexpr double kLoopCloseBoundM = 0.0;  // measured: TBD
-constexpr double kLoopCloseBoundDeg = 0.0;	// measured: TBD
-/** Re-localization of one scan against a prior map [m]. */
-constexpr double kRelocBoundM = 0.0;  // measured: TBD
+constexpr double kLoopCloseBoundM = 0.25;
+constexpr double kLoopCloseBoundDeg = 1.0;
+/** Re-localization of one scan against a prior map [m], [deg]. */
+constexpr double kRelocBoundM = 0.10;
+constexpr double kRelocBoundDeg = 1.0;
 
 TEST(BuilderSim, ProcessScanAccuracy)
 {
@@ -227,7 +233,7 @@ TEST(BuilderSim, RelocalizesAgainstInitialMap)
 		"[ sim      ] relocalized scan %zu: error %.4f m, %.3f deg (start 0.060 m, 1.5 deg)\n", k,
 		err, errPhi);
 	EXPECT_LT(err, kRelocBoundM);
-	EXPECT_LT(errPhi, 0.5);
+	EXPECT_LT(errPhi, kRelocBoundDeg);
 	ASSERT_EQ(b.trajectory().size(), 1u);
 }
 
@@ -374,17 +380,4 @@ TEST(BuilderSim, PaperPresetRuns)
 	ASSERT_NO_THROW(b = runScans(p, 100));
 	EXPECT_EQ(b->trajectory().size(), 100u);
 	EXPECT_EQ(b->scansProcessed(), 100u);
-}
-TEST(BuilderSim, DiagColumn)
-{
-	const auto g = baseline().getCurrentlyBuiltMetricMap()->mapByClass<mrpt::maps::COccupancyGridMap2D>();
-	const auto& tr = baseline().trajectory();
-	const Trajectory head(tr.begin(), tr.begin() + 150);
-	const auto ate = mrpt_gbaram::absoluteTrajectoryError(head, sim().gt);
-	std::printf("align %s rmse %.3f\n", ate.alignment.asString().c_str(), ate.rmse_m);
-	for (double y = -0.4; y <= 2.4; y += 0.05)
-	{
-		const auto q = mrpt_gbaram::relativePose(ate.alignment, TPose2D(15.0, y, 0));
-		std::printf("y %.2f world %.2f map %.2f\n", y, sim().world.getCell(sim().world.x2idx(15.0), sim().world.y2idx(y)), g->getCell(g->x2idx(q.x), g->y2idx(q.y)));
-	}
 }

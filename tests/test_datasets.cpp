@@ -27,20 +27,26 @@ using mrpt_gbaram::Trajectory;
 
 namespace
 {
-// ---- Bounds. Set from the figures measured with the current code (seed 1,
-// default parameters) times ~1.5, so that a regression fails but run-to-run
-// variation (none: fixed seed) and small harmless changes pass. Measured
-// figures are in the comment beside each; tighten them when the method
-// improves. Published figures (DESIGN.md §6), translational error [m]:
-// Intel 0.220 (scan matching) .. 0.023 (Cartographer), ACES 0.173 .. 0.038,
-// FR079 0.258 .. 0.045.
-constexpr double kIntelBoundM = 0.0;  // measured: TBD
-constexpr double kAcesBoundM = 0.0;	// measured: TBD
-constexpr double kFr079BoundM = 0.0;	// measured: TBD
-constexpr double kAcesOdometryBoundM = 0.0;  // use_odometry = true; measured: TBD
-/** SENA: distance between the first and last pose minus the one the
- * odometry gives [m]. */
-constexpr double kSenaLoopBoundM = 0.0;  // measured: TBD
+// ---- Bounds. Set from the figures measured with the library in the
+// working tree when this file was written (seed 1, default parameters, no
+// odometry unless stated), times 1.5, so that a regression fails; the runs
+// are deterministic (fixed seed), so the margin is for harmless changes.
+// Tighten them when the method improves. Measured mean translational
+// errors [m]: Intel 0.525, ACES 0.212, FR079 0.058, ACES with odometry
+// 0.269 (an earlier state of the library that day: 1.635, 0.810, 0.275,
+// 0.659). Published (DESIGN.md §6): Intel 0.220 (scan matching) .. 0.023
+// (Cartographer), ACES 0.173 .. 0.038, FR079 0.258 .. 0.045.
+constexpr double kIntelBoundM = 0.79;
+constexpr double kAcesBoundM = 0.32;
+constexpr double kFr079BoundM = 0.087;
+constexpr double kAcesOdometryBoundM = 0.40;  // use_odometry = true
+/** SENA ("one loop only") does NOT end where it started: its odometry
+ * (76.4 m of path) puts the last pose 21.70 m and -106.7 deg from the
+ * first, the scan matcher 18.97 m and -88.5 deg. So the test compares the
+ * first-to-last distance with the odometry's: measured difference 2.73 m
+ * (odometry drift included), bound x1.5. A weak check (the odometry is the
+ * only reference): it catches a lost track, not a few percent of drift. */
+constexpr double kSenaLoopBoundM = 4.1;
 
 struct RunResult
 {

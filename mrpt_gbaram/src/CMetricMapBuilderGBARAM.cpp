@@ -10,6 +10,7 @@
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/MapImage.h>
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -39,6 +40,11 @@ void TBuilderOptions::loadFromConfigFile(
 	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
 	max_insert_score = c.read_double(s, "max_insert_score", max_insert_score);
 	sensor_label = c.read_string(s, "sensor_label", sensor_label);
+	// An empty value followed by a `// comment` reads back as the comment.
+	if (const auto cut = sensor_label.find("//"); cut != std::string::npos)
+		sensor_label = sensor_label.substr(0, cut);
+	while (!sensor_label.empty() && std::isspace(static_cast<unsigned char>(sensor_label.back())))
+		sensor_label.pop_back();
 	seed = c.read_uint64_t(s, "seed", seed);
 	validate();
 }

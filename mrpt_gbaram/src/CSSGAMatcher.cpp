@@ -97,6 +97,9 @@ mrpt::poses::CPose3DPDF::Ptr CSSGAMatcher::Align3DPDF(
 	const int idx[3] = {0, 1, 3};
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 3; b++) out->cov(idx[a], idx[b]) = g2.cov(a, b);
+	// z, pitch, roll are not estimated: keep the input's variances, floored
+	// so that the 6x6 covariance stays positive definite.
+	for (int i : {2, 4, 5}) out->cov(i, i) = std::max(out->cov(i, i), 1e-8);
 	return out;
 }
 

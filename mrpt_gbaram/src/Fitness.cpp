@@ -34,7 +34,9 @@ double fitnessPaper(
 	{
 		const float wx = px + c * b.x[i] - s * b.y[i];
 		const float wy = py + s * b.x[i] + c * b.y[i];
-		const int cx = cellOf(wx, ox, inv), cy = cellOf(wy, oy, inv);
+		// Algorithm 1's index, ceil(alpha_Map u) (see paperCellIndex()).
+		const int cx = static_cast<int>(std::ceil((wx - ox) * inv)) - 1;
+		const int cy = static_cast<int>(std::ceil((wy - oy) * inv)) - 1;
 		if (cx < 0 || cy < 0 || cx >= sx || cy >= sy) continue;
 		sum += lut.paper(cells[static_cast<std::size_t>(cx + cy * sx)]);
 	}

@@ -36,6 +36,7 @@ void TGridOptions::loadFromConfigFile(
 			"[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
 	field_sigma = c.read_double(s, "field_sigma", field_sigma);
 	field_min_value = c.read_double(s, "field_min_value", field_min_value);
+	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
 	field_rebuild_every = c.read_uint64_t(s, "field_rebuild_every", field_rebuild_every);
 	max_insert_range = c.read_double(s, "max_insert_range", max_insert_range);
 	occupancy_certainty =
@@ -61,6 +62,8 @@ void TGridOptions::saveToConfigFile(
 	c.write(s, "field_sigma", field_sigma, np, vp, "Match field Gaussian std [m]");
 	c.write(s, "field_min_value", field_min_value, np, vp,
 			"Paper value at which a cell stamps the match field (0,1]");
+	c.write(s, "field_weighted", field_weighted, np, vp,
+			"Stamp the field scaled by the cell's occupancy (true) or flat (false)");
 	c.write(s, "field_rebuild_every", field_rebuild_every, np, vp,
 			"Rebuild the match field from the grid every N insertions (0: never)");
 	c.write(s, "max_insert_range", max_insert_range, np, vp,
@@ -84,6 +87,37 @@ void TGridOptions::validate() const
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
 		bad("occupancy_certainty", "must be in (0.5, 1)");
 	if (!(min_range >= 0)) bad("min_range", "must be >= 0");
+}
+
+mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
+	const mrpt::obs::CObservation2DRangeScan& scan, double min_range)
+{
+	mrpt::obs::CObservation2DRangeScan c = scan;
+	// MRPT 2.5's COccupancyGridMap2D::insertObservation() spaces the N beams
+	// aperture / N apart from -aperture / 2, while getScanAngle(), the
+	// simulator and every driver use aperture / (N - 1). Uncorrected, each
+	// inserted scan is squeezed by one beam step and the matcher turns a
+	// little every scan (measured: -0.07 deg per scan). Widen the aperture
+	// and turn the sensor so that MRPT draws every beam where it really is.
+	const std::size_t n = c.getScanSize();
+	if (n >= 2)
+	{
+		const double step = c.aperture / static_cast<double>(n - 1);
+		c.aperture = static_cast<float>(step * static_cast<double>(n));
+		const double shift = (c.rightToLeft ? 0.5 : -0.5) * step;
+		auto sp = c.sensorPose;
+		sp.setYawPitchRoll(sp.yaw() + shift, sp.pitch(), sp.roll());
+		c.sensorPose = sp;
+	}
+	// MRPT's insertion trusts the validity flags: mark every beam that
+	// makeScanBeams() drops (NaN, <= 0, shorter than min_range) invalid.
+	for (std::size_t i = 0; i < n; i++)
+	{
+		const float r = c.getScanRange(i);
+		if (!std::isfinite(r) || r <= 0.0f || r < static_cast<float>(min_range))
+			c.setScanRangeValidity(i, false);
+	}
+	return c;
 }
 
 GridMapper::GridMapper(const TGridOptions& o) : opts_(o) { clear(); }
@@ -129,22 +163,7 @@ void GridMapper::insert(
 	}
 	else
 	{
-		// MRPT's insertion trusts the validity flags: give it a copy in which
-		// every beam ScanBeams dropped (NaN, <= 0, short) is marked invalid.
-		const bool dirty = beams.counts.non_finite + beams.counts.non_positive > 0;
-		if (!dirty)
-			grid_->insertObservation(scan, mrpt::poses::CPose3D(pose));
-		else
-		{
-			auto clean = scan;
-			for (std::size_t i = 0; i < clean.getScanSize(); i++)
-			{
-				const float r = clean.getScanRange(i);
-				if (!std::isfinite(r) || r <= static_cast<float>(opts_.min_range))
-					clean.setScanRangeValidity(i, false);
-			}
-			grid_->insertObservation(clean, mrpt::poses::CPose3D(pose));
-		}
+		grid_->insertObservation(mrptInsertionCopy(scan, opts_.min_range), mrpt::poses::CPose3D(pose));
 	}
 	inserted_++;
 	if (opts_.field_rebuild_every > 0 && inserted_ % opts_.field_rebuild_every == 0)
@@ -169,7 +188,8 @@ void GridMapper::stampEndpoints(const ScanBeams& b, const mrpt::math::TPose2D& p
 		if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid_->getSizeX()) ||
 			cy >= static_cast<int>(grid_->getSizeY()))
 			continue;
-		if (lut.paper(grid_->getRow(cy)[cx]) >= minV) field_.stamp(cx, cy);
+		if (const float v = lut.paper(grid_->getRow(cy)[cx]); v >= minV)
+			field_.stamp(cx, cy, opts_.field_weighted ? v : 1.0f);
 	}
 }
 

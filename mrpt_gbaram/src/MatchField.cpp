@@ -27,7 +27,7 @@ void MatchField::buildKernel()
 		for (int dx = -r; dx <= r; dx++)
 		{
 			const double d2 = (dx * dx + dy * dy) * res_ * res_;
-			if (d2 > 9.0 * sigma_ * sigma_) continue;
+			if (d2 > 9.0 * sigma_ * sigma_ * (1.0 + 1e-9)) continue;
 			kernel_.push_back(
 				{dx, dy,
 				 static_cast<float>(std::exp(-0.5 * d2 / (sigma_ * sigma_)))});
@@ -78,20 +78,23 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 	if (resChanged || kernel_.empty()) buildKernel();
 }
 
-void MatchField::stamp(int cx, int cy)
+void MatchField::stamp(int cx, int cy, float weight)
 {
 	if (cx < 0 || cy < 0 || cx >= sx_ || cy >= sy_) return;
 	const std::size_t idx = static_cast<std::size_t>(cx + cy * sx_);
-	if (stamped_[idx]) return;
-	stamped_[idx] = 1;
-	stamped_count_++;
+	const auto w8 = static_cast<uint8_t>(std::clamp(weight, 0.0f, 1.0f) * 255.0f + 0.5f);
+	// Re-stamp only on a clear gain (1/16), to keep the cost bounded.
+	if (w8 == 0 || (stamped_[idx] && w8 < stamped_[idx] + 16)) return;
+	if (!stamped_[idx]) stamped_count_++;
+	stamped_[idx] = w8;
+	const float wf = w8 / 255.0f;
 	if (kernel_.empty()) buildKernel();
 	for (const auto& k : kernel_)
 	{
 		const int x = cx + k.dx, y = cy + k.dy;
 		if (x < 0 || y < 0 || x >= sx_ || y >= sy_) continue;
 		float& v = data_[static_cast<std::size_t>(x + y * sx_)];
-		v = std::max(v, k.v);
+		v = std::max(v, wf * k.v);
 	}
 }
 
@@ -107,7 +110,7 @@ void MatchField::rebuildFrom(
 	{
 		const auto* row = grid.getRow(y);
 		for (int x = 0; x < sx_; x++)
-			if (lut.paper(row[x]) >= min_paper_value) stamp(x, y);
+			if (const float v = lut.paper(row[x]); v >= min_paper_value) stamp(x, y, v);
 	}
 }
 

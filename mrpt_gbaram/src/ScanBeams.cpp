@@ -12,6 +12,7 @@ BeamCounts& BeamCounts::operator+=(const BeamCounts& o)
 	non_finite += o.non_finite;
 	non_positive += o.non_positive;
 	max_range += o.max_range;
+	too_short += o.too_short;
 	return *this;
 }
 
@@ -74,7 +75,7 @@ ScanBeams makeScanBeams(
 		}
 		if (r < min_range)
 		{
-			b.counts.non_positive++;
+			b.counts.too_short++;
 			continue;
 		}
 		const double a = syaw + scan.getScanAngle(i);

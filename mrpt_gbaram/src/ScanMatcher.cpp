@@ -242,11 +242,22 @@ mrpt::math::TPose2D ScanMatcher::refine(
 		double d[3];
 		for (int a = 0; a < 3; a++)
 			d[a] = Hi(a, 0) * g[0] + Hi(a, 1) * g[1] + Hi(a, 2) * g[2];
-		const mrpt::math::TPose2D cand{
-			p.x + d[0], p.y + d[1], mrpt::math::wrapToPi(p.phi + d[2])};
-		const double f = objective(cand);
-		if (!(f > best)) break;
-		best = f;
+		// Step halving: the bilinear field is only piecewise smooth, and a
+		// full Gauss-Newton step can overshoot a peak it should reach.
+		bool improved = false;
+		mrpt::math::TPose2D cand;
+		for (int h = 0; h < 4 && !improved; h++)
+		{
+			const double k = std::ldexp(1.0, -h);
+			cand = {p.x + k * d[0], p.y + k * d[1], mrpt::math::wrapToPi(p.phi + k * d[2])};
+			const double f = objective(cand);
+			if (f > best)
+			{
+				best = f;
+				improved = true;
+			}
+		}
+		if (!improved) break;
 		p = cand;
 		if (std::abs(d[0]) + std::abs(d[1]) < 1e-4 && std::abs(d[2]) < 1e-4)
 			break;

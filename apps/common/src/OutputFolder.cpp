@@ -76,7 +76,8 @@ std::string RunSummary::toJson() const
 	  << ", \"invalid_flag\": " << beams.invalid_flag
 	  << ", \"non_finite\": " << beams.non_finite
 	  << ", \"non_positive\": " << beams.non_positive
-	  << ", \"max_range\": " << beams.max_range << "},\n";
+	  << ", \"max_range\": " << beams.max_range
+	  << ", \"too_short\": " << beams.too_short << "},\n";
 	o << "  \"skipped_ranges\": "
 	  << (beams.non_finite + beams.non_positive + beams.invalid_flag) << ",\n";
 	o << "  \"warnings\": [";

@@ -17,7 +17,7 @@ namespace mrpt_gbaram
 {
 /** Eq. 6 literally: v at the endpoint cell, v in {-1, 0, 0.5, 1} on a
  * Table I grid (any value in [-1, 1] on a Bayesian grid). Cell index as
- * MRPT's x2idx() (floor). */
+ * Algorithm 1's ceil(alpha_Map u), the same cell insertScanTableI() writes. */
 double fitnessPaper(
 	const mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams,
 	const mrpt::math::TPose2D& pose);

@@ -36,6 +36,9 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	/** A cell stamps the match field once its paper value reaches this
 	 * (Table I: 0.5 partial, 1 occupied; Bayes: any value in (0, 1]). */
 	double field_min_value = 0.6;
+	/** Stamp the field scaled by the cell's paper value (and re-stamp as
+	 * it grows), instead of with a flat 1. */
+	bool field_weighted = false;
 	/** Rebuild the match field from the grid every this many insertions, so
 	 * cells the grid has since cleared (people, smeared walls) stop
 	 * attracting scans. 0: never (stamps are permanent). */
@@ -99,6 +102,12 @@ class GridMapper
 	MatchField field_;
 	std::size_t inserted_ = 0;
 };
+
+/** The copy of a scan handed to MRPT's grid insertion: beam spacing
+ * corrected for MRPT 2.5's aperture / N convention, and every beam that
+ * makeScanBeams() would drop marked invalid. */
+mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
+	const mrpt::obs::CObservation2DRangeScan& scan, double min_range);
 
 /** A reference map made of points (world frame): a grid whose cells under
  * the points are occupied, the rest unknown, with its match field. Used to

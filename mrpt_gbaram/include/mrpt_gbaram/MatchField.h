@@ -31,8 +31,11 @@ class MatchField
 	/** Adopts the grid's geometry, keeping values already stamped. */
 	void syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid);
 
-	/** Stamps the kernel around grid cell (cx, cy) unless already done. */
-	void stamp(int cx, int cy);
+	/** Stamps the kernel around grid cell (cx, cy), scaled by `weight` in
+	 * (0, 1] (how sure the grid is that the cell is occupied). A cell is
+	 * re-stamped only when its weight has grown, so walls seen many times
+	 * outweigh a ghost seen once. */
+	void stamp(int cx, int cy, float weight = 1.0f);
 
 	/** Clears and re-stamps every cell of `grid` whose paper value is at
 	 * least `min_paper_value` (e.g. 0.5: partially occupied or occupied). */
@@ -68,7 +71,7 @@ class MatchField
 	double x0_ = 0, y0_ = 0, res_ = 0;
 	int sx_ = 0, sy_ = 0;
 	std::vector<float> data_;
-	std::vector<uint8_t> stamped_;
+	std::vector<uint8_t> stamped_;	//!< weight last stamped, x 255
 	std::vector<KernelCell> kernel_;
 	std::size_t stamped_count_ = 0;
 };

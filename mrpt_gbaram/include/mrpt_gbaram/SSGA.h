@@ -23,14 +23,14 @@ namespace mrpt_gbaram
 struct TSSGAOptions : public mrpt::config::CLoadableOptions
 {
 	/** Population size (the paper's mu = 1000 "parent candidates"). */
-	unsigned population = 60;
+	unsigned population = 120;
 	/** Offspring made per generation (steady state: a few). */
 	unsigned offspring_per_generation = 6;
 	/** Offspring budget per scan (the paper's lambda = 500). */
-	unsigned max_offspring = 600;
+	unsigned max_offspring = 2000;
 	/** Stop when the best has not improved for this many generations
 	 * (0: never stop early, spend the whole budget). */
-	unsigned stall_generations = 12;
+	unsigned stall_generations = 30;
 	/** Initial spread of the population around the prediction [m], [rad]. */
 	double init_sigma_xy = 0.10;
 	double init_sigma_phi = 0.08;

@@ -20,6 +20,7 @@ struct BeamCounts
 	std::size_t non_finite = 0;	//!< NaN or inf range
 	std::size_t non_positive = 0;  //!< zero or negative range
 	std::size_t max_range = 0;	//!< at or beyond maxRange (no return)
+	std::size_t too_short = 0;	//!< shorter than the min_range option
 	BeamCounts& operator+=(const BeamCounts& o);
 };
 

@@ -19,7 +19,7 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 {
 	/** Polish the SSGA's best with Gauss-Newton on the bilinear field
 	 * (needs fitness = field). */
-	bool refine = true;
+	bool refine = false;
 	unsigned refine_iterations = 10;
 	/** Normalized fitness (fitness / beams, in [0, 1] for the field) below
 	 * which the SSGA is re-run with wider initial spreads. 0: never. */
