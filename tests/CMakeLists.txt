@@ -25,6 +25,7 @@ set(GBARAM_TESTS
   test_slam_app
   test_bad_input
   test_datasets
+  test_config
 )
 foreach(t ${GBARAM_TESTS})
   add_executable(${t} ${t}.cpp)

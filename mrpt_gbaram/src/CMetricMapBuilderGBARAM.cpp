@@ -146,6 +146,7 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.matcher.odometry_prior_weight_xy = p.matcher.odometry_prior_weight_phi = 0;
 	p.builder.insertion_lin_distance = 0;
 	p.builder.insertion_ang_distance = 0;
+	p.builder.seed_zero_motion = false;
 	p.loop.enabled = false;
 	return p;
 }

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages mrpt_gbaram needs and builds it in ./build.
+# Runs apt-get as root, or through sudo when not root.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  cmake g++ make pkg-config \
+  libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-graphslam-dev \
+  libmrpt-io-dev libmrpt-img-dev mrpt-common \
+  libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev > /dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
