@@ -1,5 +1,6 @@
 // The shipped INI files say what the code's presets are, key for key, and
 // carry no key the code does not know.
+#include <SimWorld.h>
 #include <TestData.h>
 #include <gbaram_apps/SlamApp.h>
 #include <gtest/gtest.h>
@@ -56,4 +57,32 @@ TEST(Config, DefaultsAreOdometryFree)
 {
 	EXPECT_FALSE(TGBARAMParams().builder.use_odometry);
 	EXPECT_NE(dump(TGBARAMParams()), dump(TGBARAMParams::paperPreset()));
+}
+
+// The dumps above print 6 decimals; this catches what they cannot (a
+// default in radians that does not survive the INI's degrees exactly): the
+// builder must give the same trajectory from the INI and from the code.
+TEST(Config, DefaultIniGivesTheSameTrajectoryAsTheDefaults)
+{
+	const auto file = gbaram_test::configDir() + "/gbaram-slam.ini";
+	ASSERT_TRUE(gbaram_test::fileExists(file)) << file;
+	const auto world = gbaram_test::makeCorridorLoopWorld();
+	const auto gt = gbaram_test::makeLoopTrajectory();
+	gbaram_test::ScanSimOptions so;
+	so.beams = 361;
+	const auto scans = gbaram_test::simulateScans(world, gt, so);
+	auto run = [&](const TGBARAMParams& p) {
+		mrpt_gbaram::CMetricMapBuilderGBARAM b(p);
+		for (std::size_t i = 0; i < 300 && i < scans.size(); i++) b.processScan(*scans[i]);
+		return b.trajectory();
+	};
+	const auto a = run(TGBARAMParams());
+	const auto b = run(load(file));
+	ASSERT_EQ(a.size(), b.size());
+	for (std::size_t i = 0; i < a.size(); i++)
+	{
+		ASSERT_EQ(a[i].pose.x, b[i].pose.x) << "scan " << i;
+		ASSERT_EQ(a[i].pose.y, b[i].pose.y) << "scan " << i;
+		ASSERT_EQ(a[i].pose.phi, b[i].pose.phi) << "scan " << i;
+	}
 }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/core/bits_math.h>
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/TPose2D.h>
 
@@ -33,11 +34,11 @@ struct TSSGAOptions : public mrpt::config::CLoadableOptions
 	unsigned stall_generations = 30;
 	/** Initial spread of the population around the prediction [m], [rad]. */
 	double init_sigma_xy = 0.10;
-	double init_sigma_phi = 0.08;
+	double init_sigma_phi = mrpt::DEG2RAD(4.5);
 	/** Eq. 5: sigma = alpha * (f_max - f_k) / (f_max - f_min) + beta, per
 	 * translation [m] and rotation [rad]. */
 	double alpha_xy = 0.05, beta_xy = 0.005;
-	double alpha_phi = 0.04, beta_phi = 0.002;
+	double alpha_phi = mrpt::DEG2RAD(2.5), beta_phi = mrpt::DEG2RAD(0.1);
 	/** Probability that a gene of the child comes from the best individual
 	 * in the elitist crossover. */
 	double crossover_best_prob = 0.5;
