@@ -17,6 +17,10 @@ add_library(mrpt_gbaram
   src/CMetricMapBuilderGBARAM.cpp
   src/RelationMetric.cpp
   src/TrajectoryError.cpp
+  src/BayesianARAM.cpp
+  src/ARAMChannels.cpp
+  src/TopologicalMap.cpp
+  src/PlaceLayer.cpp
 )
 add_library(mrpt_gbaram::mrpt_gbaram ALIAS mrpt_gbaram)
 target_include_directories(mrpt_gbaram PUBLIC

@@ -26,6 +26,9 @@ set(GBARAM_TESTS
   test_bad_input
   test_datasets
   test_config
+  test_aram
+  test_topology
+  test_places_sim
 )
 foreach(t ${GBARAM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -37,7 +37,8 @@ namespace
 {
 const char* const kOutputs[] = {"trajectory.txt", "grid.gridmap.gz", "grid.png",
 								 "trajectory.png", "map.simplemap",	 "config.ini",
-								 "summary.json"};
+								 "summary.json",   "topology.graphml", "topology.dot",
+								 "hybrid.png"};
 
 constexpr double kMaxRange = 30.0;	// maximum_range written on the lines
 
@@ -235,8 +236,8 @@ TEST(SlamApp, EndToEndOutputs)
 	ASSERT_EQ(app.run(), 0);
 	EXPECT_EQ(app.outDir(), out);
 
-	// The 7 files, and nothing else (no ".tmp." leftovers).
-	EXPECT_EQ(app.writtenFiles().size(), 7u);
+	// The 10 files, and nothing else (no ".tmp." leftovers).
+	EXPECT_EQ(app.writtenFiles().size(), 10u);
 	for (const char* f : kOutputs)
 	{
 		EXPECT_TRUE(fs::is_regular_file(fs::path(out) / f)) << f;
@@ -249,9 +250,11 @@ TEST(SlamApp, EndToEndOutputs)
 		EXPECT_NE(e.path().filename().string().rfind(".tmp.", 0), 0u)
 			<< "temporary file left: " << e.path();
 	}
-	EXPECT_EQ(files, 7u);
+	EXPECT_EQ(files, 10u);
 
-	// trajectory.txt: one line per scan, 4 columns, the log's timestamps.
+	// trajectory.txt: one line per scan, 5 columns (the fifth: the place
+	// that won the scan, an integer >= 0 once the first place exists), the
+	// log's timestamps.
 	{
 		std::ifstream f(fs::path(out) / "trajectory.txt");
 		std::string line;
@@ -263,7 +266,9 @@ TEST(SlamApp, EndToEndOutputs)
 			double v;
 			while (ss >> v) cols.push_back(v);
 			ASSERT_TRUE(ss.eof()) << "non-numeric field in line " << n << ": " << line;
-			ASSERT_EQ(cols.size(), 4u) << line;
+			ASSERT_EQ(cols.size(), 5u) << line;
+			EXPECT_EQ(cols[4], std::floor(cols[4])) << line;
+			EXPECT_GE(cols[4], 0.0) << line;
 			ASSERT_LT(n, log.scanTimes.size());
 			EXPECT_NEAR(cols[0], log.scanTimes[n], 1e-6) << "line " << n;
 			for (double c : cols) EXPECT_TRUE(std::isfinite(c));

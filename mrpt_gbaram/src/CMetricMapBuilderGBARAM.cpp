@@ -106,6 +106,12 @@ void TBuilderOptions::validate() const
 		bad("max_insert_score", "must be in (min_insert_score, 1]");
 }
 
+TGBARAMParams::TGBARAMParams()
+{
+	aram.var_floor_ratio = 1.0;
+	if (const auto k = aram.channelIndex("pose"); k) aram.channels[*k].s_max = 1e-5;
+}
+
 void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
 {
 	builder.loadFromConfigFile(c, "GBARAM");
@@ -113,6 +119,8 @@ void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
 	ssga.loadFromConfigFile(c, "SSGA");
 	matcher.loadFromConfigFile(c, "MATCHER");
 	loop.loadFromConfigFile(c, "LOOP_CLOSURE");
+	topology.loadFromConfigFile(c, "TOPOLOGY");
+	aram.loadFromConfigFile(c, "ARAM");
 }
 
 void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
@@ -122,6 +130,8 @@ void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
 	ssga.saveToConfigFile(c, "SSGA");
 	matcher.saveToConfigFile(c, "MATCHER");
 	loop.saveToConfigFile(c, "LOOP_CLOSURE");
+	topology.saveToConfigFile(c, "TOPOLOGY");
+	aram.saveToConfigFile(c, "ARAM");
 }
 
 void TGBARAMParams::validate() const
@@ -131,6 +141,8 @@ void TGBARAMParams::validate() const
 	ssga.validate();
 	matcher.validate();
 	loop.validate();
+	topology.validate();
+	aram.validate();
 }
 
 TGBARAMParams TGBARAMParams::paperPreset()
@@ -148,12 +160,13 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.builder.insertion_ang_distance = 0;
 	p.builder.seed_zero_motion = false;
 	p.loop.enabled = false;
+	p.aram = TARAMOptions();  // the paper's S_MAX = 1, sigma2_init = 0.01
 	return p;
 }
 
 std::vector<std::string> TGBARAMParams::sectionNames()
 {
-	return {"GBARAM", "GRID", "SSGA", "MATCHER", "LOOP_CLOSURE"};
+	return {"GBARAM", "GRID", "SSGA", "MATCHER", "LOOP_CLOSURE", "TOPOLOGY", "ARAM"};
 }
 
 // ---------------------------------------------------------------- builder
@@ -175,6 +188,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	mapper_.setOptions(p.grid);
 	matcher_.setOptions(p.ssga, p.matcher);
 	loop_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
+	places_.setOptions(p.topology, p.aram);
 	prior_.configure(
 		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt,
 		p.builder.cv_max_speed, p.builder.cv_max_turn_rate);
@@ -193,6 +207,8 @@ void CMetricMapBuilderGBARAM::initialize(
 	kfs_.clear();
 	loop_.clear();
 	scan_refs_.clear();
+	places_.clear();
+	scan_places_.clear();
 	rebuilds_ = 0;
 	trajectory_.clear();
 	beam_counts_ = {};
@@ -268,6 +284,7 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 				 (mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose))
 					 .asTPose()});
 		trajectory_.push_back({t, pose_});
+		scan_places_.push_back(places_.currentPlace() ? static_cast<long>(*places_.currentPlace()) : -1);
 		return out;
 	}
 
@@ -322,6 +339,9 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 	else
 		trajectory_.push_back({t, pose_});
 	syncMetricMap();
+	// Topological layer (Algorithm 2), fed with the corrected pose.
+	places_.observe(t, pose_, scan);
+	scan_places_.push_back(places_.currentPlace() ? static_cast<long>(*places_.currentPlace()) : -1);
 	return out;
 }
 
@@ -467,6 +487,8 @@ void CMetricMapBuilderGBARAM::logOptions()
 	params_.ssga.dumpToTextStream(ss);
 	params_.matcher.dumpToTextStream(ss);
 	params_.loop.dumpToTextStream(ss);
+	params_.topology.dumpToTextStream(ss);
+	params_.aram.dumpToTextStream(ss);
 	MRPT_LOG_INFO_STREAM("Options in use:\n" << ss.str());
 }
 

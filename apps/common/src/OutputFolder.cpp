@@ -63,6 +63,8 @@ std::string RunSummary::toJson() const
 	o << "  \"scans_skipped\": " << scans_skipped << ",\n";
 	o << "  \"wide_searches\": " << recoveries << ",\n";
 	o << "  \"keyframes\": " << keyframes << ",\n";
+	o << "  \"nodes\": " << nodes << ",\n";
+	o << "  \"edges\": " << edges << ",\n";
 	o << "  \"data_duration_s\": " << num(data_duration_s) << ",\n";
 	o << "  \"wall_s\": " << num(wall_s) << ",\n";
 	o << "  \"realtime_factor\": " << num(realtime_factor) << ",\n";
@@ -87,15 +89,21 @@ std::string RunSummary::toJson() const
 	return o.str();
 }
 
-std::string trajectoryText(const mrpt_gbaram::Trajectory& traj)
+std::string trajectoryText(const mrpt_gbaram::Trajectory& traj, const std::vector<long>* places)
 {
 	std::string s;
-	s.reserve(traj.size() * 48);
-	char b[128];
-	for (const auto& p : traj)
+	s.reserve(traj.size() * 56);
+	char b[160];
+	for (std::size_t i = 0; i < traj.size(); i++)
 	{
-		std::snprintf(
-			b, sizeof(b), "%.6f %.6f %.6f %.6f\n", p.t, p.pose.x, p.pose.y, p.pose.phi);
+		const auto& p = traj[i];
+		if (places && i < places->size())
+			std::snprintf(
+				b, sizeof(b), "%.6f %.6f %.6f %.6f %ld\n", p.t, p.pose.x, p.pose.y, p.pose.phi,
+				(*places)[i]);
+		else
+			std::snprintf(
+				b, sizeof(b), "%.6f %.6f %.6f %.6f\n", p.t, p.pose.x, p.pose.y, p.pose.phi);
 		s += b;
 	}
 	return s;
@@ -114,7 +122,16 @@ std::vector<std::string> writeMapFolder(
 	};
 	const auto& grid = builder.grid();
 
-	writeTextAtomically(path("trajectory.txt"), trajectoryText(builder.trajectory()));
+	writeTextAtomically(
+		path("trajectory.txt"), trajectoryText(builder.trajectory(), &builder.scanPlaces()));
+	const auto topo = builder.places().topology();
+	{
+		std::ostringstream g, d;
+		topo.writeGraphML(g);
+		topo.writeDot(d);
+		writeTextAtomically(path("topology.graphml"), g.str());
+		writeTextAtomically(path("topology.dot"), d.str());
+	}
 	writeGz(path("grid.gridmap.gz"), grid);
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
@@ -128,6 +145,17 @@ std::vector<std::string> writeMapFolder(
 		auto img = mrpt_gbaram::gridImage(grid);
 		mrpt_gbaram::drawTrajectory(
 			img, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
+		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
+		fs::rename(tmp + ".png", tmp);
+	});
+	writeAtomically(path("hybrid.png"), [&](const std::string& tmp) {
+		auto img = mrpt_gbaram::gridImage(grid);
+		std::vector<mrpt::math::TPoint2D> pts;
+		for (std::size_t i = 0; i < topo.numPlaces(); i++)
+			pts.push_back({topo.place(i).x, topo.place(i).y});
+		std::vector<std::pair<std::size_t, std::size_t>> links;
+		for (const auto& l : topo.edges()) links.emplace_back(l.source, l.target);
+		mrpt_gbaram::drawPlaces(img, grid, pts, links);
 		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
 		fs::rename(tmp + ".png", tmp);
 	});

@@ -301,7 +301,8 @@ int SlamApp::run()
 			const double t = mrpt::Clock::toDouble(rec.scan->timestamp);
 			if (scanMs.size() == 1) tFirst = t;
 			tLast = t;
-			progress.update(read);
+			progress.update(
+				read, "places " + std::to_string(builder_->places().aram().size()));
 			if (max_scans_ && scanMs.size() >= max_scans_) break;
 		}
 	}
@@ -326,6 +327,8 @@ int SlamApp::run()
 	s.recoveries = builder_->recoveries();
 	s.keyframes = const_cast<mrpt_gbaram::CMetricMapBuilderGBARAM&>(*builder_)
 					  .getCurrentlyBuiltMapSize();
+	s.nodes = builder_->places().topology().numPlaces();
+	s.edges = builder_->places().topology().numEdges();
 	s.data_duration_s = tLast - tFirst;
 	s.wall_s = wall;
 	s.realtime_factor = wall > 0 ? s.data_duration_s / wall : 0;
@@ -355,17 +358,18 @@ int SlamApp::run()
 		"  data %.1f s, processed in %.1f s: %.1fx real time; per scan %.2f ms median, "
 		"%.2f ms p95\n"
 		"  matched %zu, skipped %zu (too few beams), wide searches %zu, keyframes %zu\n"
+		"  topological map: %zu places, %zu links\n"
 		"  beams dropped: %zu invalid, %zu NaN/inf, %zu <= 0, %zu max range\n"
 		"  final pose: x=%.3f y=%.3f theta=%.2f deg; odometry %s; seed %llu%s%s\n"
-		"  map folder: %s\n  grid picture: %s\n",
+		"  map folder: %s\n  grid picture: %s\n  hybrid map picture: %s\n",
 		MRPT_GBARAM_VERSION, s.scans, dataset_.c_str(), s.data_duration_s, wall,
 		s.realtime_factor, s.scan_ms_median, s.scan_ms_p95, s.scans_matched,
-		s.scans_skipped, s.recoveries, s.keyframes, s.beams.invalid_flag,
+		s.scans_skipped, s.recoveries, s.keyframes, s.nodes, s.edges, s.beams.invalid_flag,
 		s.beams.non_finite, s.beams.non_positive, s.beams.max_range, p.x, p.y,
 		mrpt::RAD2DEG(p.phi), s.odometry ? "on" : "off",
 		static_cast<unsigned long long>(s.seed), s.truncated ? "; INPUT TRUNCATED" : "",
 		s.interrupted ? "; INTERRUPTED" : "", out_dir_.c_str(),
-		(fs::path(out_dir_) / "grid.png").c_str());
+		(fs::path(out_dir_) / "grid.png").c_str(), (fs::path(out_dir_) / "hybrid.png").c_str());
 	return s.interrupted ? 130 : 0;
 }
 

@@ -12,6 +12,7 @@
 #include <mrpt/slam/CMetricMapBuilder.h>
 #include <mrpt_gbaram/GridMapper.h>
 #include <mrpt_gbaram/LoopCloser.h>
+#include <mrpt_gbaram/PlaceLayer.h>
 #include <mrpt_gbaram/MotionPrior.h>
 #include <mrpt_gbaram/ScanMatcher.h>
 #include <mrpt_gbaram/Trajectory.h>
@@ -68,11 +69,21 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 /** All options of the builder, one INI section each. */
 struct TGBARAMParams
 {
+	/** Defaults. The ARAM differs from the paper's values (paperPreset()):
+	 * with S_MAX = 1 and a variance floor of 1e-4 a place swallows a whole
+	 * corridor (5 places on the 70 m simulated loop). Measured on that loop
+	 * (3 laps): pose S_MAX = 1e-5 with the floor at sigma2_init gives 69
+	 * places in lap 1, 9 more in laps 2-3, all later scans within 1 m of
+	 * the place that won them. */
+	TGBARAMParams();
+
 	TBuilderOptions builder;  //!< [GBARAM]
 	TGridOptions grid;	//!< [GRID]
 	TSSGAOptions ssga;	//!< [SSGA]
 	TMatcherOptions matcher;  //!< [MATCHER]
 	TLoopClosureOptions loop;  //!< [LOOP_CLOSURE]
+	TPlaceOptions topology;	 //!< [TOPOLOGY]
+	TARAMOptions aram;	//!< [ARAM]
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
@@ -148,6 +159,12 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::size_t loopClosures() const { return loop_.loopClosures(); }
 	std::size_t mapRebuilds() const { return rebuilds_; }
 
+	/** The topological layer (Bayesian ARAM + map of places). */
+	const PlaceLayer& places() const { return places_; }
+	/** For each trajectory entry, the place that won it (the last fed
+	 * scan's winner); -1 before the first place exists. */
+	const std::vector<long>& scanPlaces() const { return scan_places_; }
+
    private:
 	/** Adds a keyframe when the robot moved enough; returns whether the
 	 * pose graph moved the map. */
@@ -175,6 +192,8 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::vector<Keyframe> kfs_;
 	LoopCloser loop_;
 	std::vector<ScanRef> scan_refs_;
+	PlaceLayer places_;
+	std::vector<long> scan_places_;
 	std::size_t rebuilds_ = 0;
 
 	mrpt::math::TPose2D pose_{0, 0, 0};

@@ -6,7 +6,11 @@
 #include <mrpt/img/CImage.h>
 #include <mrpt/img/TColor.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/TPoint2D.h>
 #include <mrpt_gbaram/Trajectory.h>
+
+#include <utility>
+#include <vector>
 
 namespace mrpt_gbaram
 {
@@ -29,5 +33,13 @@ mrpt::img::CImage gridImage(const mrpt::maps::COccupancyGridMap2D& grid);
 void drawTrajectory(
 	mrpt::img::CImage& img, const mrpt::maps::COccupancyGridMap2D& grid,
 	const Trajectory& traj, const mrpt::img::TColor& color, unsigned width = 1);
+
+/** Draws a topological map over a grid image, like the paper's Fig. 5:
+ * edges as black lines, places as red circles (radius in metres). */
+void drawPlaces(
+	mrpt::img::CImage& img, const mrpt::maps::COccupancyGridMap2D& grid,
+	const std::vector<mrpt::math::TPoint2D>& places,
+	const std::vector<std::pair<std::size_t, std::size_t>>& edges,
+	double radius_m = 0.25);
 
 }  // namespace mrpt_gbaram

@@ -18,6 +18,7 @@ struct RunSummary
 	std::size_t scans = 0;	//!< laser scans read from the input
 	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
 	std::size_t keyframes = 0;
+	std::size_t nodes = 0, edges = 0;  //!< places and links of the topological map
 	double data_duration_s = 0, wall_s = 0, realtime_factor = 0;
 	double scan_ms_median = 0, scan_ms_p95 = 0;
 	uint64_t seed = 0;
@@ -28,13 +29,16 @@ struct RunSummary
 	std::string toJson() const;
 };
 
-/** Writes the whole folder (created if needed). `configText` is the INI
+/** Writes the whole folder (created if needed): also topology.graphml,
+ * topology.dot and hybrid.png (the grid with places and links). `configText` is the INI
  * actually used. Returns the paths written. */
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
 	const RunSummary& summary, const std::string& configText);
 
-/** The trajectory file: one line per scan, `timestamp x y theta`. */
-std::string trajectoryText(const mrpt_gbaram::Trajectory& traj);
+/** The trajectory file: one line per scan, `timestamp x y theta
+ * [place]`, the fifth column when `places` is given (-1: no place yet). */
+std::string trajectoryText(
+	const mrpt_gbaram::Trajectory& traj, const std::vector<long>* places = nullptr);
 
 }  // namespace gbaram_apps
