@@ -8,6 +8,8 @@ add_library(gbaram_apps STATIC
   common/src/Progress.cpp
   common/src/OutputFolder.cpp
   common/src/SlamApp.cpp
+  common/src/HybridMap.cpp
+  common/src/PlanApp.cpp
 )
 target_include_directories(gbaram_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(gbaram_apps PUBLIC mrpt_gbaram mrpt::io mrpt::img PRIVATE gbaram_warnings)
@@ -20,6 +22,10 @@ install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gbaram-eval gbaram-eval/main.cpp)
 target_link_libraries(gbaram-eval PRIVATE gbaram_apps gbaram_warnings)
 install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gbaram-plan gbaram-plan/main.cpp)
+target_link_libraries(gbaram-plan PRIVATE gbaram_apps gbaram_warnings)
+install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/main.cpp)  # local, uncommitted dev tool
   add_executable(devprobe devprobe/main.cpp)
   target_link_libraries(devprobe PRIVATE gbaram_apps)

@@ -29,6 +29,7 @@ set(GBARAM_TESTS
   test_aram
   test_topology
   test_places_sim
+  test_hybrid_map
 )
 foreach(t ${GBARAM_TESTS})
   add_executable(${t} ${t}.cpp)

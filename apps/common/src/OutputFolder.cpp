@@ -1,4 +1,5 @@
 #include <gbaram_apps/AtomicFile.h>
+#include <gbaram_apps/HybridMap.h>
 #include <gbaram_apps/OutputFolder.h>
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -39,8 +40,9 @@ std::string num(double v)
 	return b;
 }
 
-template <class T>
-void writeGz(const std::string& path, const T& obj)
+}  // namespace
+
+void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj)
 {
 	writeAtomically(path, [&](const std::string& tmp) {
 		mrpt::io::CFileGZOutputStream f;
@@ -49,7 +51,6 @@ void writeGz(const std::string& path, const T& obj)
 		f.close();
 	});
 }
-}  // namespace
 
 std::string RunSummary::toJson() const
 {
@@ -122,20 +123,13 @@ std::vector<std::string> writeMapFolder(
 	};
 	const auto& grid = builder.grid();
 
-	writeTextAtomically(
-		path("trajectory.txt"), trajectoryText(builder.trajectory(), &builder.scanPlaces()));
-	const auto topo = builder.places().topology();
-	{
-		std::ostringstream g, d;
-		topo.writeGraphML(g);
-		topo.writeDot(d);
-		writeTextAtomically(path("topology.graphml"), g.str());
-		writeTextAtomically(path("topology.dot"), d.str());
-	}
-	writeGz(path("grid.gridmap.gz"), grid);
+	// The hybrid map: trajectory.txt, topology.graphml/.dot, grid.gridmap.gz,
+	// hybrid.png.
+	saveHybridMap(dir, hybridMapOf(builder));
+	for (const auto& f : hybridMapFiles()) path(f.c_str());
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
-	writeGz(path("map.simplemap"), sm);
+	writeGzAtomically(path("map.simplemap"), sm);
 	writeAtomically(path("grid.png"), [&](const std::string& tmp) {
 		if (!mrpt_gbaram::gridImage(grid).saveToFile(tmp + ".png"))
 			throw std::runtime_error("image write failed");
@@ -145,17 +139,6 @@ std::vector<std::string> writeMapFolder(
 		auto img = mrpt_gbaram::gridImage(grid);
 		mrpt_gbaram::drawTrajectory(
 			img, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
-		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
-		fs::rename(tmp + ".png", tmp);
-	});
-	writeAtomically(path("hybrid.png"), [&](const std::string& tmp) {
-		auto img = mrpt_gbaram::gridImage(grid);
-		std::vector<mrpt::math::TPoint2D> pts;
-		for (std::size_t i = 0; i < topo.numPlaces(); i++)
-			pts.push_back({topo.place(i).x, topo.place(i).y});
-		std::vector<std::pair<std::size_t, std::size_t>> links;
-		for (const auto& l : topo.edges()) links.emplace_back(l.source, l.target);
-		mrpt_gbaram::drawPlaces(img, grid, pts, links);
 		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
 		fs::rename(tmp + ".png", tmp);
 	});

@@ -1,8 +1,10 @@
-/* gbaram_apps — the map folder gbaram-slam writes: trajectory.txt,
- * grid.gridmap.gz, grid.png, trajectory.png, map.simplemap, summary.json and
- * config.ini. Every file is written atomically. */
+/* gbaram_apps — the map folder gbaram-slam writes: the hybrid map
+ * (trajectory.txt, grid.gridmap.gz, topology.graphml, topology.dot,
+ * hybrid.png; see HybridMap.h), grid.png, trajectory.png, map.simplemap,
+ * summary.json and config.ini. Every file is written atomically. */
 #pragma once
 
+#include <mrpt/serialization/CSerializable.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <cstdint>
@@ -29,8 +31,10 @@ struct RunSummary
 	std::string toJson() const;
 };
 
-/** Writes the whole folder (created if needed): also topology.graphml,
- * topology.dot and hybrid.png (the grid with places and links). `configText` is the INI
+/** Writes the whole folder (created if needed): the hybrid map
+ * (saveHybridMap: trajectory.txt, topology.graphml, topology.dot,
+ * grid.gridmap.gz, hybrid.png), then map.simplemap, grid.png,
+ * trajectory.png, config.ini and summary.json. `configText` is the INI
  * actually used. Returns the paths written. */
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
@@ -40,5 +44,9 @@ std::vector<std::string> writeMapFolder(
  * [place]`, the fifth column when `places` is given (-1: no place yet). */
 std::string trajectoryText(
 	const mrpt_gbaram::Trajectory& traj, const std::vector<long>* places = nullptr);
+
+/** Writes `obj` with MRPT serialization to a gzip file at `path`,
+ * atomically (as grid.gridmap.gz and map.simplemap are written). */
+void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj);
 
 }  // namespace gbaram_apps
