@@ -42,3 +42,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim3.cpp AND GBARAM_BUILD_TESTS)
   add_executable(devsim3 devprobe/sim3.cpp)
   target_link_libraries(devsim3 PRIVATE gbaram_test_support)
 endif()
+
+# gbaram-bench: Google Benchmark microbenchmarks (Debian libbenchmark-dev).
+if(GBARAM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(gbaram-bench gbaram-bench/micro.cpp)
+  target_link_libraries(gbaram-bench PRIVATE mrpt_gbaram benchmark::benchmark gbaram_warnings)
+  install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
