@@ -26,22 +26,6 @@ install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gbaram-plan gbaram-plan/main.cpp)
 target_link_libraries(gbaram-plan PRIVATE gbaram_apps gbaram_warnings)
 install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/main.cpp)  # local, uncommitted dev tool
-  add_executable(devprobe devprobe/main.cpp)
-  target_link_libraries(devprobe PRIVATE gbaram_apps)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim.cpp AND GBARAM_BUILD_TESTS)  # local, uncommitted dev tool
-  add_executable(devsim devprobe/sim.cpp)
-  target_link_libraries(devsim PRIVATE gbaram_test_support)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim2.cpp AND GBARAM_BUILD_TESTS)
-  add_executable(devsim2 devprobe/sim2.cpp)
-  target_link_libraries(devsim2 PRIVATE gbaram_test_support)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devprobe/sim3.cpp AND GBARAM_BUILD_TESTS)
-  add_executable(devsim3 devprobe/sim3.cpp)
-  target_link_libraries(devsim3 PRIVATE gbaram_test_support)
-endif()
 
 # gbaram-bench: Google Benchmark microbenchmarks (Debian libbenchmark-dev).
 if(GBARAM_BUILD_BENCH)

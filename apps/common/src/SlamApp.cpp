@@ -325,8 +325,7 @@ int SlamApp::run()
 	s.scans_matched = builder_->trajectory().size() - builder_->scansSkipped();
 	s.scans_skipped = builder_->scansSkipped();
 	s.recoveries = builder_->recoveries();
-	s.keyframes = const_cast<mrpt_gbaram::CMetricMapBuilderGBARAM&>(*builder_)
-					  .getCurrentlyBuiltMapSize();
+	s.keyframes = builder_->keyframes().size();
 	s.nodes = builder_->places().topology().numPlaces();
 	s.edges = builder_->places().topology().numEdges();
 	s.data_duration_s = tLast - tFirst;
