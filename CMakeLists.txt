@@ -37,6 +37,7 @@ endif()
 
 add_subdirectory(mrpt_gbaram)
 add_subdirectory(apps)
+add_subdirectory(tools/scip-emulator)
 
 if(GBARAM_BUILD_TESTS)
   enable_testing()

@@ -34,3 +34,24 @@ if(GBARAM_BUILD_BENCH)
   target_link_libraries(gbaram-bench PRIVATE mrpt_gbaram benchmark::benchmark gbaram_warnings)
   install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# ---- gbaram-slam-live: live mapping from an MRPT 2D laser driver (issue #5) ----
+find_package(mrpt-hwdrivers REQUIRED)
+find_package(mrpt-gui REQUIRED)
+find_package(Threads REQUIRED)
+add_library(gbaram_apps_live STATIC
+  common/src/ScanQueue.cpp
+  common/src/RawlogRecorder.cpp
+  common/src/LidarSensor.cpp
+  common/src/LiveOptions.cpp
+  common/src/LiveStats.cpp
+  common/src/MapCheckpoint.cpp
+  common/src/LiveView.cpp
+  common/src/LiveSlamApp.cpp
+)
+target_link_libraries(gbaram_apps_live PUBLIC gbaram_apps mrpt::hwdrivers mrpt::gui Threads::Threads
+  PRIVATE gbaram_warnings)
+
+add_executable(gbaram-slam-live gbaram-slam-live/main.cpp)
+target_link_libraries(gbaram-slam-live PRIVATE gbaram_apps_live gbaram_warnings)
+install(TARGETS gbaram-slam-live RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

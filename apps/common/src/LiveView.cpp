@@ -1,0 +1,61 @@
+#include <gbaram_apps/LiveView.h>
+#include <mrpt/gui/CDisplayWindow.h>
+#include <mrpt_gbaram/MapImage.h>
+
+#include <cstdlib>
+
+namespace gbaram_apps
+{
+struct LiveView::Impl
+{
+	mrpt::gui::CDisplayWindow::Ptr win;
+};
+
+LiveView::~LiveView() = default;
+
+std::unique_ptr<LiveView> LiveView::open(std::string& whyNot)
+{
+	const char* x = std::getenv("DISPLAY");
+	const char* w = std::getenv("WAYLAND_DISPLAY");
+	if ((!x || !*x) && (!w || !*w))
+	{
+		whyNot = "no display ($DISPLAY and $WAYLAND_DISPLAY unset)";
+		return nullptr;
+	}
+	try
+	{
+		std::unique_ptr<LiveView> v(new LiveView());
+		v->impl_ = std::make_unique<Impl>();
+		v->impl_->win = mrpt::gui::CDisplayWindow::Create("gbaram-slam-live", 800, 600);
+		if (!v->impl_->win || !v->impl_->win->isOpen())
+		{
+			whyNot = "the window could not be opened";
+			return nullptr;
+		}
+		return v;
+	}
+	catch (const std::exception& e)
+	{
+		whyNot = std::string("the window could not be opened: ") + e.what();
+		return nullptr;
+	}
+}
+
+bool LiveView::show(const HybridMap& map)
+{
+	try
+	{
+		if (!impl_->win || !impl_->win->isOpen()) return false;
+		auto img = hybridImage(map.grid, map.topology);
+		mrpt_gbaram::drawTrajectory(img, map.grid, map.trajectory, mrpt::img::TColor(30, 30, 230), 1);
+		impl_->win->showImage(img);
+		return true;
+	}
+	catch (const std::exception&)
+	{
+		impl_->win.reset();
+		return false;
+	}
+}
+
+}  // namespace gbaram_apps

@@ -1,0 +1,96 @@
+/* gbaram_scip — a SCIP 2.0 laser on TCP: a server thread bound to
+ * 127.0.0.1 only, one client at a time, that answers commands with
+ * ScipResponder and, while MD/MS is active, sends one scan per period from
+ * a list, at the device's real rate. Faults can be injected on request. */
+#pragma once
+
+#include <gbaram_scip/ScipResponder.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace gbaram_scip
+{
+enum class Fault
+{
+	Disconnect,	 //!< close the connection; refuse clients for `seconds`
+	Stall,	//!< send nothing (and answer nothing) for `seconds`
+	Garbage,  //!< `count` random bytes (with LFs) before the next scan
+	ChecksumError,	//!< next `count` scans: one data line has a wrong checksum
+	ShortScan  //!< next `count` scans: the last data line is missing
+};
+const char* faultName(Fault f);
+/** "disconnect" | "stall" | "garbage" | "checksum" | "short"; throws
+ * std::invalid_argument on anything else. */
+Fault parseFault(const std::string& name);
+
+struct EmulatorOptions
+{
+	uint16_t port = 0;	//!< TCP port on 127.0.0.1 (0: any free port)
+	double rate_hz = 0;	 //!< scans per second (0: from the device's SCAN rpm)
+	bool loop = false;	//!< start the list again at its end (else: stop sending)
+	/** While the link is down (disconnect, stall) the scan list pauses (the
+	 * robot's safety stop) — false: it keeps running and those scans are
+	 * lost, as a robot that keeps driving. */
+	bool pause_while_down = true;
+	uint32_t seed = 1;	//!< garbage bytes
+	ScipDeviceInfo device;
+};
+
+struct EmulatorStats
+{
+	std::size_t connections = 0, scans_sent = 0, commands = 0;
+	std::size_t faults_injected = 0;
+	bool finished = false;	//!< the list was sent to its end (loop off)
+	std::vector<std::string> command_log;  //!< every command line received
+};
+
+class ScipEmulator
+{
+   public:
+	/** `scans`: ranges per device step (ScipDeviceInfo::steps() each). */
+	ScipEmulator(EmulatorOptions opts, std::vector<std::vector<uint32_t>> scans);
+	~ScipEmulator();
+	ScipEmulator(const ScipEmulator&) = delete;
+	ScipEmulator& operator=(const ScipEmulator&) = delete;
+
+	/** Binds 127.0.0.1:port and starts the server thread. Throws
+	 * std::runtime_error naming the address on failure. */
+	void start();
+	void stop();
+	uint16_t port() const { return port_; }
+
+	/** Faults: `value` is seconds (Disconnect, Stall) or a count. */
+	void inject(Fault f, double value);
+
+	EmulatorStats stats() const;
+	/** Index of the next scan of the list to send. */
+	std::size_t nextIndex() const;
+
+   private:
+	void serve();
+	void session(int fd);
+	bool sendAll(int fd, const std::string& bytes);
+	std::string scanBytes(ScipResponder& r, const ScipScan& s);
+
+	EmulatorOptions opts_;
+	std::vector<std::vector<uint32_t>> scans_;
+	int listen_fd_ = -1;
+	uint16_t port_ = 0;
+	std::thread thread_;
+	std::atomic<bool> stop_{false};
+	mutable std::mutex mtx_;
+	EmulatorStats stats_;
+	std::size_t next_ = 0;
+	std::chrono::steady_clock::time_point t0_, down_until_, stall_until_, down_since_;
+	std::size_t garbage_ = 0, bad_sum_ = 0, short_ = 0;
+	bool kick_ = false;
+	uint64_t rng_;
+};
+
+}  // namespace gbaram_scip

@@ -1,0 +1,313 @@
+#include <gbaram_scip/ScipEmulator.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace gbaram_scip
+{
+using clock_type = std::chrono::steady_clock;
+
+const char* faultName(Fault f)
+{
+	switch (f)
+	{
+		case Fault::Disconnect: return "disconnect";
+		case Fault::Stall: return "stall";
+		case Fault::Garbage: return "garbage";
+		case Fault::ChecksumError: return "checksum";
+		case Fault::ShortScan: return "short";
+	}
+	return "?";
+}
+
+Fault parseFault(const std::string& name)
+{
+	for (Fault f : {Fault::Disconnect, Fault::Stall, Fault::Garbage, Fault::ChecksumError, Fault::ShortScan})
+		if (name == faultName(f)) return f;
+	throw std::invalid_argument(
+		"unknown fault '" + name + "' (disconnect, stall, garbage, checksum, short)");
+}
+
+ScipEmulator::ScipEmulator(EmulatorOptions opts, std::vector<std::vector<uint32_t>> scans)
+	: opts_(std::move(opts)), scans_(std::move(scans)), rng_(opts_.seed * 6364136223846793005ULL + 1)
+{
+	opts_.device.validate();
+	if (opts_.rate_hz <= 0) opts_.rate_hz = opts_.device.scan_rpm / 60.0;
+	for (std::size_t i = 0; i < scans_.size(); i++)
+		if (scans_[i].size() != opts_.device.steps())
+			throw std::invalid_argument(
+				"ScipEmulator: scan " + std::to_string(i) + " has " + std::to_string(scans_[i].size()) +
+				" ranges, the device has " + std::to_string(opts_.device.steps()) + " steps");
+}
+
+ScipEmulator::~ScipEmulator() { stop(); }
+
+void ScipEmulator::start()
+{
+	listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+	if (listen_fd_ < 0) throw std::runtime_error(std::string("scip-emulator: socket(): ") + std::strerror(errno));
+	const int one = 1;
+	::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+	sockaddr_in a{};
+	a.sin_family = AF_INET;
+	a.sin_port = htons(opts_.port);
+	a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);	 // 127.0.0.1 only, never other addresses
+	if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 4) != 0)
+	{
+		const std::string err = std::strerror(errno);
+		::close(listen_fd_);
+		listen_fd_ = -1;
+		throw std::runtime_error(
+			"scip-emulator: cannot listen on 127.0.0.1:" + std::to_string(opts_.port) + ": " + err);
+	}
+	socklen_t len = sizeof a;
+	::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
+	port_ = ntohs(a.sin_port);
+	t0_ = clock_type::now();
+	stop_ = false;
+	thread_ = std::thread([this] { serve(); });
+}
+
+void ScipEmulator::stop()
+{
+	stop_ = true;
+	if (thread_.joinable()) thread_.join();
+	if (listen_fd_ >= 0) ::close(listen_fd_);
+	listen_fd_ = -1;
+}
+
+void ScipEmulator::inject(Fault f, double value)
+{
+	std::lock_guard<std::mutex> lk(mtx_);
+	stats_.faults_injected++;
+	const auto until = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(
+											   std::chrono::duration<double>(std::max(0.0, value)));
+	const std::size_t n = static_cast<std::size_t>(std::max(0.0, std::round(value)));
+	switch (f)
+	{
+		case Fault::Disconnect:
+			kick_ = true;
+			down_until_ = until;
+			break;
+		case Fault::Stall: stall_until_ = until; break;
+		case Fault::Garbage: garbage_ += n; break;
+		case Fault::ChecksumError: bad_sum_ += n; break;
+		case Fault::ShortScan: short_ += n; break;
+	}
+}
+
+EmulatorStats ScipEmulator::stats() const
+{
+	std::lock_guard<std::mutex> lk(mtx_);
+	return stats_;
+}
+
+std::size_t ScipEmulator::nextIndex() const
+{
+	std::lock_guard<std::mutex> lk(mtx_);
+	return next_;
+}
+
+void ScipEmulator::serve()
+{
+	while (!stop_)
+	{
+		pollfd p{listen_fd_, POLLIN, 0};
+		if (::poll(&p, 1, 50) <= 0) continue;
+		const int fd = ::accept(listen_fd_, nullptr, nullptr);
+		if (fd < 0) continue;
+		bool refuse;
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			refuse = clock_type::now() < down_until_;
+			kick_ = false;
+			if (!refuse) stats_.connections++;
+		}
+		if (!refuse) session(fd);
+		::close(fd);
+	}
+}
+
+bool ScipEmulator::sendAll(int fd, const std::string& bytes)
+{
+	std::size_t off = 0;
+	while (off < bytes.size())
+	{
+		const ssize_t n = ::send(fd, bytes.data() + off, bytes.size() - off, MSG_NOSIGNAL);
+		if (n <= 0)
+		{
+			if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+			return false;
+		}
+		off += static_cast<std::size_t>(n);
+	}
+	return true;
+}
+
+std::string ScipEmulator::scanBytes(ScipResponder& r, const ScipScan& s)
+{
+	std::string msg = r.nextScanMessage(s);
+	if (msg.empty()) return msg;
+	std::lock_guard<std::mutex> lk(mtx_);
+	// Line starts: echo, status, timestamp, data...
+	auto nthLf = [&](int n) {
+		std::size_t pos = std::string::npos;
+		for (int i = 0; i < n; i++) pos = msg.find('\n', pos + 1);
+		return pos;
+	};
+	if (bad_sum_ > 0)
+	{
+		bad_sum_--;
+		// Corrupt the first data byte of the first data line (a bit error on
+		// the wire): the line's checksum no longer matches.
+		const std::size_t p = nthLf(3) + 1;
+		if (p < msg.size()) msg[p] = static_cast<char>((((msg[p] - 0x30) + 1) & 0x3F) + 0x30);
+	}
+	if (short_ > 0)
+	{
+		short_--;
+		// Drop the last data line (the one before the final empty line).
+		const std::size_t endData = msg.size() - 1;	 // the final LF
+		const std::size_t prev = msg.rfind('\n', endData - 1);
+		const std::size_t lineStart = msg.rfind('\n', prev - 1) + 1;
+		if (lineStart > nthLf(3)) msg.erase(lineStart, endData - lineStart);
+	}
+	if (garbage_ > 0)
+	{
+		std::string g;
+		for (; garbage_ > 0; garbage_--)
+		{
+			rng_ = rng_ * 6364136223846793005ULL + 1442695040888963407ULL;
+			const unsigned v = static_cast<unsigned>(rng_ >> 33) % 97u;
+			g += v < 5 ? '\n' : static_cast<char>(0x21 + v % 94);
+		}
+		msg = g + msg;
+	}
+	return msg;
+}
+
+void ScipEmulator::session(int fd)
+{
+	ScipResponder r(opts_.device);
+	const auto period = std::chrono::duration_cast<clock_type::duration>(
+		std::chrono::duration<double>(1.0 / opts_.rate_hz));
+	auto nextDue = clock_type::now();
+	bool wasStreaming = false;
+	std::string in;
+	auto currentScan = [&] {
+		ScipScan s;
+		std::lock_guard<std::mutex> lk(mtx_);
+		if (!scans_.empty()) s.ranges_mm = scans_[std::min(next_, scans_.size() - 1)];
+		s.timestamp_ms = static_cast<uint32_t>(
+			std::chrono::duration_cast<std::chrono::milliseconds>(clock_type::now() - t0_).count());
+		return s;
+	};
+	auto& downSince = down_since_;
+	auto skipDownScans = [&](clock_type::time_point now) {
+		if (opts_.pause_while_down || downSince == clock_type::time_point{}) return;
+		const double s = std::chrono::duration<double>(now - downSince).count();
+		std::lock_guard<std::mutex> lk(mtx_);
+		next_ += static_cast<std::size_t>(s * opts_.rate_hz);
+		downSince = {};
+	};
+	while (!stop_)
+	{
+		auto now = clock_type::now();
+		bool stalled;
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			if (kick_)
+			{
+				kick_ = false;
+				down_since_ = now;
+				return;	 // closes the connection
+			}
+			stalled = now < stall_until_;
+		}
+		if (stalled)
+		{
+			if (downSince == clock_type::time_point{}) downSince = now;
+			std::this_thread::sleep_for(std::chrono::milliseconds(5));
+			nextDue = clock_type::now();
+			continue;
+		}
+		skipDownScans(now);
+		int timeoutMs = 20;
+		if (r.streaming())
+			timeoutMs = static_cast<int>(std::clamp<long>(
+				std::chrono::duration_cast<std::chrono::milliseconds>(nextDue - now).count(), 0, 20));
+		pollfd p{fd, POLLIN, 0};
+		if (::poll(&p, 1, timeoutMs) > 0)
+		{
+			char buf[512];
+			const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+			if (n <= 0) return;	 // client closed
+			in.append(buf, static_cast<std::size_t>(n));
+			std::size_t lf;
+			while ((lf = in.find('\n')) != std::string::npos)
+			{
+				std::string cmd = in.substr(0, lf);
+				in.erase(0, lf + 1);
+				if (!cmd.empty() && cmd.back() == '\r') cmd.pop_back();
+				if (cmd.empty()) continue;
+				{
+					std::lock_guard<std::mutex> lk(mtx_);
+					stats_.commands++;
+					if (stats_.command_log.size() < 10000) stats_.command_log.push_back(cmd);
+				}
+				if (!sendAll(fd, r.handle(cmd, currentScan()))) return;
+			}
+		}
+		now = clock_type::now();
+		if (!r.streaming())
+		{
+			wasStreaming = false;
+			continue;
+		}
+		if (!wasStreaming)
+		{
+			wasStreaming = true;
+			nextDue = now + period;
+			continue;
+		}
+		if (now < nextDue) continue;
+		nextDue += period;
+		if (nextDue < now) nextDue = now + period;	// fell behind (e.g. paused): no burst
+		std::size_t idx;
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			if (next_ >= scans_.size())
+			{
+				if (opts_.loop && !scans_.empty())
+					next_ = 0;
+				else
+				{
+					stats_.finished = true;
+					continue;
+				}
+			}
+			idx = next_;
+		}
+		ScipScan s;
+		s.ranges_mm = scans_[idx];
+		s.timestamp_ms = static_cast<uint32_t>(
+			std::chrono::duration_cast<std::chrono::milliseconds>(now - t0_).count());
+		const std::string msg = scanBytes(r, s);
+		if (msg.empty()) continue;
+		if (!sendAll(fd, msg)) return;
+		std::lock_guard<std::mutex> lk(mtx_);
+		next_++;
+		stats_.scans_sent++;
+	}
+}
+
+}  // namespace gbaram_scip
