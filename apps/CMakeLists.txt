@@ -10,6 +10,14 @@ add_library(gbaram_apps STATIC
   common/src/SlamApp.cpp
   common/src/HybridMap.cpp
   common/src/PlanApp.cpp
+  common/src/GbaramConfig.cpp
+  common/src/Percentile.cpp
+  common/src/BenchSuite.cpp
+  common/src/BenchRun.cpp
+  common/src/BenchProcess.cpp
+  common/src/BenchReport.cpp
+  common/src/BenchPlots.cpp
+  common/src/BenchApp.cpp
 )
 target_include_directories(gbaram_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(gbaram_apps PUBLIC mrpt_gbaram mrpt::io mrpt::img PRIVATE gbaram_warnings)
@@ -27,11 +35,12 @@ add_executable(gbaram-plan gbaram-plan/main.cpp)
 target_link_libraries(gbaram-plan PRIVATE gbaram_apps gbaram_warnings)
 install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# gbaram-bench: Google Benchmark microbenchmarks (Debian libbenchmark-dev).
+# gbaram-bench: the suite against ICP-SLAM, and Google Benchmark
+# microbenchmarks (Debian libbenchmark-dev).
 if(GBARAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(gbaram-bench gbaram-bench/micro.cpp)
-  target_link_libraries(gbaram-bench PRIVATE mrpt_gbaram benchmark::benchmark gbaram_warnings)
+  add_executable(gbaram-bench gbaram-bench/main.cpp gbaram-bench/micro.cpp)
+  target_link_libraries(gbaram-bench PRIVATE gbaram_apps benchmark::benchmark gbaram_warnings)
   install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -30,6 +30,7 @@ set(GBARAM_TESTS
   test_topology
   test_places_sim
   test_hybrid_map
+  test_bench
 )
 foreach(t ${GBARAM_TESTS})
   add_executable(${t} ${t}.cpp)

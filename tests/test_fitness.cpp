@@ -10,6 +10,7 @@
 #include <mrpt_gbaram/ScanBeams.h>
 
 #include <cmath>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -333,4 +334,37 @@ TEST(FitnessField, GradientOfOneBeamPullsPoseTowardStamp)
 	// Turned the other way round: endpoint left of the stamp.
 	fitnessFieldWithGradient(s.field, beamsAt({{1.01, 0.03}}), TPose2D(0.025, 0.505, 0.0), grad);
 	EXPECT_LT(grad[2], 0.0);
+}
+
+TEST(FitnessField, VectorPathIsBitForBitTheScalarLoop)
+{
+	// A 20 x 20 m field with 400 random stamps, scans of 1 .. 1081 beams
+	// (all remainders of 8), poses that put endpoints on and off the field.
+	COccupancyGridMap2D g(-10.0f, 10.0f, -10.0f, 10.0f, 0.05f);
+	MatchField field(0.1);
+	field.syncGeometry(g);
+	std::mt19937 rng(7);
+	std::uniform_int_distribution<int> cell(0, field.sizeX() - 1);
+	for (int k = 0; k < 400; k++) field.stamp(cell(rng), cell(rng));
+	std::uniform_real_distribution<double> U(-1, 1);
+	int nonZero = 0;
+	for (std::size_t n : {1u, 7u, 8u, 9u, 15u, 180u, 361u, 1081u})
+	{
+		std::vector<std::pair<double, double>> pts;
+		for (std::size_t i = 0; i < n; i++)
+		{
+			const double a = M_PI * (static_cast<double>(i) / static_cast<double>(n) - 0.5),
+						 r = 0.5 + 9.5 * (U(rng) + 1) / 2;
+			pts.push_back({r * std::cos(a), r * std::sin(a)});
+		}
+		const auto b = beamsAt(pts);
+		for (int k = 0; k < 50; k++)
+		{
+			const TPose2D p(8 * U(rng), 8 * U(rng), M_PI * U(rng));
+			const double v = fitnessField(field, b, p);
+			EXPECT_EQ(v, fitnessFieldScalar(field, b, p)) << n << " beams, pose " << p.asString();
+			nonZero += v > 0;
+		}
+	}
+	EXPECT_GT(nonZero, 100);  // the poses do hit stamps
 }

@@ -1,4 +1,4 @@
-// gbaram-bench: Google Benchmark microbenchmarks of the hot paths.
+// gbaram-bench's microbenchmark mode: Google Benchmark on the hot paths.
 //   gbaram-bench [--benchmark_filter=REGEX] [--benchmark_format=console|json]
 // Worlds are simulated with MRPT's laserScanSimulator (no data files).
 #include <benchmark/benchmark.h>
@@ -9,6 +9,8 @@
 #include <mrpt_gbaram/Fitness.h>
 #include <mrpt_gbaram/GridMapper.h>
 #include <mrpt_gbaram/ScanMatcher.h>
+
+#include "micro.h"
 
 #include <random>
 
@@ -152,4 +154,11 @@ static void BM_ARAMStep(benchmark::State& st)
 }
 BENCHMARK(BM_ARAMStep)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+int runMicrobenchmarks(int argc, char** argv)
+{
+	benchmark::Initialize(&argc, argv);
+	if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+	benchmark::RunSpecifiedBenchmarks();
+	benchmark::Shutdown();
+	return 0;
+}

@@ -5,6 +5,7 @@
 #include <mrpt_gbaram/Fitness.h>
 #include <mrpt_gbaram/ScanMatcher.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,7 @@ void TMatcherOptions::loadFromConfigFile(
 	recovery_spread_phi =
 		c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
 	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
+	ga_max_beams = c.read_uint64_t(s, "ga_max_beams", ga_max_beams);
 	prior_weight_xy = c.read_double(s, "prior_weight_xy", prior_weight_xy);
 	prior_weight_phi = c.read_double(s, "prior_weight_phi", prior_weight_phi);
 	odometry_prior_weight_xy =
@@ -50,6 +52,8 @@ void TMatcherOptions::saveToConfigFile(
 			"Wide search: factor on init_sigma_phi_deg");
 	c.write(s, "ga_decimation", ga_decimation, np, vp,
 			"The SSGA scores every n-th beam (1: all)");
+	c.write(s, "ga_max_beams", ga_max_beams, np, vp,
+			"... and thins denser scans to about this many beams (0: no limit)");
 	c.write(s, "prior_weight_xy", prior_weight_xy, np, vp,
 			"Per-beam cost of straying from the prediction [1/m^2] (0: none)");
 	c.write(s, "prior_weight_phi", prior_weight_phi, np, vp,
@@ -103,7 +107,10 @@ MatchResult ScanMatcher::match(
 	r.cov.setDiagonal(1.0);
 	if (beams.empty()) return r;
 
-	const ScanBeams gaBeams = beams.decimated(opts_.ga_decimation);
+	std::size_t step = opts_.ga_decimation;
+	if (opts_.ga_max_beams > 0)
+		step = std::max<std::size_t>(step, (beams.size() + opts_.ga_max_beams - 1) / opts_.ga_max_beams);
+	const ScanBeams gaBeams = beams.decimated(step);
 	const double nGa = static_cast<double>(gaBeams.size());
 	const double wxy =
 		odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy;

@@ -35,26 +35,6 @@ std::string requireFile(const fs::path& dir, const char* name)
 	return p.string();
 }
 
-mrpt::maps::COccupancyGridMap2D loadGrid(const std::string& path)
-{
-	mrpt::io::CFileGZInputStream f;
-	if (!f.open(path)) throw std::runtime_error(path + ": cannot open file");
-	mrpt::maps::COccupancyGridMap2D grid;
-	try
-	{
-		mrpt::serialization::archiveFrom(f) >> grid;
-	}
-	catch (const std::exception& e)
-	{
-		// MRPT's messages span several lines (stack trace): keep the first.
-		std::string what = e.what();
-		const auto nl = what.find('\n');
-		if (nl != std::string::npos) what.resize(nl);
-		throw std::runtime_error(path + ": not an MRPT COccupancyGridMap2D: " + what);
-	}
-	return grid;
-}
-
 mrpt_gbaram::TopologicalMap loadTopology(const std::string& path)
 {
 	std::ifstream in(path, std::ios::binary);
@@ -133,6 +113,26 @@ void loadTrajectory(const std::string& path, std::size_t places, HybridMap& map)
 }
 }  // namespace
 
+mrpt::maps::COccupancyGridMap2D loadGridFile(const std::string& path)
+{
+	mrpt::io::CFileGZInputStream f;
+	if (!f.open(path)) throw std::runtime_error(path + ": cannot open file");
+	mrpt::maps::COccupancyGridMap2D grid;
+	try
+	{
+		mrpt::serialization::archiveFrom(f) >> grid;
+	}
+	catch (const std::exception& e)
+	{
+		// MRPT's messages span several lines (stack trace): keep the first.
+		std::string what = e.what();
+		const auto nl = what.find('\n');
+		if (nl != std::string::npos) what.resize(nl);
+		throw std::runtime_error(path + ": not an MRPT COccupancyGridMap2D: " + what);
+	}
+	return grid;
+}
+
 HybridMap hybridMapOf(const mrpt_gbaram::CMetricMapBuilderGBARAM& builder)
 {
 	HybridMap m;
@@ -202,7 +202,7 @@ HybridMap loadHybridMap(const std::string& dir)
 	const std::string topoFile = requireFile(d, "topology.graphml");
 	const std::string trajFile = requireFile(d, "trajectory.txt");
 	HybridMap m;
-	m.grid = loadGrid(gridFile);
+	m.grid = loadGridFile(gridFile);
 	m.topology = loadTopology(topoFile);
 	loadTrajectory(trajFile, m.topology.numPlaces(), m);
 	return m;

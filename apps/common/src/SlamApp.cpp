@@ -1,3 +1,5 @@
+#include <gbaram_apps/GbaramConfig.h>
+#include <gbaram_apps/Percentile.h>
 #include <gbaram_apps/Progress.h>
 #include <gbaram_apps/ScanSource.h>
 #include <gbaram_apps/SlamApp.h>
@@ -45,14 +47,6 @@ uint64_t parseUnsigned(const std::string& v, const std::string& opt)
 	if (v.empty() || !std::all_of(v.begin(), v.end(), ::isdigit))
 		throw std::invalid_argument(opt + ": expected a non-negative integer, got '" + v + "'");
 	return std::stoull(v);
-}
-
-double percentile(std::vector<double> v, double q)
-{
-	if (v.empty()) return 0;
-	const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
-	std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-	return v[k];
 }
 
 // [MappingApplication] keys this app uses.
@@ -216,31 +210,13 @@ void SlamApp::loadConfig()
 	config_warnings_ = warnUnknownKeys(ini_, cfg);
 	for (const auto& w : config_warnings_) MRPT_LOG_WARN(w);
 
-	try
-	{
-		params_.loadFromConfigFile(ini_);
-	}
-	catch (const std::exception& e)
-	{
-		throw std::runtime_error(cfg + ": " + e.what());
-	}
-	const std::string app = "MappingApplication";
+	params_ = loadGbaramParams(ini_, cfg);
 	auto& b = params_.builder;
-	b.insertion_lin_distance =
-		ini_.read_double(app, "insertionLinDistance", b.insertion_lin_distance);
-	b.insertion_ang_distance = mrpt::DEG2RAD(ini_.read_double(
-		app, "insertionAngDistance", mrpt::RAD2DEG(b.insertion_ang_distance)));
 	if (args_.seed) b.seed = *args_.seed;
 	if (args_.odometry) b.use_odometry = *args_.odometry;
-	try
-	{
-		params_.validate();
-	}
-	catch (const std::exception& e)
-	{
-		throw std::runtime_error(cfg + ": " + e.what());
-	}
+	validateGbaramParams(params_, cfg);
 
+	const std::string app = "MappingApplication";
 	const long offset = ini_.read_int(app, "rawlog_offset", 0);
 	if (offset < 0)
 		throw std::runtime_error(cfg + ": [MappingApplication] rawlog_offset: must be >= 0");

@@ -23,8 +23,15 @@ double fitnessPaper(
 	const mrpt::math::TPose2D& pose);
 
 /** Eq. 6 with map_0 replaced by the smoothed match field (values in
- * [0, 1], nearest cell). */
+ * [0, 1], nearest cell). On a CPU with AVX2 eight beams go at once; the
+ * result is bit for bit that of fitnessFieldScalar(). */
 double fitnessField(
+	const MatchField& field, const ScanBeams& beams,
+	const mrpt::math::TPose2D& pose);
+
+/** fitnessField() one beam after the other, on any CPU: the reference the
+ * vector path is tested against. */
+double fitnessFieldScalar(
 	const MatchField& field, const ScanBeams& beams,
 	const mrpt::math::TPose2D& pose);
 

@@ -28,6 +28,12 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	double recovery_spread_phi = 4.0;  //!< factor on init_sigma_phi
 	/** Score the SSGA on every n-th beam (refinement uses all). */
 	unsigned ga_decimation = 1;
+	/** ... and on at most about this many beams: a denser scan is thinned
+	 * further, to every ceil(beams / ga_max_beams)-th beam. 0 (default): no
+	 * limit. Faster on 1081-beam scans, but less accurate: on the simulated
+	 * 1081-beam loop of test_builder_sim, 600 (every 2nd beam) more than
+	 * doubles the ATE. */
+	unsigned ga_max_beams = 0;
 	/** Motion-prior weights: a candidate pays, per beam,
 	 * prior_weight_xy * (g_x^2 + g_y^2) + prior_weight_phi * g_r^2 for
 	 * straying from the prediction [1/m^2], [1/rad^2]. Along a featureless

@@ -60,6 +60,10 @@ void saveHybridMap(const std::string& dir, const HybridMap& map);
  * "<file>:<line>: <what>" (missing folder or file, bad data). */
 HybridMap loadHybridMap(const std::string& dir);
 
+/** Reads a COccupancyGridMap2D from a gzip'ed MRPT serialization
+ * (grid.gridmap.gz). Throws std::runtime_error "<path>: <what>". */
+mrpt::maps::COccupancyGridMap2D loadGridFile(const std::string& path);
+
 /** hybrid.png's picture: the grid (gridImage) with every place and link
  * drawn as drawPlaces does. */
 mrpt::img::CImage hybridImage(

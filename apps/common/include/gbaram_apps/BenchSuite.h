@@ -1,0 +1,64 @@
+/* gbaram_apps — a gbaram-bench suite: which logs to run, which
+ * configurations of this plugin, which ICP-SLAM peers, with and without
+ * odometry. An INI file (see config/bench-radish.ini):
+ *
+ *   [BENCH]
+ *   logs     = intel aces        ; each has a section [LOG_<name>]
+ *   gbaram   = default paper     ; each has a section [GBARAM_<name>]
+ *   icp_slam = classic gridmatch ; each has a section [ICP_<name>]
+ *   odometry = off on            ; the odometry modes to run
+ *   seed = 1                     ; the GA seed of every gbaram run
+ *   jobs = 2                     ; runs at a time (one process each)
+ *   quick_max_scans = 1500       ; scans per log with --quick
+ *   run_timeout_s = 1200         ; a run still going after this is killed
+ *
+ *   [LOG_intel]
+ *   file = ../../shared/datasets/radish/intel.clf.gz   ; rawlog or CARMEN log
+ *   relations = ../../shared/datasets/radish/intel.relations   ; and/or
+ *   ground_truth = simul.rawlog.GT.txt                 ; t x y phi per line
+ *   sensor_label =               ; laser label in rawlogs (empty: first)
+ *
+ *   [GBARAM_default]
+ *   config = gbaram-slam.ini     ; a gbaram-slam INI
+ *   [ICP_classic]
+ *   config = /usr/share/mrpt/config_files/icp-slam/icp-slam_demo_classic.ini
+ *
+ * Relative paths are relative to the suite file's folder. */
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gbaram_apps
+{
+struct BenchLog
+{
+	std::string name, file, relations, ground_truth, sensor_label;
+};
+
+/** One configuration of one method: `method` is "gbaram" or "icp-slam". */
+struct BenchMethodConfig
+{
+	std::string method, name, file;
+};
+
+struct BenchSuite
+{
+	std::string file;  //!< the suite INI itself
+	std::vector<BenchLog> logs;
+	std::vector<BenchMethodConfig> configs;	 //!< gbaram ones first
+	std::vector<bool> odometry;	 //!< modes, in the order given
+	uint64_t seed = 1;
+	unsigned jobs = 1;
+	std::size_t quick_max_scans = 1500;
+	double run_timeout_s = 1200;
+};
+
+/** Reads and checks a suite: every section and key named in [BENCH]
+ * present, every file readable, each log with relations or ground truth.
+ * Throws std::runtime_error "<suite>: [<section>] <key>: <what>". */
+BenchSuite loadBenchSuite(const std::string& path);
+
+}  // namespace gbaram_apps

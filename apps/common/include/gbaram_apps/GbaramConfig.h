@@ -1,0 +1,24 @@
+/* gbaram_apps — reading this plugin's INI file (config/gbaram-slam.ini
+ * style): the TGBARAMParams sections plus the icp-slam style keys of
+ * [MappingApplication] that set the keyframe distances. Shared by
+ * gbaram-slam and gbaram-bench, so both read an INI the same way. */
+#pragma once
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <string>
+
+namespace gbaram_apps
+{
+/** Loads the parameters from `ini` (sections GBARAM, GRID, SSGA, MATCHER,
+ * LOOP_CLOSURE, TOPOLOGY, ARAM; [MappingApplication] insertionLinDistance
+ * (m) and insertionAngDistance (deg)). Does not validate. Throws
+ * std::runtime_error "<iniName>: <what>" on a bad value. */
+mrpt_gbaram::TGBARAMParams loadGbaramParams(
+	const mrpt::config::CConfigFileBase& ini, const std::string& iniName);
+
+/** params.validate(), rethrown as std::runtime_error "<iniName>: <what>". */
+void validateGbaramParams(const mrpt_gbaram::TGBARAMParams& params, const std::string& iniName);
+
+}  // namespace gbaram_apps

@@ -1,0 +1,41 @@
+#include <gbaram_apps/GbaramConfig.h>
+#include <mrpt/core/bits_math.h>
+
+#include <stdexcept>
+
+namespace gbaram_apps
+{
+mrpt_gbaram::TGBARAMParams loadGbaramParams(
+	const mrpt::config::CConfigFileBase& ini, const std::string& iniName)
+{
+	mrpt_gbaram::TGBARAMParams params;
+	try
+	{
+		params.loadFromConfigFile(ini);
+	}
+	catch (const std::exception& e)
+	{
+		throw std::runtime_error(iniName + ": " + e.what());
+	}
+	const std::string app = "MappingApplication";
+	auto& b = params.builder;
+	b.insertion_lin_distance =
+		ini.read_double(app, "insertionLinDistance", b.insertion_lin_distance);
+	b.insertion_ang_distance = mrpt::DEG2RAD(ini.read_double(
+		app, "insertionAngDistance", mrpt::RAD2DEG(b.insertion_ang_distance)));
+	return params;
+}
+
+void validateGbaramParams(const mrpt_gbaram::TGBARAMParams& params, const std::string& iniName)
+{
+	try
+	{
+		params.validate();
+	}
+	catch (const std::exception& e)
+	{
+		throw std::runtime_error(iniName + ": " + e.what());
+	}
+}
+
+}  // namespace gbaram_apps
