@@ -25,7 +25,10 @@ std::string mrptErrorLine(const std::string& what)
 	while (std::getline(in, l))
 	{
 		while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.pop_back();
-		if (l.empty() || l[0] == '=' || l.rfind("Call stack", 0) == 0) continue;
+		if (l.empty() || l[0] == '=' || l.rfind("Call stack", 0) == 0 || l.rfind("Location:", 0) == 0 ||
+			l.rfind("[", 0) == 0)
+			continue;
+		if (l.rfind("Message:", 0) == 0) l = l.substr(l.find_first_not_of(' ', 8));
 		const auto br = l.find("] ");
 		if (l.find(".cpp:") != std::string::npos && br != std::string::npos) l = l.substr(br + 2);
 		if (l.rfind("Assert condition failed: ", 0) == 0) continue;	 // the message line follows
@@ -78,6 +81,17 @@ struct LidarSensor::State
 			return;
 		}
 		std::string text = opts.section + ": " + driverClass + " says: " + m;
+		if (const auto e = m.find("Expected "), r = m.find(" data bytes, received ");
+			e != std::string::npos && r != std::string::npos)
+		{
+			const std::string expected = m.substr(e + 9, r - e - 9);
+			std::string got = m.substr(r + 22);
+			got = got.substr(0, got.find_first_not_of("0123456789"));
+			text = opts.section + ": bad scan from " + where + ": " + got + " data bytes instead of " +
+				   expected + " (short or garbled scan; dropped)";
+		}
+		else if (m.find("connection lost") != std::string::npos)
+			text = opts.section + ": connection to " + where + " lost; the driver is reconnecting";
 		if (suppressed[m] > 0)
 			text += " (and " + std::to_string(suppressed[m]) + " more times)";
 		suppressed[m] = 0;

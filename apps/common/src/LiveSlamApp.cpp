@@ -201,6 +201,7 @@ std::string LiveSlamApp::configText() const
 
 int LiveSlamApp::run()
 {
+	start_ = steady::now();
 	try
 	{
 		fs::create_directories(out_dir_);
@@ -244,7 +245,7 @@ int LiveSlamApp::run()
 	g_stop = false;
 	auto oldInt = std::signal(SIGINT, onLiveSignal);
 	auto oldTerm = std::signal(SIGTERM, onLiveSignal);
-	const auto start = steady::now();
+	const auto start = start_;
 	auto event = [&](const std::string& m, bool warn) {
 		char b[32];
 		std::snprintf(b, sizeof b, "t=%.2f s: ", secondsSince(start));

@@ -51,24 +51,42 @@ ScipEmulator::ScipEmulator(EmulatorOptions opts, std::vector<std::vector<uint32_
 
 ScipEmulator::~ScipEmulator() { stop(); }
 
-void ScipEmulator::start()
+namespace
 {
-	listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-	if (listen_fd_ < 0) throw std::runtime_error(std::string("scip-emulator: socket(): ") + std::strerror(errno));
+/** A listening socket on 127.0.0.1:port (never another address); -1 and
+ * `err` set on failure. */
+int listenLoopback(uint16_t port, std::string& err)
+{
+	const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+	if (fd < 0)
+	{
+		err = std::strerror(errno);
+		return -1;
+	}
 	const int one = 1;
-	::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+	::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
 	sockaddr_in a{};
 	a.sin_family = AF_INET;
-	a.sin_port = htons(opts_.port);
-	a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);	 // 127.0.0.1 only, never other addresses
-	if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 4) != 0)
+	a.sin_port = htons(port);
+	a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);	 // 127.0.0.1 only
+	if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd, 4) != 0)
 	{
-		const std::string err = std::strerror(errno);
-		::close(listen_fd_);
-		listen_fd_ = -1;
+		err = std::strerror(errno);
+		::close(fd);
+		return -1;
+	}
+	return fd;
+}
+}  // namespace
+
+void ScipEmulator::start()
+{
+	std::string err;
+	listen_fd_ = listenLoopback(opts_.port, err);
+	if (listen_fd_ < 0)
 		throw std::runtime_error(
 			"scip-emulator: cannot listen on 127.0.0.1:" + std::to_string(opts_.port) + ": " + err);
-	}
+	sockaddr_in a{};
 	socklen_t len = sizeof a;
 	::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
 	port_ = ntohs(a.sin_port);
@@ -121,18 +139,39 @@ void ScipEmulator::serve()
 {
 	while (!stop_)
 	{
+		bool down;
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			down = clock_type::now() < down_until_;
+			kick_ = false;
+		}
+		if (down)
+		{
+			// Link down: nobody listens, connections are refused.
+			if (listen_fd_ >= 0) ::close(listen_fd_);
+			listen_fd_ = -1;
+			std::this_thread::sleep_for(std::chrono::milliseconds(10));
+			continue;
+		}
+		if (listen_fd_ < 0)
+		{
+			std::string err;
+			listen_fd_ = listenLoopback(port_, err);
+			if (listen_fd_ < 0)
+			{
+				std::this_thread::sleep_for(std::chrono::milliseconds(50));
+				continue;
+			}
+		}
 		pollfd p{listen_fd_, POLLIN, 0};
 		if (::poll(&p, 1, 50) <= 0) continue;
 		const int fd = ::accept(listen_fd_, nullptr, nullptr);
 		if (fd < 0) continue;
-		bool refuse;
 		{
 			std::lock_guard<std::mutex> lk(mtx_);
-			refuse = clock_type::now() < down_until_;
-			kick_ = false;
-			if (!refuse) stats_.connections++;
+			stats_.connections++;
 		}
-		if (!refuse) session(fd);
+		session(fd);
 		::close(fd);
 	}
 }
@@ -190,7 +229,9 @@ std::string ScipEmulator::scanBytes(ScipResponder& r, const ScipScan& s)
 			const unsigned v = static_cast<unsigned>(rng_ >> 33) % 97u;
 			g += v < 5 ? '\n' : static_cast<char>(0x21 + v % 94);
 		}
-		msg = g + msg;
+		// Line noise inside the scan: after the first data line.
+		const std::size_t p = nthLf(4) + 1;
+		msg.insert(std::min(p, msg.size() - 1), g);
 	}
 	return msg;
 }

@@ -163,6 +163,7 @@ std::string ScipResponder::measurement(const std::string& cmd, const ScipScan& n
 	s.chars = chars;
 	s.skip = num(cmd, 12, 1);
 	s.remaining = num(cmd, 13, 2);
+	s.skipped = s.skip;  // the first scan is sent, then `skip` are skipped
 	stream_ = s;
 	laser_on_ = true;
 	return reply(cmd, "00");

@@ -13,6 +13,7 @@
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +57,8 @@ class LiveSlamApp : public mrpt::system::COutputLogger
 	const std::string& outDir() const { return out_dir_; }
 	std::size_t scansProcessed() const { return processed_; }
 	std::size_t scansReceived() const { return received_; }
+	/** When run() started (steady clock); event times in liveStats() count from it. */
+	std::chrono::steady_clock::time_point runStart() const { return start_; }
 	/** False when the driver was stuck at the end (then exit with _Exit). */
 	bool sensorStoppedCleanly() const { return live_.sensor_stopped_cleanly; }
 
@@ -72,6 +75,7 @@ class LiveSlamApp : public mrpt::system::COutputLogger
 	RunSummary summary_;
 	LiveStats live_;
 	std::atomic<bool> stop_requested_{false};
+	std::chrono::steady_clock::time_point start_;
 	std::atomic<std::size_t> processed_{0}, received_{0};
 };
 

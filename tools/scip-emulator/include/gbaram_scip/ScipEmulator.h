@@ -18,9 +18,9 @@ namespace gbaram_scip
 {
 enum class Fault
 {
-	Disconnect,	 //!< close the connection; refuse clients for `seconds`
+	Disconnect,	 //!< close the connection and stop listening for `seconds` (connections refused)
 	Stall,	//!< send nothing (and answer nothing) for `seconds`
-	Garbage,  //!< `count` random bytes (with LFs) before the next scan
+	Garbage,  //!< `count` random bytes (some LFs) inside the next scan, after its first data line
 	ChecksumError,	//!< next `count` scans: one data line has a wrong checksum
 	ShortScan  //!< next `count` scans: the last data line is missing
 };
