@@ -38,6 +38,7 @@ endif()
 add_subdirectory(mrpt_gbaram)
 add_subdirectory(apps)
 add_subdirectory(tools/scip-emulator)
+add_subdirectory(tools/live-lag)
 
 if(GBARAM_BUILD_TESTS)
   enable_testing()

@@ -14,3 +14,4 @@ target_link_libraries(gbaram_scip PUBLIC gbaram_apps mrpt::maps Threads::Threads
 add_executable(scip-emulator main.cpp)
 target_link_libraries(scip-emulator PRIVATE gbaram_scip gbaram_warnings)
 install(TARGETS scip-emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+

@@ -262,6 +262,8 @@ int LiveSlamApp::run()
 		const auto t1 = steady::now();
 		scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
 		live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
+		live_.seq.push_back(s.seq);
+		live_.pose_at_s.push_back(std::chrono::duration<double>(t1.time_since_epoch()).count());
 		live_.stamp_lag_ms.push_back(
 			1000.0 * (mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
 		const double t = mrpt::Clock::toDouble(s.scan->timestamp);

@@ -345,9 +345,11 @@ void ScipEmulator::session(int fd)
 		const std::string msg = scanBytes(r, s);
 		if (msg.empty()) continue;
 		if (!sendAll(fd, msg)) return;
+		const double sentAt = std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
 		std::lock_guard<std::mutex> lk(mtx_);
 		next_++;
 		stats_.scans_sent++;
+		stats_.sent_at_s.push_back(sentAt);
 	}
 }
 

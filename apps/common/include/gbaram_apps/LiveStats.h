@@ -23,6 +23,10 @@ struct LiveStats
 	std::size_t rawlog_entries = 0;
 	std::vector<double> lag_ms;	 //!< receive -> pose, per processed scan
 	std::vector<double> stamp_lag_ms;  //!< driver timestamp -> pose
+	/** Per processed scan: its arrival order, and the steady-clock time
+	 * (seconds since the clock's epoch) its pose was known. Not in JSON. */
+	std::vector<std::size_t> seq;
+	std::vector<double> pose_at_s;
 	double wall_s = 0;
 	bool stopped_by_signal = false, sensor_stopped_cleanly = true;
 	std::vector<std::string> events;  //!< link events, with time since start

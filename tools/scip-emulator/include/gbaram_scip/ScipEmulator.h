@@ -48,6 +48,9 @@ struct EmulatorStats
 	std::size_t faults_injected = 0;
 	bool finished = false;	//!< the list was sent to its end (loop off)
 	std::vector<std::string> command_log;  //!< every command line received
+	/** Steady-clock time (seconds since the clock's epoch) at which each
+	 * scan was written to the socket, in order: for lag measurements. */
+	std::vector<double> sent_at_s;
 };
 
 class ScipEmulator
