@@ -57,6 +57,8 @@ add_library(gbaram_apps_live STATIC
   common/src/MapCheckpoint.cpp
   common/src/LiveView.cpp
   common/src/LiveSlamApp.cpp
+  common/src/LiveAppArgs.cpp
+  common/src/LinkWatchdog.cpp
 )
 target_link_libraries(gbaram_apps_live PUBLIC gbaram_apps mrpt::hwdrivers mrpt::gui Threads::Threads
   PRIVATE gbaram_warnings)

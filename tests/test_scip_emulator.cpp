@@ -7,6 +7,7 @@
 #include <gbaram_scip/ScipCodec.h>
 #include <gbaram_scip/ScipEmulator.h>
 #include <gbaram_scip/ScipResponder.h>
+#include <gbaram_apps/RawlogRecorder.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/hwdrivers/CHokuyoURG.h>
@@ -18,10 +19,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include <TestData.h>
 
 #include "live/LiveRig.h"
 
@@ -276,6 +280,37 @@ TEST(ScanFeed, RangesForTheDriverAndErrorCodes)
 	EXPECT_THROW(toScipRanges(big, d), std::invalid_argument);
 }
 
+TEST(ScanFeed, ServesTheScansOfARawlog)
+{
+	const auto dir = gbaram_test::makeTempDir("scipfeed");
+	const std::string file = (dir / "three.rawlog").string();
+	{
+		gbaram_apps::RawlogRecorder rec(file);
+		for (int k = 0; k < 3; k++)
+		{
+			mrpt::obs::CObservation2DRangeScan s;
+			s.aperture = static_cast<float>(M_PI);  // 181 beams over 180 deg
+			s.maxRange = 20;
+			s.rightToLeft = true;
+			s.resizeScan(181);
+			for (std::size_t i = 0; i < 181; i++)
+			{
+				s.setScanRange(i, 1.0f + 0.01f * static_cast<float>(i) + static_cast<float>(k));
+				s.setScanRangeValidity(i, true);
+			}
+			rec.append(s);
+		}
+	}
+	ScipDeviceInfo d;
+	const auto scans = scansFromLog(file, d);
+	ASSERT_EQ(scans.size(), 3u);
+	EXPECT_EQ(d.steps(), 181u);
+	EXPECT_EQ(d.ares, 362u);  // 181 * 2 pi / pi
+	EXPECT_EQ(d.dmax_mm, 20000u);
+	EXPECT_EQ(scans[2][10], 3100u);	 // 1 + 0.1 + 2 m
+	std::filesystem::remove_all(dir);
+}
+
 // ---------------------------------------------------------------- server
 TEST(ScipEmulator, ListensOnLoopbackOnly)
 {
@@ -376,9 +411,9 @@ TEST(ScipEmulator, FaultsOnTheWire)
 	EXPECT_TRUE(eof);
 	Client refused(emu.port());
 	EXPECT_LT(refused.fd, 0) << "connections refused while down";
-	std::this_thread::sleep_for(500ms);
-	Client again(emu.port());
-	EXPECT_GE(again.fd, 0) << "listening again after the outage";
+	std::this_thread::sleep_for(400ms);
+	EXPECT_TRUE(gbaram_test::waitFor([&] { return Client(emu.port()).fd >= 0; }, 2000ms))
+		<< "listening again after the outage";
 	EXPECT_EQ(emu.stats().faults_injected, 5u);
 }
 
@@ -427,4 +462,45 @@ TEST(ScipEmulator, MrptCHokuyoURGReadsItsScans)
 	EXPECT_FALSE(s.getScanRangeValidity(7));  // error code 1 -> invalid
 	// scan k (0-based, in order) has ranges 1000 + 10 i + k mm
 	for (std::size_t i : {0, 50, 180}) EXPECT_NEAR(s.getScanRange(i), (1000 + 10 * i + 5) * 0.001, 1e-6);
+}
+
+// A finding about MRPT 2.5's driver, kept as a test so that a change in
+// MRPT shows up: CHokuyoURG does not verify the SCIP line checksums. A data
+// byte corrupted on the wire (stale checksum) reaches the application as a
+// wrong range, with no error.
+TEST(ScipEmulator, MrptCHokuyoURGDoesNotCheckChecksums)
+{
+	ScipDeviceInfo d = gbaram_test::smallDevice(181);
+	EmulatorOptions o;
+	o.device = d;
+	o.rate_hz = 40;
+	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(400, std::vector<uint32_t>(d.steps(), 2000)));
+	emu.start();
+	mrpt::config::CConfigFileMemory ini;
+	ini.write("L", "IP_DIR", "127.0.0.1");
+	ini.write("L", "PORT_DIR", static_cast<int>(emu.port()));
+	auto sensor = mrpt::hwdrivers::CGenericSensor::createSensorPtr("CHokuyoURG");
+	dynamic_cast<mrpt::system::COutputLogger&>(*sensor).logging_enable_console_output = false;
+	sensor->loadConfig(ini, "L");
+	sensor->initialize();
+	std::size_t n = 0, corrupted = 0;
+	bool injected = false;
+	gbaram_test::waitFor([&] {
+		sensor->doProcess();
+		for (auto& kv : sensor->getObservations())
+			if (auto s = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(kv.second))
+			{
+				n++;
+				// the first data byte carries the top 6 bits of beam 0: +1 -> +4096 mm
+				if (std::abs(s->getScanRange(0) - 6.096f) < 1e-4f) corrupted++;
+			}
+		if (n >= 10 && !injected)
+		{
+			emu.inject(Fault::ChecksumError, 1);
+			injected = true;
+		}
+		return n >= 30;
+	}, 5000ms);
+	EXPECT_GE(n, 30u);
+	EXPECT_EQ(corrupted, 1u) << "the corrupted scan was delivered as valid data";
 }

@@ -5,11 +5,13 @@
  * Ground truth is the simulated path; small beam counts and a fast scan
  * rate keep the runs short. */
 #include <gbaram_apps/HybridMap.h>
+#include <gbaram_apps/LinkWatchdog.h>
 #include <gbaram_apps/LiveSlamApp.h>
 #include <gbaram_apps/RawlogScanSource.h>
 #include <gbaram_apps/ScanQueue.h>
 #include <gbaram_apps/SlamApp.h>
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
@@ -114,6 +116,23 @@ TEST(LiveSlam, BacklogPolicies)
 	EXPECT_THROW(gbaram_apps::parseBacklogPolicy("newest"), std::invalid_argument);
 }
 
+TEST(LiveSlam, LinkWatchdogDownAfterTimeoutUpAtNextScan)
+{
+	gbaram_apps::LinkWatchdog w(1.0);
+	const auto t0 = std::chrono::steady_clock::time_point{} + 100s;
+	EXPECT_FALSE(w.update(t0 + 900ms, t0, "L"));	// 0.9 s quiet: still up
+	const auto down = w.update(t0 + 1010ms, t0, "L");
+	ASSERT_TRUE(down);
+	EXPECT_NE(down->find("no scan from L for 1.0 s: link down"), std::string::npos) << *down;
+	EXPECT_FALSE(w.up());
+	EXPECT_FALSE(w.update(t0 + 5s, t0, "L"));  // reported once
+	const auto up = w.update(t0 + 6s, t0 + 5900ms, "L");
+	ASSERT_TRUE(up);
+	EXPECT_NE(up->find("scans again after 5.9 s"), std::string::npos) << *up;
+	EXPECT_EQ(w.outages(), 1u);
+	EXPECT_NEAR(w.downtimeSeconds(), 5.9, 1e-9);
+}
+
 TEST(LiveSlam, ConfigErrorsAreOneLineWithFileAndSection)
 {
 	TempDir t;
@@ -157,25 +176,30 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	const auto dev = gbaram_test::smallDevice(361);
 	const auto log = gbaram_test::corridorLog(dev, 0, 1.0, 10.0);  // one loop, ~72 m
 	ASSERT_GT(log.scans.size(), 600u);
-
-	// Offline: the builder on the scans the driver makes of the same data.
+	// The emulator serves the 10 Hz log at 80 Hz (a short test): the robot
+	// seems to drive 8x faster, so the constant-velocity caps are raised to
+	// match (1 m/s and 0.4 rad/s at 10 Hz -> 8 m/s, 3.2 rad/s). The SLAM
+	// options are written out in full for every run, so the comparison does
+	// not depend on the built-in defaults: the front end (loop closure off).
 	mrpt_gbaram::TGBARAMParams params;
 	params.builder.seed = 5;
-	mrpt_gbaram::CMetricMapBuilderGBARAM offline(params);
-	for (std::size_t i = 0; i < log.scans.size(); i++)
-		offline.processScan(*gbaram_test::driverScan(log.scans[i], dev, log.gt[i].t), std::nullopt);
-	const auto ateOff = mrpt_gbaram::absoluteTrajectoryError(offline.trajectory(), log.gt);
+	params.builder.cv_max_speed = 12.0;
+	params.builder.cv_max_turn_rate = mrpt::DEG2RAD(300.0);
+	params.loop.enabled = false;
+	mrpt::config::CConfigFileMemory slamIni;
+	params.saveToConfigFile(slamIni);
 
 	EmulatorOptions o;
 	o.device = dev;
-	o.rate_hz = 80;	 // twice the UTM's rate: a short test
+	o.rate_hz = 80;
 	ScipEmulator emu(o, log.scans);
 	emu.start();
 	TempDir t;
-	const std::string ini = writeFile(t.dir / "live.ini", gbaram_test::liveIni(emu.port(), "save_period_s = 2\n"));
+	const std::string ini = writeFile(
+		t.dir / "live.ini", slamIni.getContent() + "\n" + gbaram_test::liveIni(emu.port(), "save_period_s = 2\n"));
 	const fs::path out = t.dir / "out";
 	LiveRun r;
-	runLive(r, emu, {ini, "--out", out.string(), "--seed", "5", "--quiet"});
+	runLive(r, emu, {ini, "--out", out.string(), "--quiet"});
 	ASSERT_EQ(r.rc, 0);
 	const auto& live = r.app->liveStats();
 	EXPECT_EQ(live.scans_received, log.scans.size()) << "every scan the emulator sent";
@@ -184,19 +208,63 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	EXPECT_EQ(live.outages, 0u) << allEvents(live);
 	EXPECT_GE(live.checkpoints, 2u);
 
-	// trajectory.txt carries the driver's own stamps; compare by scan index.
-	auto est = gbaram_test::readTrajectory(out / "trajectory.txt");
+	// trajectory.txt carries the driver's own stamps (PC time).
+	const auto est = gbaram_test::readTrajectory(out / "trajectory.txt");
 	ASSERT_EQ(est.size(), log.scans.size());
-	for (std::size_t i = 1; i < est.size(); i++) EXPECT_GE(est[i].t, est[i - 1].t);
+	for (std::size_t i = 1; i < est.size(); i++) EXPECT_GT(est[i].t, est[i - 1].t);
 	EXPECT_NEAR(est.front().t, mrpt::Clock::toDouble(mrpt::Clock::now()), 120.0) << "driver (PC) time";
-	for (std::size_t i = 0; i < est.size(); i++) est[i].t = log.gt[i].t;
-	const auto ateLive = mrpt_gbaram::absoluteTrajectoryError(est, log.gt);
-	std::printf("[ live     ] ATE rmse: live %.4f m, offline %.4f m (%zu scans, lag median %.2f ms)\n",
-		ateLive.rmse_m, ateOff.rmse_m, est.size(), gbaram_apps::quantile(live.lag_ms, 0.5));
+
+	// Offline on the same scans: the simulated ranges as CHokuyoURG decodes
+	// them, stamped as the driver stamped them (read from session.rawlog).
+	// The GA is chaotic (any difference in input, even a microsecond in a
+	// stamp, gives another run of similar quality), so with identical input
+	// the live run must give the offline trajectory exactly: the live path
+	// (driver, thread, queue) loses, reorders or alters nothing.
+	std::vector<mrpt::Clock::time_point> stamps;
+	{
+		gbaram_apps::RawlogScanSource src((out / "session.rawlog").string());
+		gbaram_apps::ScanRecord rec;
+		while (src.next(rec)) stamps.push_back(rec.scan->timestamp);
+	}
+	ASSERT_EQ(stamps.size(), log.scans.size());
+	mrpt_gbaram::CMetricMapBuilderGBARAM offline(params);
+	for (std::size_t i = 0; i < log.scans.size(); i++)
+	{
+		auto s = gbaram_test::driverScan(log.scans[i], dev, 0);
+		s->timestamp = stamps[i];
+		offline.processScan(*s, std::nullopt);
+	}
+	auto byIndex = [&](mrpt_gbaram::Trajectory tr) {
+		for (std::size_t i = 0; i < tr.size(); i++) tr[i].t = log.gt[i].t;
+		return mrpt_gbaram::absoluteTrajectoryError(tr, log.gt);
+	};
+	const auto ateLive = byIndex(r.app->builder().trajectory());
+	const auto ateOff = byIndex(offline.trajectory());
+	// For scale: offline with nominal stamps (i / 80 s), seeds 1..4.
+	std::string spread;
+	for (uint64_t seed = 1; seed <= 4; seed++)
+	{
+		auto p = params;
+		p.builder.seed = seed;
+		mrpt_gbaram::CMetricMapBuilderGBARAM b(p);
+		for (std::size_t i = 0; i < log.scans.size(); i++)
+			b.processScan(*gbaram_test::driverScan(log.scans[i], dev, static_cast<double>(i) / 80.0), std::nullopt);
+		char buf[32];
+		std::snprintf(buf, sizeof buf, " %.4f", byIndex(b.trajectory()).rmse_m);
+		spread += buf;
+	}
+	std::printf("[ live     ] ATE rmse: live %.4f m, offline same scans+stamps %.4f m; offline nominal stamps, "
+				"seeds 1-4:%s m (%zu scans, lag median %.2f ms)\n",
+		ateLive.rmse_m, ateOff.rmse_m, spread.c_str(), est.size(), gbaram_apps::quantile(live.lag_ms, 0.5));
 	EXPECT_LT(ateOff.rmse_m, 0.30) << "the offline run itself must be good";
-	// Within 10% of offline (plus 5 mm so that a tiny offline error does not
-	// make the bound meaninglessly tight).
-	EXPECT_LE(ateLive.rmse_m, 1.10 * ateOff.rmse_m + 0.005);
+	EXPECT_LE(ateLive.rmse_m, 1.10 * ateOff.rmse_m) << "within 10% of offline";
+	const auto& a = r.app->builder().trajectory();
+	const auto& b = offline.trajectory();
+	ASSERT_EQ(a.size(), b.size());
+	std::size_t differ = 0;
+	for (std::size_t i = 0; i < a.size(); i++)
+		if (a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y || a[i].pose.phi != b[i].pose.phi) differ++;
+	EXPECT_EQ(differ, 0u) << "live and offline on identical input must agree exactly";
 
 	// Replay: gbaram-slam on session.rawlog with the folder's config (same seed).
 	const fs::path out2 = t.dir / "replay";
@@ -206,13 +274,12 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	const char* argv[] = {"gbaram-slam", cfg.c_str(), raw.c_str(), "--out", o2.c_str(), "--quiet"};
 	ASSERT_TRUE(replay.initialize(6, argv));
 	ASSERT_EQ(replay.run(), 0);
-	const auto& a = r.app->builder().trajectory();
-	const auto& b = replay.builder().trajectory();
-	ASSERT_EQ(a.size(), b.size());
-	std::size_t differ = 0;
+	const auto& c = replay.builder().trajectory();
+	ASSERT_EQ(a.size(), c.size());
+	differ = 0;
 	for (std::size_t i = 0; i < a.size(); i++)
-		if (a[i].t != b[i].t || a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y ||
-			a[i].pose.phi != b[i].pose.phi)
+		if (a[i].t != c[i].t || a[i].pose.x != c[i].pose.x || a[i].pose.y != c[i].pose.y ||
+			a[i].pose.phi != c[i].pose.phi)
 			differ++;
 	EXPECT_EQ(differ, 0u) << "replay must give the same trajectory, bit for bit";
 }
@@ -347,12 +414,16 @@ std::string slurp(const fs::path& f)
 }
 }  // namespace
 
-TEST(LiveSlamProcess, SigintWritesTheCompleteMapAndExitsZero)
+class LiveSlamStop : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(LiveSlamStop, WritesTheCompleteMapAndExitsZero)
 {
 	ProcessRun p;
 	startProcess(p, "save_period_s = 0\n");
 	ASSERT_TRUE(gbaram_test::waitFor([&] { return p.emu->stats().scans_sent >= 100; }, 20s)) << slurp(p.t.dir / "log.txt");
-	::kill(p.pid, SIGINT);
+	::kill(p.pid, GetParam());
 	const int rc = gbaram_test::waitChild(p.pid, 20s);
 	EXPECT_EQ(rc, 0) << slurp(p.t.dir / "log.txt");
 	for (const char* f : {"trajectory.txt", "grid.gridmap.gz", "topology.graphml", "hybrid.png", "map.simplemap",
@@ -366,6 +437,9 @@ TEST(LiveSlamProcess, SigintWritesTheCompleteMapAndExitsZero)
 	EXPECT_GE(n, 95u);
 	EXPECT_NE(slurp(p.out / "live.json").find("\"stopped_by_signal\": true"), std::string::npos);
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, LiveSlamStop, ::testing::Values(SIGINT, SIGTERM),
+	[](const auto& tpi) { return std::string(tpi.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
 TEST(LiveSlamProcess, SigkillLeavesTheLastPeriodicMapAndTheRawlog)
 {

@@ -1,5 +1,6 @@
 #include <gbaram_apps/HybridMap.h>
 #include <gbaram_apps/LidarSensor.h>
+#include <gbaram_apps/LinkWatchdog.h>
 #include <gbaram_apps/LiveSlamApp.h>
 #include <gbaram_apps/LiveView.h>
 #include <gbaram_apps/MapCheckpoint.h>
@@ -40,91 +41,6 @@ const std::set<std::string> kLiveKeys = {"save_period_s", "backlog_policy", "que
 	"no_scan_timeout_s", "reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
 	"rawlog_sync_period_s", "stop_timeout_s", "view_period_s"};
 }  // namespace
-
-std::string liveUsage()
-{
-	return R"(Usage: gbaram-slam-live CONFIG.ini [--out DIR] [--seed N] [--view] [options]
-
-Live odometry-free SSGA laser SLAM (Genetic Bayesian ARAM) on a 2D laser
-read through MRPT's sensor drivers (e.g. a Hokuyo with CHokuyoURG).
-
-  CONFIG.ini      INI file: [LIDAR_SENSOR] (driver = CHokuyoURG, IP_DIR /
-                  PORT_DIR or COM_port_LIN, pose_x.., process_rate: as in
-                  rawlog-grabber), [LIVE], [MappingApplication] and the
-                  gbaram-slam sections [GBARAM] [GRID] [SSGA] [MATCHER]
-                  [LOOP_CLOSURE] [TOPOLOGY] [ARAM]. See
-                  config/gbaram-slam-live-hokuyo.ini (Ethernet) and
-                  config/gbaram-slam-live-hokuyo-usb.ini.
-Options:
-  --out DIR       output folder (default: [MappingApplication]
-                  logOutput_dir, else ./gbaram_live_out)
-  --seed N        random seed (overrides [GBARAM] seed)
-  --view          live 2D view of the map (off, with a note, without a display)
-  --duration S    stop after S seconds (as Ctrl-C)
-  --quiet         no status line, no option dump
-  --version       print the version
-  -h, --help      this text
-
-Stop with Ctrl-C (SIGINT) or SIGTERM: the sensor stops, queued scans are
-processed, the final map is written, exit code 0. Writes into DIR the files
-of gbaram-slam (trajectory.txt with the driver's timestamps, grid.gridmap.gz,
-topology.graphml, hybrid.png, map.simplemap, summary.json, config.ini ...),
-session.rawlog (every observation as it arrived; replay it with
-`gbaram-slam DIR/config.ini DIR/session.rawlog`) and live.json (lag, drops,
-link events). The hybrid map files are rewritten every [LIVE] save_period_s.
-)";
-}
-
-LiveAppArgs parseLiveArgs(int argc, const char* const* argv)
-{
-	LiveAppArgs a;
-	std::vector<std::string> pos;
-	for (int i = 1; i < argc; i++)
-	{
-		const std::string s = argv[i];
-		auto value = [&]() -> std::string {
-			if (i + 1 >= argc) throw std::invalid_argument(s + " needs a value");
-			return argv[++i];
-		};
-		if (s == "-h" || s == "--help") a.help = true;
-		else if (s == "--version") a.version = true;
-		else if (s == "--view") a.view = true;
-		else if (s == "--quiet" || s == "-q") a.quiet = true;
-		else if (s == "--out") a.out_dir = value();
-		else if (s == "--seed")
-		{
-			const std::string v = value();
-			if (v.empty() || !std::all_of(v.begin(), v.end(), ::isdigit))
-				throw std::invalid_argument("--seed: expected a non-negative integer, got '" + v + "'");
-			a.seed = std::stoull(v);
-		}
-		else if (s == "--duration")
-		{
-			const std::string v = value();
-			std::size_t used = 0;
-			double d = -1;
-			try
-			{
-				d = std::stod(v, &used);
-			}
-			catch (const std::exception&)
-			{
-			}
-			if (used != v.size() || !(d > 0))
-				throw std::invalid_argument("--duration: expected seconds > 0, got '" + v + "'");
-			a.duration_s = d;
-		}
-		else if (!s.empty() && s[0] == '-')
-			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
-		else
-			pos.push_back(s);
-	}
-	if (a.help || a.version) return a;
-	if (pos.empty()) throw std::invalid_argument("missing CONFIG.ini (see --help)");
-	if (pos.size() > 1) throw std::invalid_argument("too many arguments (see --help)");
-	a.config_file = pos[0];
-	return a;
-}
 
 LiveSlamApp::LiveSlamApp() : mrpt::system::COutputLogger("gbaram-slam-live") {}
 LiveSlamApp::~LiveSlamApp() = default;
@@ -234,12 +150,6 @@ int LiveSlamApp::run()
 									<< live_.backlog_policy << "; output " << out_dir_);
 
 	std::unique_ptr<LiveView> view;
-	if (args_.view)
-	{
-		std::string why;
-		view = LiveView::open(why);
-		if (!view) MRPT_LOG_WARN("--view: " + why + "; view off");
-	}
 	MapCheckpoint checkpoint(out_dir_);
 
 	g_stop = false;
@@ -275,12 +185,17 @@ int LiveSlamApp::run()
 	const bool tty = ::isatty(STDERR_FILENO);
 	auto lastStatus = start, lastSave = start, lastView = start;
 	std::size_t statusScans = 0;
-	bool linkUp = true;
-	steady::time_point downSince{};
+	LinkWatchdog watchdog(opts_.no_scan_timeout_s);
 	bool stoppedBySignal = false;
 	try
 	{
-		sensor.start();
+		sensor.start();	 // first: opening a window may take a while
+		if (args_.view)
+		{
+			std::string why;
+			view = LiveView::open(why);
+			if (!view) MRPT_LOG_WARN("--view: " + why + "; view off");
+		}
 		for (;;)
 		{
 			if (g_stop) stoppedBySignal = true;
@@ -295,30 +210,8 @@ int LiveSlamApp::run()
 			// Link watchdog: reported within no_scan_timeout_s (< 2 s).
 			const auto now = steady::now();
 			const double quiet = std::chrono::duration<double>(now - sensor.lastScanTime()).count();
-			if (linkUp && quiet > opts_.no_scan_timeout_s)
-			{
-				linkUp = false;
-				downSince = sensor.lastScanTime();
-				live_.outages++;
-				char b[200];
-				std::snprintf(b, sizeof b,
-					"LIDAR_SENSOR: no scan from %s for %.1f s: link down; reconnecting with backoff "
-					"(the map is kept)",
-					sensor.describe().c_str(), quiet);
-				event(b, true);
-			}
-			else if (!linkUp && quiet < opts_.no_scan_timeout_s)
-			{
-				linkUp = true;
-				const double d = std::chrono::duration<double>(sensor.lastScanTime() - downSince).count();
-				live_.downtime_s += d;
-				char b[200];
-				std::snprintf(b, sizeof b,
-					"LIDAR_SENSOR: scans again after %.1f s; mapping resumes (SSGA re-localizes on the "
-					"existing grid)",
-					d);
-				event(b, false);
-			}
+			if (const auto m = watchdog.update(now, sensor.lastScanTime(), sensor.describe()))
+				event(*m, !watchdog.up());
 			if (opts_.save_period_s > 0 && secondsSince(lastSave) >= opts_.save_period_s && processed_ > 0)
 			{
 				lastSave = now;
@@ -344,7 +237,7 @@ int LiveSlamApp::run()
 				const std::size_t k = std::min<std::size_t>(live_.lag_ms.size(), 200);
 				std::vector<double> recent(live_.lag_ms.end() - static_cast<long>(k), live_.lag_ms.end());
 				const std::string line = statusLine(n / dt, quantile(recent, 0.5), quantile(recent, 0.95),
-					queue->size(), builder_->places().topology().numPlaces(), quiet, linkUp);
+					queue->size(), builder_->places().topology().numPlaces(), quiet, watchdog.up());
 				std::fprintf(stderr, tty ? "\r%s\033[K" : "%s\n", line.c_str());
 			}
 		}
@@ -381,6 +274,8 @@ int LiveSlamApp::run()
 	live_.checkpoints = checkpoint.written();
 	live_.rawlog_entries = rec->count();
 	live_.wall_s = secondsSince(start);
+	live_.outages = watchdog.outages();
+	live_.downtime_s = watchdog.downtimeSeconds();
 	live_.stopped_by_signal = stoppedBySignal;
 	writeTextAtomically((fs::path(out_dir_) / "live.json").string(), live_.toJson());
 	if (processed_ == 0)

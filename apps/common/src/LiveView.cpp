@@ -3,6 +3,8 @@
 #include <mrpt_gbaram/MapImage.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 
 namespace gbaram_apps
 {
@@ -21,6 +23,17 @@ std::unique_ptr<LiveView> LiveView::open(std::string& whyNot)
 	{
 		whyNot = "no display ($DISPLAY and $WAYLAND_DISPLAY unset)";
 		return nullptr;
+	}
+	if (x && x[0] == ':' && (!w || !*w))
+	{
+		// Local X display ":N[.S]": its socket must exist, otherwise the GUI
+		// toolkit would only fail after a long time-out.
+		const std::string n = std::string(x + 1).substr(0, std::string(x + 1).find('.'));
+		if (!std::filesystem::exists("/tmp/.X11-unix/X" + n))
+		{
+			whyNot = std::string("no X server for DISPLAY=") + x;
+			return nullptr;
+		}
 	}
 	try
 	{

@@ -172,6 +172,15 @@ void ScipEmulator::serve()
 			stats_.connections++;
 		}
 		session(fd);
+		{
+			// A disconnect: stop listening before the client sees the close.
+			std::lock_guard<std::mutex> lk(mtx_);
+			if (clock_type::now() < down_until_ && listen_fd_ >= 0)
+			{
+				::close(listen_fd_);
+				listen_fd_ = -1;
+			}
+		}
 		::close(fd);
 	}
 }
@@ -321,6 +330,9 @@ void ScipEmulator::session(int fd)
 			continue;
 		}
 		if (now < nextDue) continue;
+		// The device clock stamps the scan at its nominal time, as a real
+		// laser does (regular periods), not at the moment it is written.
+		const auto stampAt = nextDue;
 		nextDue += period;
 		if (nextDue < now) nextDue = now + period;	// fell behind (e.g. paused): no burst
 		std::size_t idx;
@@ -341,7 +353,7 @@ void ScipEmulator::session(int fd)
 		ScipScan s;
 		s.ranges_mm = scans_[idx];
 		s.timestamp_ms = static_cast<uint32_t>(
-			std::chrono::duration_cast<std::chrono::milliseconds>(now - t0_).count());
+			std::chrono::duration_cast<std::chrono::milliseconds>(stampAt - t0_).count());
 		const std::string msg = scanBytes(r, s);
 		if (msg.empty()) continue;
 		if (!sendAll(fd, msg)) return;

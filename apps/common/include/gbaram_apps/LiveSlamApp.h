@@ -5,6 +5,7 @@
  * A class with initialize(argc, argv) and run(), like SlamApp. */
 #pragma once
 
+#include <gbaram_apps/LiveAppArgs.h>
 #include <gbaram_apps/LiveOptions.h>
 #include <gbaram_apps/LiveStats.h>
 #include <gbaram_apps/OutputFolder.h>
@@ -20,18 +21,6 @@
 
 namespace gbaram_apps
 {
-struct LiveAppArgs
-{
-	std::string config_file, out_dir;
-	std::optional<uint64_t> seed;
-	std::optional<double> duration_s;
-	bool view = false, quiet = false, help = false, version = false;
-};
-
-/** Throws std::invalid_argument with a one-line message on bad usage. */
-LiveAppArgs parseLiveArgs(int argc, const char* const* argv);
-std::string liveUsage();
-
 class LiveSlamApp : public mrpt::system::COutputLogger
 {
    public:
