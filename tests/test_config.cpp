@@ -53,6 +53,21 @@ TEST(Config, PaperIniEqualsPaperPreset)
 	EXPECT_TRUE(gbaram_apps::warnUnknownKeys(f, file).empty());
 }
 
+TEST(Config, LoopsIniIsTheDefaultsWithLoopClosure)
+{
+	const auto file = gbaram_test::configDir() + "/gbaram-slam-loops.ini";
+	ASSERT_TRUE(gbaram_test::fileExists(file)) << file;
+	const auto p = load(file);
+	EXPECT_TRUE(p.loop.enabled);
+	EXPECT_DOUBLE_EQ(p.loop.min_conditioning, 0.3);
+	TGBARAMParams expected;
+	expected.loop.enabled = true;
+	EXPECT_EQ(dump(p), dump(expected));	 // nothing else differs
+	EXPECT_FALSE(TGBARAMParams().loop.enabled);	// and it is not the default
+	mrpt::config::CConfigFile f(file);
+	EXPECT_TRUE(gbaram_apps::warnUnknownKeys(f, file).empty());
+}
+
 TEST(Config, DefaultsAreOdometryFree)
 {
 	EXPECT_FALSE(TGBARAMParams().builder.use_odometry);

@@ -18,6 +18,7 @@ void TLoopClosureOptions::loadFromConfigFile(
 	submap_keyframes = c.read_uint64_t(s, "submap_keyframes", submap_keyframes);
 	min_score = c.read_double(s, "min_score", min_score);
 	min_conditioning = c.read_double(s, "min_conditioning", min_conditioning);
+	max_drift_ratio = c.read_double(s, "max_drift_ratio", max_drift_ratio);
 	confirm_xy = c.read_double(s, "confirm_xy", confirm_xy);
 	confirm_phi =
 		mrpt::DEG2RAD(c.read_double(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
@@ -53,6 +54,8 @@ void TLoopClosureOptions::saveToConfigFile(
 			"Accept a loop match at this fitness/beams on the submap [0,1]");
 	c.write(s, "min_conditioning", min_conditioning, np, vp,
 			"... constrained in both directions (eigenvalue ratio) [0,1]");
+	c.write(s, "max_drift_ratio", max_drift_ratio, np, vp,
+			"... correcting at most 0.1 m + this x the path since the old keyframe (0: no limit)");
 	c.write(s, "confirm_xy", confirm_xy, np, vp,
 			"... confirmed by the next keyframe within this [m]");
 	c.write(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi), np, vp,
@@ -84,6 +87,7 @@ void TLoopClosureOptions::validate() const
 	if (!(min_score > 0 && min_score <= 1)) bad("min_score", "must be in (0, 1]");
 	if (!(min_conditioning >= 0 && min_conditioning <= 1))
 		bad("min_conditioning", "must be in [0, 1]");
+	if (!(max_drift_ratio >= 0)) bad("max_drift_ratio", "must be >= 0");
 	if (!(confirm_xy > 0)) bad("confirm_xy", "must be > 0");
 	if (!(confirm_phi > 0)) bad("confirm_phi_deg", "must be > 0");
 	if (!(search_sigma_xy >= 0)) bad("search_sigma_xy", "must be >= 0");
@@ -193,6 +197,14 @@ LoopCloser::Result LoopCloser::addKeyframe(
 	if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > opts_.search_radius) return r;
 	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
 	if (r.conditioning < opts_.min_conditioning) return r;
+	if (opts_.max_drift_ratio > 0)
+	{
+		double path = 0;
+		for (std::size_t i = j + 1; i <= k; i++)
+			path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
+		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
+			return r;
+	}
 
 	// Temporal consistency: the correction (matched (-) estimated) must be
 	// confirmed by the next keyframe before either becomes an edge.

@@ -213,6 +213,7 @@ bool BenchApp::initialize(int argc, const char* const* argv)
 	ctx_.suite = suite_.file;
 	ctx_.jobs = suite_.jobs;
 	ctx_.quick = args_.quick;
+	ctx_.headline = suite_.headline;
 	return true;
 }
 

@@ -128,7 +128,11 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 	std::vector<std::string> logs;
 	for (const auto& r : rows)
 		if (logs.empty() || logs.back() != r.log) logs.push_back(r.log);
-	const std::string gb = firstConfig(rows, "gbaram"), icp = firstConfig(rows, "icp-slam");
+	const std::string icp = firstConfig(rows, "icp-slam");
+	std::vector<std::string> gbs = ctx.headline;
+	if (gbs.empty()) gbs.push_back(firstConfig(rows, "gbaram"));
+	std::string gbList;
+	for (const auto& g : gbs) gbList += (gbList.empty() ? "`" : ", `") + g + "`";
 
 	std::ostringstream o;
 	o << "# gbaram-bench results\n\n"
@@ -145,16 +149,18 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 		 "includes the log's scans, read once and shared by all runs of the log.\n\n";
 
 	o << "## Headline: one row per log × method × odometry\n\n"
-	  << "This plugin with its `" << gb << "` configuration; ICP-SLAM with its most accurate "
+	  << "This plugin with its " << gbList << " configuration; ICP-SLAM with its most accurate "
 	  << "configuration for that log and odometry mode.\n\n"
 	  << kHeader;
 	for (const auto& log : logs)
-		for (const std::string m : {"gbaram", "icp-slam"})
+	{
+		const BenchRow* peer = find(rows, log, "icp-slam", true, icp);
+		for (const auto& g : gbs)
 			for (bool odo : {false, true})
-			{
-				const BenchRow* r = find(rows, log, m, odo, m == "gbaram" ? gb : std::string());
-				if (r) o << mdRow(*r, find(rows, log, "icp-slam", true, icp));
-			}
+				if (const BenchRow* r = find(rows, log, "gbaram", odo, g)) o << mdRow(*r, peer);
+		for (bool odo : {false, true})
+			if (const BenchRow* r = find(rows, log, "icp-slam", odo)) o << mdRow(*r, peer);
+	}
 
 	o << "\n## Every run\n\n" << kHeader;
 	for (const auto& r : rows) o << mdRow(r, find(rows, r.log, "icp-slam", true, icp));

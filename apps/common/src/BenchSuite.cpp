@@ -102,8 +102,8 @@ BenchSuite loadBenchSuite(const std::string& path)
 	s.file = path;
 	const std::string B = "BENCH";
 	r.onlyKeys(
-		B, {"logs", "gbaram", "icp_slam", "odometry", "seed", "jobs", "quick_max_scans",
-			"run_timeout_s"});
+		B, {"logs", "gbaram", "icp_slam", "odometry", "headline", "seed", "jobs",
+			"quick_max_scans", "run_timeout_s"});
 
 	for (const auto& name : r.list(B, "logs"))
 	{
@@ -131,6 +131,13 @@ BenchSuite loadBenchSuite(const std::string& path)
 		}
 	if (s.configs.empty()) r.fail(B, "gbaram", "no configurations listed (gbaram, icp_slam)");
 
+	for (const auto& h : r.list(B, "headline"))
+	{
+		bool known = false;
+		for (const auto& c : s.configs) known = known || (c.method == "gbaram" && c.name == h);
+		if (!known) r.fail(B, "headline", "'" + h + "' is not one of the gbaram configurations");
+		s.headline.push_back(h);
+	}
 	for (const auto& m : r.list(B, "odometry"))
 	{
 		if (m == "on") s.odometry.push_back(true);

@@ -29,7 +29,7 @@ namespace mrpt_gbaram
  * the file. */
 struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 {
-	bool enabled = false;  //!< experimental: see docs/ACCURACY.md
+	bool enabled = false;  //!< on in config/gbaram-slam-loops.ini (see docs/BENCHMARKS.md)
 	/** Candidates are at least this many keyframes older than the new one. */
 	unsigned min_keyframe_gap = 30;
 	/** ... and within this distance of its current estimate [m]. */
@@ -40,7 +40,11 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	double min_score = 0.75;
 	/** ... whose translation is constrained in both directions (see
 	 * ScanMatcher::translationConditioning): rejects corridor matches. */
-	double min_conditioning = 0.15;
+	double min_conditioning = 0.3;
+	/** ... whose correction (matched vs estimated position) is at most
+	 * 0.1 m + this fraction of the path driven since the old keyframe: the
+	 * front end cannot have drifted more (0: no limit). */
+	double max_drift_ratio = 0;
 	/** ... and confirmed by the next keyframe's match: both corrections
 	 * (matched (-) estimated) agree within these [m], [rad]. */
 	double confirm_xy = 0.3;

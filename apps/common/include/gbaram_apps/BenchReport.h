@@ -41,11 +41,14 @@ struct BenchContext
 	std::string date, machine, command, suite;
 	unsigned jobs = 1;
 	bool quick = false;
+	/** This plugin's configurations in the headline table (empty: the
+	 * first one). */
+	std::vector<std::string> headline;
 };
 
 /** results.md. The headline table has one row per log x method x
- * odometry: this plugin's first configuration, and ICP-SLAM's most
- * accurate one (named). `wall ÷ ICP` divides a row's wall time by that of
+ * odometry: this plugin's ctx.headline configurations (or its first), and
+ * ICP-SLAM's most accurate one (named). `wall ÷ ICP` divides a row's wall time by that of
  * the first ICP-SLAM configuration with odometry on, for the same log. */
 std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext& ctx);
 

@@ -5,6 +5,8 @@
  *   [BENCH]
  *   logs     = intel aces        ; each has a section [LOG_<name>]
  *   gbaram   = default paper     ; each has a section [GBARAM_<name>]
+ *   headline = default           ; gbaram configs in the headline table
+ *                                ; (default: the first)
  *   icp_slam = classic gridmatch ; each has a section [ICP_<name>]
  *   odometry = off on            ; the odometry modes to run
  *   seed = 1                     ; the GA seed of every gbaram run
@@ -50,6 +52,7 @@ struct BenchSuite
 	std::vector<BenchLog> logs;
 	std::vector<BenchMethodConfig> configs;	 //!< gbaram ones first
 	std::vector<bool> odometry;	 //!< modes, in the order given
+	std::vector<std::string> headline;	//!< gbaram configs of the headline table
 	uint64_t seed = 1;
 	unsigned jobs = 1;
 	std::size_t quick_max_scans = 1500;
