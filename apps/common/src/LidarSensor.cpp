@@ -269,7 +269,10 @@ LidarSensor::LidarSensor(
 	s.last_scan_ns = steady::now().time_since_epoch().count();
 }
 
-LidarSensor::~LidarSensor() { stop(std::chrono::milliseconds(3000)); }
+LidarSensor::~LidarSensor()
+{
+	if (!st_->stop) stop(std::chrono::milliseconds(3000));	// stopped already: do not wait twice
+}
 
 void LidarSensor::start()
 {
