@@ -5,9 +5,11 @@
  *  - Intel, ACES, Freiburg 079 (Radish CARMEN logs): Kümmerle et al. 2009
  *    relation metric, mean translational error.
  * Each test skips (with the reason) when its file is missing. */
+#include <gbaram_apps/GbaramConfig.h>
 #include <gbaram_apps/RelationsFile.h>
 #include <gbaram_apps/ScanSource.h>
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
@@ -43,6 +45,13 @@ constexpr double kAcesBoundM = 0.30;
 constexpr double kFr079BoundM = 0.10;
 constexpr double kAcesOdometryBoundM = 0.15;  // use_odometry = true
 constexpr double kIntelOdometryBoundM = 0.06;  // use_odometry = true
+// config/gbaram-slam-loops.ini (loop closure), no odometry, seed 1. Measured
+// over seeds 1, 2, 3: Intel 0.071 / 0.264 / 0.045, ACES 0.049 / 0.080 /
+// 0.046. Intel's bound is issue #4's gate (the published scan-matching
+// figure, 0.220 m), which seed 1 meets 3x over; ACES keeps 1.5x over its
+// worst seed.
+constexpr double kIntelLoopsBoundM = 0.22;
+constexpr double kAcesLoopsBoundM = 0.12;
 /** SENA ("one loop only") does NOT end where it started: its odometry
  * (76.4 m of path) puts the last pose 21.70 m and -106.7 deg from the
  * first, the scan matcher 18.97 m and -88.5 deg. So the test compares the
@@ -153,6 +162,28 @@ TEST(Datasets, AcesRelationsWithOdometry)
 	TGBARAMParams p;
 	p.builder.use_odometry = true;
 	checkRelations("aces.clf.gz", "aces.relations", p, kAcesOdometryBoundM, "ACES+odometry");
+}
+
+namespace
+{
+/** The shipped loop-closure configuration, read as gbaram-slam reads it. */
+TGBARAMParams loopsParams()
+{
+	const std::string file = gbaram_test::configDir() + "/gbaram-slam-loops.ini";
+	auto p = gbaram_apps::loadGbaramParams(mrpt::config::CConfigFile(file), file);
+	EXPECT_TRUE(p.loop.enabled);
+	return p;
+}
+}  // namespace
+
+TEST(Datasets, IntelRelationsWithLoopClosure)
+{
+	checkRelations("intel.clf.gz", "intel.relations", loopsParams(), kIntelLoopsBoundM, "Intel+loops");
+}
+
+TEST(Datasets, AcesRelationsWithLoopClosure)
+{
+	checkRelations("aces.clf.gz", "aces.relations", loopsParams(), kAcesLoopsBoundM, "ACES+loops");
 }
 
 TEST(Datasets, IntelRelationsWithOdometry)
