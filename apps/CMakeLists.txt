@@ -11,6 +11,7 @@ add_library(gbaram_apps STATIC
   common/src/HybridMap.cpp
   common/src/PlanApp.cpp
   common/src/GbaramConfig.cpp
+  common/src/StopSignals.cpp
   common/src/Percentile.cpp
   common/src/BenchSuite.cpp
   common/src/BenchRun.cpp

@@ -4,6 +4,7 @@
 #include <gbaram_apps/BenchProcess.h>
 #include <gbaram_apps/HybridMap.h>
 #include <gbaram_apps/RelationsFile.h>
+#include <gbaram_apps/StopSignals.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/RelationMetric.h>
 #include <mrpt_gbaram/TrajectoryError.h>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -29,8 +31,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::atomic<bool> g_stop{false};
-extern "C" void onBenchStop(int) { g_stop = true; }
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -256,7 +256,7 @@ void BenchApp::runLog(const BenchLog& log)
 	double lastBeat = steadySeconds();
 	while (done < plan.size())
 	{
-		if (g_stop)
+		if (StopSignals::requested())
 		{
 			for (auto& [i, ch] : active) killBenchChild(ch);
 			return;
@@ -345,31 +345,27 @@ void BenchApp::runLog(const BenchLog& log)
 int BenchApp::run()
 {
 	fs::create_directories(args_.out_dir);
-	g_stop = false;
-	auto oldInt = std::signal(SIGINT, onBenchStop);
-	auto oldTerm = std::signal(SIGTERM, onBenchStop);
+	std::optional<StopSignals> stopSignals(std::in_place);
 	try
 	{
 		for (const auto& log : suite_.logs)
 		{
-			if (g_stop) break;
+			if (StopSignals::requested()) break;
 			runLog(log);
 		}
 	}
 	catch (...)
 	{
-		std::signal(SIGINT, oldInt);
-		std::signal(SIGTERM, oldTerm);
+		stopSignals.reset();
 		throw;
 	}
-	std::signal(SIGINT, oldInt);
-	std::signal(SIGTERM, oldTerm);
+	stopSignals.reset();
 	writeTables();
 	std::printf(
 		"gbaram-bench %s: %zu runs%s\n  %s/results.md\n  %s/results.csv\n", MRPT_GBARAM_VERSION,
-		rows_.size(), g_stop ? " (INTERRUPTED)" : "", args_.out_dir.c_str(),
+		rows_.size(), StopSignals::requested() ? " (INTERRUPTED)" : "", args_.out_dir.c_str(),
 		args_.out_dir.c_str());
-	if (g_stop) return 130;
+	if (StopSignals::requested()) return 130;
 	return failed_ ? 1 : 0;
 }
 

@@ -1,10 +1,21 @@
 #include <gbaram_apps/GbaramConfig.h>
 #include <mrpt/core/bits_math.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace gbaram_apps
 {
+void readIniFile(const std::string& path, mrpt::config::CConfigFileMemory& ini)
+{
+	std::ifstream f(path);
+	if (!f) throw std::runtime_error("cannot open config '" + path + "': no such file");
+	std::stringstream ss;
+	ss << f.rdbuf();
+	ini.setContent(ss.str());
+}
+
 mrpt_gbaram::TGBARAMParams loadGbaramParams(
 	const mrpt::config::CConfigFileBase& ini, const std::string& iniName)
 {

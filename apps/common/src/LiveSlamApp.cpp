@@ -1,7 +1,9 @@
+#include <gbaram_apps/GbaramConfig.h>
 #include <gbaram_apps/HybridMap.h>
 #include <gbaram_apps/LidarSensor.h>
 #include <gbaram_apps/LinkWatchdog.h>
 #include <gbaram_apps/LiveSlamApp.h>
+#include <gbaram_apps/StopSignals.h>
 #include <gbaram_apps/LiveView.h>
 #include <gbaram_apps/MapCheckpoint.h>
 #include <gbaram_apps/AtomicFile.h>
@@ -12,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -29,8 +32,6 @@ using steady = std::chrono::steady_clock;
 
 namespace
 {
-std::atomic<bool> g_stop{false};
-extern "C" void onLiveSignal(int) { g_stop = true; }
 
 double secondsSince(steady::time_point t)
 {
@@ -73,22 +74,18 @@ bool LiveSlamApp::initialize(int argc, const char* const* argv)
 void LiveSlamApp::loadConfig()
 {
 	const std::string& cfg = args_.config_file;
-	std::ifstream f(cfg);
-	if (!f) throw std::runtime_error("cannot open config '" + cfg + "': no such file");
-	std::stringstream ss;
-	ss << f.rdbuf();
-	ini_.setContent(ss.str());
+	readIniFile(cfg, ini_);
 	for (const auto& w : warnUnknownKeys(ini_, cfg)) MRPT_LOG_WARN(w);
 	std::vector<std::string> keys;
 	ini_.getAllKeys("LIVE", keys);
 	for (const auto& k : keys)
 		if (!kLiveKeys.count(k)) MRPT_LOG_WARN(cfg + ": [LIVE] unknown key '" + k + "' (ignored)");
+	params_ = loadGbaramParams(ini_, cfg);  // as gbaram-slam reads it
+	if (args_.seed) params_.builder.seed = *args_.seed;
+	validateGbaramParams(params_, cfg);
 	try
 	{
-		params_.loadFromConfigFile(ini_);
 		opts_.loadFromConfigFile(ini_, "LIVE");
-		if (args_.seed) params_.builder.seed = *args_.seed;
-		params_.validate();
 	}
 	catch (const std::exception& e)
 	{
@@ -152,9 +149,7 @@ int LiveSlamApp::run()
 	std::unique_ptr<LiveView> view;
 	MapCheckpoint checkpoint(out_dir_);
 
-	g_stop = false;
-	auto oldInt = std::signal(SIGINT, onLiveSignal);
-	auto oldTerm = std::signal(SIGTERM, onLiveSignal);
+	std::optional<StopSignals> stopSignals(std::in_place);
 	const auto start = start_;
 	auto event = [&](const std::string& m, bool warn) {
 		char b[32];
@@ -198,8 +193,8 @@ int LiveSlamApp::run()
 		}
 		for (;;)
 		{
-			if (g_stop) stoppedBySignal = true;
-			if (g_stop || stop_requested_) break;
+			if (StopSignals::requested()) stoppedBySignal = true;
+			if (StopSignals::requested() || stop_requested_) break;
 			if (args_.duration_s && secondsSince(start) >= *args_.duration_s) break;
 			if (auto s = queue->pop(std::chrono::milliseconds(20))) process(*s);
 			received_ = sensor.stats().scans;
@@ -252,13 +247,11 @@ int LiveSlamApp::run()
 	}
 	catch (...)
 	{
-		std::signal(SIGINT, oldInt);
-		std::signal(SIGTERM, oldTerm);
+		stopSignals.reset();
 		sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
 		throw;
 	}
-	std::signal(SIGINT, oldInt);
-	std::signal(SIGTERM, oldTerm);
+	stopSignals.reset();
 	checkpoint.wait();
 	rec->sync();
 

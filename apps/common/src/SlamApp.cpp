@@ -1,12 +1,14 @@
 #include <gbaram_apps/GbaramConfig.h>
 #include <gbaram_apps/Percentile.h>
 #include <gbaram_apps/Progress.h>
+#include <gbaram_apps/StopSignals.h>
 #include <gbaram_apps/ScanSource.h>
 #include <gbaram_apps/SlamApp.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/version.h>
 
 #include <algorithm>
+#include <optional>
 #include <atomic>
 #include <cctype>
 #include <chrono>
@@ -24,8 +26,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::atomic<bool> g_stop{false};
-extern "C" void onStopSignal(int) { g_stop = true; }
 
 std::string lower(std::string s)
 {
@@ -201,11 +201,7 @@ bool SlamApp::initialize(int argc, const char* const* argv)
 void SlamApp::loadConfig()
 {
 	const std::string& cfg = args_.config_file;
-	std::ifstream f(cfg);
-	if (!f) throw std::runtime_error("cannot open config '" + cfg + "': no such file");
-	std::stringstream ss;
-	ss << f.rdbuf();
-	ini_.setContent(ss.str());
+	readIniFile(cfg, ini_);
 
 	config_warnings_ = warnUnknownKeys(ini_, cfg);
 	for (const auto& w : config_warnings_) MRPT_LOG_WARN(w);
@@ -255,9 +251,7 @@ int SlamApp::run()
 	MRPT_LOG_INFO_STREAM("Input: " << source->describe());
 	if (!args_.quiet) builder_->logOptions();
 
-	g_stop = false;
-	auto oldInt = std::signal(SIGINT, onStopSignal);
-	auto oldTerm = std::signal(SIGTERM, onStopSignal);
+	std::optional<StopSignals> stopSignals(std::in_place);
 
 	Progress progress(source->sizeHint(), !args_.quiet);
 	std::vector<double> scanMs;
@@ -267,7 +261,7 @@ int SlamApp::run()
 	const auto start = clock::now();
 	try
 	{
-		while (!g_stop && source->next(rec))
+		while (!StopSignals::requested() && source->next(rec))
 		{
 			if (read++ < rawlog_offset_) continue;
 			const auto t0 = clock::now();
@@ -284,12 +278,10 @@ int SlamApp::run()
 	}
 	catch (...)
 	{
-		std::signal(SIGINT, oldInt);
-		std::signal(SIGTERM, oldTerm);
+		stopSignals.reset();
 		throw;
 	}
-	std::signal(SIGINT, oldInt);
-	std::signal(SIGTERM, oldTerm);
+	stopSignals.reset();
 	progress.finish(read);
 	const double wall = std::chrono::duration<double>(clock::now() - start).count();
 
@@ -312,7 +304,7 @@ int SlamApp::run()
 	s.seed = params_.builder.seed;
 	s.odometry = params_.builder.use_odometry;
 	s.truncated = source->stats().truncated;
-	s.interrupted = g_stop;
+	s.interrupted = StopSignals::requested();
 	s.beams = builder_->beamCounts();
 	s.warnings = config_warnings_;
 	for (const auto& w : source->stats().warnings) s.warnings.push_back(w);

@@ -5,12 +5,17 @@
 #pragma once
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <string>
 
 namespace gbaram_apps
 {
+/** Reads the INI file `path` into `ini`. Throws std::runtime_error
+ * "cannot open config '<path>': no such file". */
+void readIniFile(const std::string& path, mrpt::config::CConfigFileMemory& ini);
+
 /** Loads the parameters from `ini` (sections GBARAM, GRID, SSGA, MATCHER,
  * LOOP_CLOSURE, TOPOLOGY, ARAM; [MappingApplication] insertionLinDistance
  * (m) and insertionAngDistance (deg)). Does not validate. Throws
