@@ -10,6 +10,7 @@ add_library(gbaram_apps STATIC
   common/src/SlamApp.cpp
   common/src/HybridMap.cpp
   common/src/PlanApp.cpp
+  common/src/ArgParse.cpp
   common/src/GbaramConfig.cpp
   common/src/StopSignals.cpp
   common/src/Percentile.cpp

@@ -1,5 +1,6 @@
 #include "LiveLagApp.h"
 
+#include <gbaram_apps/ArgParse.h>
 #include <gbaram_apps/AtomicFile.h>
 #include <gbaram_apps/LiveSlamApp.h>
 #include <gbaram_scip/ScanFeed.h>
@@ -25,19 +26,14 @@ bool LiveLagApp::initialize(int argc, const char* const* argv)
 		const std::string s = argv[i];
 		auto num = [&]() {
 			if (i + 1 >= argc) throw std::runtime_error("gbaram-live-lag: " + s + " needs a value");
-			const std::string v = argv[++i];
-			std::size_t used = 0;
-			double d = -1;
 			try
 			{
-				d = std::stod(v, &used);
+				return gbaram_apps::parsePositiveArg(argv[++i], s, "a number");
 			}
-			catch (const std::exception&)
+			catch (const std::invalid_argument& e)
 			{
+				throw std::runtime_error(std::string("gbaram-live-lag: ") + e.what());
 			}
-			if (used != v.size() || !(d > 0))
-				throw std::runtime_error("gbaram-live-lag: " + s + ": expected a number > 0, got '" + v + "'");
-			return d;
 		};
 		if (s == "-h" || s == "--help")
 		{

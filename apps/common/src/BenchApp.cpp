@@ -1,3 +1,4 @@
+#include <gbaram_apps/ArgParse.h>
 #include <gbaram_apps/AtomicFile.h>
 #include <gbaram_apps/BenchApp.h>
 #include <gbaram_apps/BenchPlots.h>
@@ -146,10 +147,10 @@ BenchArgs parseBenchArgs(int argc, const char* const* argv)
 		else if (s == "--jobs")
 		{
 			const std::string v = value(s);
-			if (v.empty() || v.size() > 2 || !std::all_of(v.begin(), v.end(), ::isdigit) ||
-				std::stoul(v) < 1)
-				throw std::invalid_argument("--jobs: expected an integer 1..99, got '" + v + "'");
-			a.jobs = static_cast<unsigned>(std::stoul(v));
+			const uint64_t n = parseUnsignedArg(v, s);
+			if (n < 1 || n > 64)
+				throw std::invalid_argument("--jobs: expected an integer 1..64, got '" + v + "'");
+			a.jobs = static_cast<unsigned>(n);
 		}
 		else if (!s.empty() && s[0] == '-')
 			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
@@ -251,6 +252,7 @@ void BenchApp::runLog(const BenchLog& log)
 	std::fflush(stdout);
 
 	std::vector<std::optional<BenchChildResult>> results(plan.size());
+	std::vector<mrpt_gbaram::RelationReport> reports(plan.size());
 	std::vector<std::pair<std::size_t, BenchChild>> active;
 	std::size_t next = 0, done = 0;
 	double lastBeat = steadySeconds();
@@ -278,8 +280,7 @@ void BenchApp::runLog(const BenchLog& log)
 			}
 			const std::size_t i = it->first;
 			results[i] = std::move(*res);
-			mrpt_gbaram::RelationReport rep;
-			rows_.push_back(scoreRun(log, plan[i], *results[i], rels, gt, &rep));
+			rows_.push_back(scoreRun(log, plan[i], *results[i], rels, gt, &reports[i]));
 			const auto& row = rows_.back();
 			failed_ = failed_ || row.status != "ok";
 			done++;
@@ -324,7 +325,7 @@ void BenchApp::runLog(const BenchLog& log)
 		trajs.push_back({plan[i].label, res.trajectory});
 		if (!rels.empty())
 		{
-			const auto rep = mrpt_gbaram::evaluateRelations(res.trajectory, rels);
+			const auto& rep = reports[i];
 			ErrorSeries s{plan[i].label, {}};
 			for (std::size_t k = 0; k < rep.per_relation_trans.size(); k++)
 				s.t_err.push_back({rep.per_relation_t2[k], rep.per_relation_trans[k]});

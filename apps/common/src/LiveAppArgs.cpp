@@ -1,3 +1,4 @@
+#include <gbaram_apps/ArgParse.h>
 #include <gbaram_apps/LiveAppArgs.h>
 
 #include <algorithm>
@@ -58,28 +59,9 @@ LiveAppArgs parseLiveArgs(int argc, const char* const* argv)
 		else if (s == "--quiet" || s == "-q") a.quiet = true;
 		else if (s == "--out") a.out_dir = value();
 		else if (s == "--seed")
-		{
-			const std::string v = value();
-			if (v.empty() || !std::all_of(v.begin(), v.end(), ::isdigit))
-				throw std::invalid_argument("--seed: expected a non-negative integer, got '" + v + "'");
-			a.seed = std::stoull(v);
-		}
+			a.seed = parseUnsignedArg(value(), s);
 		else if (s == "--duration")
-		{
-			const std::string v = value();
-			std::size_t used = 0;
-			double d = -1;
-			try
-			{
-				d = std::stod(v, &used);
-			}
-			catch (const std::exception&)
-			{
-			}
-			if (used != v.size() || !(d > 0))
-				throw std::invalid_argument("--duration: expected seconds > 0, got '" + v + "'");
-			a.duration_s = d;
-		}
+			a.duration_s = parsePositiveArg(value(), s, "seconds");
 		else if (!s.empty() && s[0] == '-')
 			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
 		else

@@ -1,3 +1,4 @@
+#include <gbaram_apps/ArgParse.h>
 #include <gbaram_apps/GbaramConfig.h>
 #include <gbaram_apps/Percentile.h>
 #include <gbaram_apps/Progress.h>
@@ -33,20 +34,6 @@ std::string lower(std::string s)
 		return static_cast<char>(std::tolower(c));
 	});
 	return s;
-}
-
-bool parseOnOff(const std::string& v, const std::string& opt)
-{
-	if (v == "on" || v == "true" || v == "1") return true;
-	if (v == "off" || v == "false" || v == "0") return false;
-	throw std::invalid_argument(opt + ": expected 'on' or 'off', got '" + v + "'");
-}
-
-uint64_t parseUnsigned(const std::string& v, const std::string& opt)
-{
-	if (v.empty() || !std::all_of(v.begin(), v.end(), ::isdigit))
-		throw std::invalid_argument(opt + ": expected a non-negative integer, got '" + v + "'");
-	return std::stoull(v);
 }
 
 // [MappingApplication] keys this app uses.
@@ -117,11 +104,11 @@ SlamAppArgs parseSlamArgs(int argc, const char* const* argv)
 		else if (s == "--out")
 			a.out_dir = value(s);
 		else if (s == "--seed")
-			a.seed = parseUnsigned(value(s), s);
+			a.seed = parseUnsignedArg(value(s), s);
 		else if (s == "--odometry")
-			a.odometry = parseOnOff(value(s), s);
+			a.odometry = parseOnOffArg(value(s), s);
 		else if (s == "--max-scans")
-			a.max_scans = parseUnsigned(value(s), s);
+			a.max_scans = parseUnsignedArg(value(s), s);
 		else if (!s.empty() && s[0] == '-')
 			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
 		else
