@@ -42,7 +42,7 @@ install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(GBARAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(gbaram-bench gbaram-bench/main.cpp gbaram-bench/micro.cpp)
-  target_link_libraries(gbaram-bench PRIVATE gbaram_apps benchmark::benchmark gbaram_warnings)
+  target_link_libraries(gbaram-bench PRIVATE gbaram_apps mrpt_gbaram_internal benchmark::benchmark gbaram_warnings)
   install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -2,31 +2,34 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/mrpt_gbaram/version.h @ONLY)
 
 add_library(mrpt_gbaram
-  src/GridValues.cpp
-  src/ScanBeams.cpp
-  src/TableIUpdate.cpp
-  src/MatchField.cpp
-  src/GridMapper.cpp
-  src/Fitness.cpp
-  src/SSGA.cpp
-  src/ScanMatcher.cpp
-  src/MotionPrior.cpp
+  src/metric/GridValues.cpp
+  src/metric/ScanBeams.cpp
+  src/metric/TableIUpdate.cpp
+  src/metric/MatchField.cpp
+  src/metric/GridMapper.cpp
+  src/metric/Fitness.cpp
+  src/metric/SSGA.cpp
+  src/metric/ScanMatcher.cpp
+  src/metric/MotionPrior.cpp
   src/CSSGAMatcher.cpp
-  src/LoopCloser.cpp
-  src/MapImage.cpp
+  src/metric/LoopCloser.cpp
+  src/eval/MapImage.cpp
   src/CMetricMapBuilderGBARAM.cpp
-  src/RelationMetric.cpp
-  src/TrajectoryError.cpp
-  src/BayesianARAM.cpp
-  src/ARAMChannels.cpp
-  src/TopologicalMap.cpp
-  src/PlaceLayer.cpp
+  src/eval/RelationMetric.cpp
+  src/eval/TrajectoryError.cpp
+  src/topology/BayesianARAM.cpp
+  src/topology/ARAMChannels.cpp
+  src/topology/TopologicalMap.cpp
+  src/topology/PlaceLayer.cpp
 )
 add_library(mrpt_gbaram::mrpt_gbaram ALIAS mrpt_gbaram)
 target_include_directories(mrpt_gbaram PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Internal headers (kernels: fitness, grid values, Table I, match field) live
+# beside the sources under src/ and are not installed.
+target_include_directories(mrpt_gbaram PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrpt_gbaram
   PUBLIC mrpt::slam mrpt::graphslam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph
   PRIVATE $<BUILD_INTERFACE:gbaram_warnings>)
@@ -40,3 +43,8 @@ install(TARGETS mrpt_gbaram EXPORT mrpt_gbaramTargets
 install(DIRECTORY include/mrpt_gbaram DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrpt_gbaram/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrpt_gbaram)
+
+# The project's own tests and microbenchmarks reach the internal kernels.
+add_library(mrpt_gbaram_internal INTERFACE)
+target_include_directories(mrpt_gbaram_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mrpt_gbaram_internal INTERFACE mrpt_gbaram)

@@ -6,7 +6,7 @@ add_library(gbaram_test_support STATIC
   support/TestData.cpp
 )
 target_include_directories(gbaram_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(gbaram_test_support PUBLIC gbaram_apps GTest::gtest PRIVATE gbaram_warnings)
+target_link_libraries(gbaram_test_support PUBLIC gbaram_apps mrpt_gbaram_internal GTest::gtest PRIVATE gbaram_warnings)
 target_compile_definitions(gbaram_test_support PUBLIC
   GBARAM_SHARED_DIR="${GBARAM_SHARED_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -3,8 +3,8 @@
  * hand (in the comments) or by a direct, plain-arithmetic computation. */
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt_gbaram/ARAMChannels.h>
-#include <mrpt_gbaram/BayesianARAM.h>
+#include <mrpt_gbaram/topology/ARAMChannels.h>
+#include <mrpt_gbaram/topology/BayesianARAM.h>
 
 #include <cmath>
 #include <functional>

@@ -15,8 +15,8 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <SimWorld.h>
 #include <TestData.h>

@@ -13,7 +13,7 @@
 #include <mrpt/core/Clock.h>
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/RelationMetric.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
 
 #include <TestData.h>
 

@@ -1,8 +1,8 @@
 /* Relation metric (Kümmerle 2009) and absolute trajectory error, checked
  * against answers worked out by hand. */
 #include <gtest/gtest.h>
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt_gbaram/Fitness.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/GridValues.h>
-#include <mrpt_gbaram/MatchField.h>
-#include <mrpt_gbaram/ScanBeams.h>
+#include "metric/Fitness.h"
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include "metric/GridValues.h"
+#include "metric/MatchField.h"
+#include <mrpt_gbaram/metric/ScanBeams.h>
 
 #include <cmath>
 #include <random>

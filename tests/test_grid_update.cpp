@@ -4,10 +4,11 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/GridValues.h>
-#include <mrpt_gbaram/ScanBeams.h>
-#include <mrpt_gbaram/TableIUpdate.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include "metric/GridValues.h"
+#include "metric/MatchField.h"
+#include <mrpt_gbaram/metric/ScanBeams.h>
+#include "metric/TableIUpdate.h"
 
 #include <cmath>
 #include <limits>

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/MapImage.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <SimWorld.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <cmath>
 #include <sstream>

@@ -1,7 +1,7 @@
 /* Relations / ground-truth / trajectory.txt files (gbaram_apps). */
 #include <gbaram_apps/RelationsFile.h>
 #include <gtest/gtest.h>
-#include <mrpt_gbaram/RelationMetric.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/math/wrap2pi.h>
-#include <mrpt_gbaram/RelationMetric.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
 
 #include <SimWorld.h>
 #include <TestData.h>

@@ -15,7 +15,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <TestData.h>
 #include <signal.h>

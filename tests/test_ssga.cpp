@@ -5,10 +5,11 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/wrap2pi.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/SSGA.h>
-#include <mrpt_gbaram/ScanBeams.h>
-#include <mrpt_gbaram/ScanMatcher.h>
+#include "metric/MatchField.h"
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/SSGA.h>
+#include <mrpt_gbaram/metric/ScanBeams.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
 /* TopologicalMap: places and edges, GraphML/DOT, A* (mrpt_gbaram). */
 #include <gtest/gtest.h>
-#include <mrpt_gbaram/TopologicalMap.h>
+#include <mrpt_gbaram/topology/TopologicalMap.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 

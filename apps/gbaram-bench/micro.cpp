@@ -4,11 +4,11 @@
 #include <benchmark/benchmark.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt_gbaram/ARAMChannels.h>
-#include <mrpt_gbaram/BayesianARAM.h>
-#include <mrpt_gbaram/Fitness.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/ScanMatcher.h>
+#include <mrpt_gbaram/topology/ARAMChannels.h>
+#include <mrpt_gbaram/topology/BayesianARAM.h>
+#include "metric/Fitness.h"
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
 
 #include "micro.h"
 

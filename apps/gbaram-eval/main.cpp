@@ -1,8 +1,8 @@
 // gbaram-eval: scores a trajectory.txt against Kümmerle relations or a
 // ground-truth path (timestamp x y phi).
 #include <gbaram_apps/RelationsFile.h>
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <cstdio>
 #include <exception>

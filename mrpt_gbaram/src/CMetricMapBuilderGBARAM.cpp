@@ -8,7 +8,7 @@
 #include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <cctype>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <gbaram_scip/ScanFeed.h>
 #include <gbaram_scip/ScipEmulator.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <chrono>
 #include <filesystem>

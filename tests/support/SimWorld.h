@@ -14,7 +14,7 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <cstdint>
 #include <vector>

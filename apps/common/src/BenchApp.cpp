@@ -7,8 +7,8 @@
 #include <gbaram_apps/RelationsFile.h>
 #include <gbaram_apps/StopSignals.h>
 #include <mrpt/system/datetime.h>
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/TrajectoryError.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
 #include <mrpt_gbaram/version.h>
 
 #include <unistd.h>

@@ -1,6 +1,6 @@
 #include <gbaram_apps/BenchPlots.h>
 #include <gbaram_apps/Percentile.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <algorithm>
 #include <cmath>

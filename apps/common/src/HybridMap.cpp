@@ -5,7 +5,7 @@
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <cerrno>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include <gbaram_apps/LiveView.h>
 #include <mrpt/gui/CDisplayWindow.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <cstdlib>
 #include <filesystem>

@@ -4,7 +4,7 @@
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <cstdio>
 #include <filesystem>

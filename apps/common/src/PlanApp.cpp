@@ -1,6 +1,6 @@
 /* gbaram_apps — gbaram-plan. See PlanApp.h. */
 #include <gbaram_apps/PlanApp.h>
-#include <mrpt_gbaram/MapImage.h>
+#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <algorithm>
 #include <cerrno>

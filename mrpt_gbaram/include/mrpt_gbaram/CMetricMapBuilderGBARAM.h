@@ -10,12 +10,12 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/slam/CMetricMapBuilder.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/LoopCloser.h>
-#include <mrpt_gbaram/PlaceLayer.h>
-#include <mrpt_gbaram/MotionPrior.h>
-#include <mrpt_gbaram/ScanMatcher.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/LoopCloser.h>
+#include <mrpt_gbaram/topology/PlaceLayer.h>
+#include <mrpt_gbaram/metric/MotionPrior.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <cstdint>
 #include <optional>

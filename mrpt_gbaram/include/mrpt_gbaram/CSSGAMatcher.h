@@ -11,8 +11,8 @@
 #pragma once
 
 #include <mrpt/slam/CMetricMapsAlignmentAlgorithm.h>
-#include <mrpt_gbaram/GridMapper.h>
-#include <mrpt_gbaram/ScanMatcher.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
 
 #include <cstdint>
 

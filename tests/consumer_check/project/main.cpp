@@ -1,7 +1,7 @@
 /* Consumer of an installed mrpt_gbaram: the headers must be found, the
  * library must link, and one trivial evaluation must give a zero error. */
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/version.h>
 
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <mrpt/img/CImage.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <string>
 #include <utility>

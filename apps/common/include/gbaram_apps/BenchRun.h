@@ -9,7 +9,7 @@
 
 #include <gbaram_apps/ScanSource.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -17,8 +17,8 @@
 
 #include <mrpt/img/CImage.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt_gbaram/TopologicalMap.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/topology/TopologicalMap.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <string>
 #include <vector>

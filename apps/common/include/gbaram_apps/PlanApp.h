@@ -12,7 +12,7 @@
 #include <gbaram_apps/HybridMap.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/math/TPoint2D.h>
-#include <mrpt_gbaram/TopologicalMap.h>
+#include <mrpt_gbaram/topology/TopologicalMap.h>
 
 #include <iostream>
 #include <optional>

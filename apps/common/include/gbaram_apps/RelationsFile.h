@@ -8,8 +8,8 @@
  * "<file>: cannot open file" if the file cannot be read. */
 #pragma once
 
-#include <mrpt_gbaram/RelationMetric.h>
-#include <mrpt_gbaram/Trajectory.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <ostream>
 #include <string>

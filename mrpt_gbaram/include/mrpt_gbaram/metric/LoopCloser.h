@@ -1,0 +1,128 @@
+/* mrpt_gbaram — global consistency: a pose graph of keyframes with loop
+ * closures found by the SSGA.
+ *
+ * Scan-to-map matching drifts; when the robot comes back to a place mapped
+ * long ago, the old walls and the drifted new ones disagree and the match
+ * slips. Each new keyframe is therefore also matched (wide SSGA search)
+ * against a submap made of an old keyframe and its neighbours; an accepted
+ * match adds a loop edge, the graph is optimized with MRPT's sparse
+ * Levenberg-Marquardt (mrpt::graphslam::optimize_graph_spa_levmarq), and the
+ * caller re-builds the grid from the corrected keyframes. The paper lists
+ * loop closing as future work; this is that extension. */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/graphs/CNetworkOfPoses.h>
+#include <mrpt/math/TPose2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/ScanBeams.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
+
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace mrpt_gbaram
+{
+/** Loop-closure options. INI section [LOOP_CLOSURE]; angles in degrees in
+ * the file. */
+struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
+{
+	bool enabled = false;  //!< on in config/gbaram-slam-loops.ini (see docs/BENCHMARKS.md)
+	/** Candidates are at least this many keyframes older than the new one. */
+	unsigned min_keyframe_gap = 30;
+	/** ... and within this distance of its current estimate [m]. */
+	double search_radius = 4.0;
+	/** A candidate's submap holds it and this many keyframes on each side. */
+	unsigned submap_keyframes = 5;
+	/** Accept a loop match scoring at least this (fitness / beams). */
+	double min_score = 0.75;
+	/** ... whose translation is constrained in both directions (see
+	 * ScanMatcher::translationConditioning): rejects corridor matches. */
+	double min_conditioning = 0.3;
+	/** ... whose correction (matched vs estimated position) is at most
+	 * 0.1 m + this fraction of the path driven since the old keyframe: the
+	 * front end cannot have drifted more (0: no limit). */
+	double max_drift_ratio = 0;
+	/** ... and confirmed by the next keyframe's match: both corrections
+	 * (matched (-) estimated) agree within these [m], [rad]. */
+	double confirm_xy = 0.3;
+	double confirm_phi = mrpt::DEG2RAD(3.0);
+	/** Spread of the loop search around the current estimate [m], [rad]. */
+	double search_sigma_xy = 0.5;
+	double search_sigma_phi = mrpt::DEG2RAD(5.0);
+	/** Edge uncertainties: consecutive keyframes (front end) and loops. */
+	double odom_sigma_xy = 0.05;
+	double odom_sigma_phi = mrpt::DEG2RAD(1.0);
+	double loop_sigma_xy = 0.05;
+	double loop_sigma_phi = mrpt::DEG2RAD(1.0);
+	/** Re-build the grid when the optimization moved a keyframe this far [m]. */
+	double rebuild_min_correction = 0.05;
+	/** A re-built grid holds keyframes only (fewer hits per wall cell than
+	 * the front end's insertions): its match field stamps cells from this
+	 * paper value on. */
+	double rebuild_field_min_value = 0.25;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void validate() const;
+};
+
+/** A keyframe: a scan and the pose it was taken at. */
+struct Keyframe
+{
+	double t = 0;
+	mrpt::math::TPose2D pose;
+	ScanBeams beams;
+	mrpt::obs::CObservation2DRangeScan::Ptr scan;
+};
+
+class LoopCloser
+{
+   public:
+	struct Result
+	{
+		bool tried = false;	 //!< a candidate was matched
+		bool closed = false;  //!< a loop edge was added
+		double score = 0;  //!< of the loop match
+		double conditioning = 0;  //!< of the loop match
+		double max_correction = 0;	//!< largest keyframe move by the optimizer [m]
+		std::size_t candidate = 0;
+	};
+
+	void setOptions(
+		const TLoopClosureOptions& o, const TGridOptions& grid, const TSSGAOptions& ga,
+		const TMatcherOptions& m);
+	void clear();
+
+	/** Call after appending keyframe k = kfs.size() - 1. Adds its graph
+	 * node and front-end edge, looks for a loop, and on success optimizes
+	 * and writes the corrected poses back into `kfs`. */
+	Result addKeyframe(std::vector<Keyframe>& kfs, std::mt19937_64& rng, bool search = true);
+
+	std::size_t loopClosures() const { return closures_; }
+	const mrpt::graphs::CNetworkOfPoses2DInf& graph() const { return graph_; }
+
+   private:
+	mrpt::poses::CPosePDFGaussianInf edge(
+		const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
+		double sphi) const;
+
+	TLoopClosureOptions opts_;
+	TGridOptions grid_;
+	ScanMatcher matcher_;
+	mrpt::graphs::CNetworkOfPoses2DInf graph_;
+	std::size_t closures_ = 0;
+	/** A match waiting for confirmation by the next keyframe. */
+	struct Pending
+	{
+		std::size_t k = 0, j = 0;
+		mrpt::math::TPose2D matched, estimated;
+	};
+	std::optional<Pending> pending_;
+};
+
+}  // namespace mrpt_gbaram

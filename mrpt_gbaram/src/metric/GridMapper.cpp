@@ -1,0 +1,243 @@
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/poses/CPose3D.h>
+#include "metric/Fitness.h"
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include "metric/GridValues.h"
+#include "metric/MatchField.h"
+#include "metric/TableIUpdate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mrpt_gbaram
+{
+void TGridOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	resolution = c.read_double(s, "resolution", resolution);
+	const std::string gu = c.read_string(
+		s, "grid_update", grid_update == GridUpdateMode::Bayes ? "bayes" : "table1");
+	if (gu == "bayes")
+		grid_update = GridUpdateMode::Bayes;
+	else if (gu == "table1")
+		grid_update = GridUpdateMode::TableI;
+	else
+		throw std::invalid_argument(
+			"[" + s + "] grid_update: '" + gu + "' is not 'table1' or 'bayes'");
+	alpha_res = c.read_double(s, "alpha_res", alpha_res);
+	const std::string fm = c.read_string(
+		s, "fitness", fitness == FitnessMode::Field ? "field" : "paper");
+	if (fm == "field")
+		fitness = FitnessMode::Field;
+	else if (fm == "paper")
+		fitness = FitnessMode::Paper;
+	else
+		throw std::invalid_argument(
+			"[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
+	field_sigma = c.read_double(s, "field_sigma", field_sigma);
+	field_min_value = c.read_double(s, "field_min_value", field_min_value);
+	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
+	field_rebuild_every = c.read_uint64_t(s, "field_rebuild_every", field_rebuild_every);
+	max_insert_range = c.read_double(s, "max_insert_range", max_insert_range);
+	occupancy_certainty =
+		c.read_double(s, "occupancy_certainty", occupancy_certainty);
+	min_range = c.read_double(s, "min_range", min_range);
+	validate();
+}
+
+void TGridOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(s, "resolution", resolution, np, vp, "Grid cell size [m]");
+	c.write(s, "grid_update",
+			std::string(grid_update == GridUpdateMode::Bayes ? "bayes" : "table1"),
+			np, vp, "table1 (paper, Algorithm 1) | bayes (MRPT log-odds)");
+	c.write(s, "alpha_res", alpha_res, np, vp,
+			"Algorithm 1 samples per metre (0: 1/resolution)");
+	c.write(s, "fitness",
+			std::string(fitness == FitnessMode::Field ? "field" : "paper"), np, vp,
+			"paper (eq. 6 on cell values) | field (eq. 6 on smoothed field)");
+	c.write(s, "field_sigma", field_sigma, np, vp, "Match field Gaussian std [m]");
+	c.write(s, "field_min_value", field_min_value, np, vp,
+			"Paper value at which a cell stamps the match field (0,1]");
+	c.write(s, "field_weighted", field_weighted, np, vp,
+			"Stamp the field scaled by the cell's occupancy (true) or flat (false)");
+	c.write(s, "field_rebuild_every", field_rebuild_every, np, vp,
+			"Rebuild the match field from the grid every N insertions (0: never)");
+	c.write(s, "max_insert_range", max_insert_range, np, vp,
+			"bayes: beams inserted up to this range [m]");
+	c.write(s, "occupancy_certainty", occupancy_certainty, np, vp,
+			"bayes: MRPT maxOccupancyUpdateCertainty (0.5,1)");
+	c.write(s, "min_range", min_range, np, vp, "Shorter beams ignored [m]");
+}
+
+void TGridOptions::validate() const
+{
+	auto bad = [](const char* key, const std::string& why) {
+		throw std::invalid_argument(std::string("[GRID] ") + key + ": " + why);
+	};
+	if (!(resolution > 0 && resolution <= 5)) bad("resolution", "must be in (0, 5] m");
+	if (!(alpha_res >= 0)) bad("alpha_res", "must be >= 0");
+	if (!(field_sigma > 0 && field_sigma <= 2)) bad("field_sigma", "must be in (0, 2] m");
+	if (!(field_min_value > 0 && field_min_value <= 1))
+		bad("field_min_value", "must be in (0, 1]");
+	if (!(max_insert_range > 0)) bad("max_insert_range", "must be > 0");
+	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
+		bad("occupancy_certainty", "must be in (0.5, 1)");
+	if (!(min_range >= 0)) bad("min_range", "must be >= 0");
+}
+
+mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
+	const mrpt::obs::CObservation2DRangeScan& scan, double min_range)
+{
+	mrpt::obs::CObservation2DRangeScan c = scan;
+	// MRPT 2.5's COccupancyGridMap2D::insertObservation() spaces the N beams
+	// aperture / N apart from -aperture / 2, while getScanAngle(), the
+	// simulator and every driver use aperture / (N - 1). Uncorrected, each
+	// inserted scan is squeezed by one beam step and the matcher turns a
+	// little every scan (measured: -0.07 deg per scan). Widen the aperture
+	// and turn the sensor so that MRPT draws every beam where it really is.
+	const std::size_t n = c.getScanSize();
+	if (n >= 2)
+	{
+		const double step = c.aperture / static_cast<double>(n - 1);
+		c.aperture = static_cast<float>(step * static_cast<double>(n));
+		const double shift = (c.rightToLeft ? 0.5 : -0.5) * step;
+		auto sp = c.sensorPose;
+		sp.setYawPitchRoll(sp.yaw() + shift, sp.pitch(), sp.roll());
+		c.sensorPose = sp;
+	}
+	// MRPT's insertion trusts the validity flags: mark every beam that
+	// makeScanBeams() drops (NaN, <= 0, shorter than min_range) invalid.
+	for (std::size_t i = 0; i < n; i++)
+	{
+		const float r = c.getScanRange(i);
+		if (!std::isfinite(r) || r <= 0.0f || r < static_cast<float>(min_range))
+			c.setScanRangeValidity(i, false);
+	}
+	return c;
+}
+
+GridMapper::GridMapper(const TGridOptions& o) : opts_(o) { clear(); }
+GridMapper::~GridMapper() = default;
+GridMapper::GridMapper(GridMapper&&) noexcept = default;
+GridMapper& GridMapper::operator=(GridMapper&&) noexcept = default;
+GridMapper::GridMapper(const GridMapper& o)
+	: opts_(o.opts_),
+	  grid_(o.grid_),
+	  field_(std::make_unique<MatchField>(*o.field_)),
+	  inserted_(o.inserted_)
+{
+}
+GridMapper& GridMapper::operator=(const GridMapper& o)
+{
+	if (this != &o) *this = GridMapper(o);
+	return *this;
+}
+
+void GridMapper::rebuildField(float min_value) { field_->rebuildFrom(*grid_, min_value); }
+
+void GridMapper::setOptions(const TGridOptions& o)
+{
+	o.validate();
+	opts_ = o;
+	clear();
+}
+
+void GridMapper::clear()
+{
+	const float r = static_cast<float>(opts_.resolution);
+	grid_ = mrpt::maps::COccupancyGridMap2D::Create(-5.0f, 5.0f, -5.0f, 5.0f, r);
+	auto& io = grid_->insertionOptions;
+	io.maxDistanceInsertion = static_cast<float>(opts_.max_insert_range);
+	io.maxOccupancyUpdateCertainty = static_cast<float>(opts_.occupancy_certainty);
+	io.considerInvalidRangesAsFreeSpace = false;
+	field_ = std::make_unique<MatchField>(opts_.field_sigma);
+	field_->syncGeometry(*grid_);
+	inserted_ = 0;
+}
+
+void GridMapper::setGrid(const mrpt::maps::COccupancyGridMap2D& g)
+{
+	const auto io = grid_->insertionOptions;
+	grid_ = mrpt::maps::COccupancyGridMap2D::Create(g);
+	grid_->insertionOptions = io;
+	field_ = std::make_unique<MatchField>(opts_.field_sigma);
+	field_->rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
+}
+
+void GridMapper::insert(
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams,
+	const mrpt::math::TPose2D& pose)
+{
+	if (opts_.grid_update == GridUpdateMode::TableI)
+	{
+		const double ar =
+			opts_.alpha_res > 0 ? opts_.alpha_res : 1.0 / opts_.resolution;
+		insertScanTableI(*grid_, beams, pose, ar);
+	}
+	else
+	{
+		grid_->insertObservation(mrptInsertionCopy(scan, opts_.min_range), mrpt::poses::CPose3D(pose));
+	}
+	inserted_++;
+	if (opts_.field_rebuild_every > 0 && inserted_ % opts_.field_rebuild_every == 0)
+		field_->rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
+	else
+	{
+		field_->syncGeometry(*grid_);
+		stampEndpoints(beams, pose);
+	}
+}
+
+void GridMapper::stampEndpoints(const ScanBeams& b, const mrpt::math::TPose2D& p)
+{
+	const auto& lut = RawCellTables::instance();
+	const double c = std::cos(p.phi), s = std::sin(p.phi);
+	const float minV = static_cast<float>(opts_.field_min_value);
+	for (std::size_t i = 0; i < b.size(); i++)
+	{
+		const double wx = p.x + c * b.x[i] - s * b.y[i];
+		const double wy = p.y + s * b.x[i] + c * b.y[i];
+		const int cx = grid_->x2idx(wx), cy = grid_->y2idx(wy);
+		if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid_->getSizeX()) ||
+			cy >= static_cast<int>(grid_->getSizeY()))
+			continue;
+		if (const float v = lut.paper(grid_->getRow(cy)[cx]); v >= minV)
+			field_->stamp(cx, cy, opts_.field_weighted ? v : 1.0f);
+	}
+}
+
+double GridMapper::fitness(const ScanBeams& b, const mrpt::math::TPose2D& p) const
+{
+	return opts_.fitness == FitnessMode::Field ? fitnessField(*field_, b, p)
+											   : fitnessPaper(*grid_, b, p);
+}
+
+double GridMapper::fitnessWithGradient(
+	const ScanBeams& b, const mrpt::math::TPose2D& p, double grad[3]) const
+{
+	return fitnessFieldWithGradient(*field_, b, p, grad);
+}
+
+GridMapper makePointsReference(
+	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts,
+	float margin)
+{
+	ASSERTMSG_(n > 0, "makePointsReference: no points");
+	const auto [x0, x1] = std::minmax_element(xs, xs + n);
+	const auto [y0, y1] = std::minmax_element(ys, ys + n);
+	mrpt::maps::COccupancyGridMap2D g(
+		*x0 - margin, *x1 + margin, *y0 - margin, *y1 + margin,
+		static_cast<float>(opts.resolution));
+	for (std::size_t i = 0; i < n; i++)
+		g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
+	GridMapper ref(opts);
+	ref.setGrid(g);
+	return ref;
+}
+
+}  // namespace mrpt_gbaram

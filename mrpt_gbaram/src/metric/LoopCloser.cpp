@@ -1,0 +1,250 @@
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/graphslam/levmarq.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPosePDFGaussianInf.h>
+#include <mrpt_gbaram/metric/LoopCloser.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mrpt_gbaram
+{
+void TLoopClosureOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	enabled = c.read_bool(s, "enabled", enabled);
+	min_keyframe_gap = c.read_uint64_t(s, "min_keyframe_gap", min_keyframe_gap);
+	search_radius = c.read_double(s, "search_radius", search_radius);
+	submap_keyframes = c.read_uint64_t(s, "submap_keyframes", submap_keyframes);
+	min_score = c.read_double(s, "min_score", min_score);
+	min_conditioning = c.read_double(s, "min_conditioning", min_conditioning);
+	max_drift_ratio = c.read_double(s, "max_drift_ratio", max_drift_ratio);
+	confirm_xy = c.read_double(s, "confirm_xy", confirm_xy);
+	confirm_phi =
+		mrpt::DEG2RAD(c.read_double(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
+	search_sigma_xy = c.read_double(s, "search_sigma_xy", search_sigma_xy);
+	search_sigma_phi = mrpt::DEG2RAD(
+		c.read_double(s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi)));
+	odom_sigma_xy = c.read_double(s, "odom_sigma_xy", odom_sigma_xy);
+	odom_sigma_phi = mrpt::DEG2RAD(
+		c.read_double(s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi)));
+	loop_sigma_xy = c.read_double(s, "loop_sigma_xy", loop_sigma_xy);
+	loop_sigma_phi = mrpt::DEG2RAD(
+		c.read_double(s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
+	rebuild_min_correction =
+		c.read_double(s, "rebuild_min_correction", rebuild_min_correction);
+	rebuild_field_min_value =
+		c.read_double(s, "rebuild_field_min_value", rebuild_field_min_value);
+	validate();
+}
+
+void TLoopClosureOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(s, "enabled", enabled, np, vp, "Pose graph with loop closures (false: front end only)");
+	c.write(s, "min_keyframe_gap", min_keyframe_gap, np, vp,
+			"Loop candidates are at least this many keyframes old");
+	c.write(s, "search_radius", search_radius, np, vp,
+			"... and within this distance of the current estimate [m]");
+	c.write(s, "submap_keyframes", submap_keyframes, np, vp,
+			"Keyframes on each side of a candidate in its submap");
+	c.write(s, "min_score", min_score, np, vp,
+			"Accept a loop match at this fitness/beams on the submap [0,1]");
+	c.write(s, "min_conditioning", min_conditioning, np, vp,
+			"... constrained in both directions (eigenvalue ratio) [0,1]");
+	c.write(s, "max_drift_ratio", max_drift_ratio, np, vp,
+			"... correcting at most 0.1 m + this x the path since the old keyframe (0: no limit)");
+	c.write(s, "confirm_xy", confirm_xy, np, vp,
+			"... confirmed by the next keyframe within this [m]");
+	c.write(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi), np, vp,
+			"... and this [deg]");
+	c.write(s, "search_sigma_xy", search_sigma_xy, np, vp,
+			"Loop search: initial population spread [m]");
+	c.write(s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi), np, vp,
+			"Loop search: initial population spread [deg]");
+	c.write(s, "odom_sigma_xy", odom_sigma_xy, np, vp,
+			"Std of a consecutive-keyframe edge, translation [m]");
+	c.write(s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi), np, vp,
+			"Std of a consecutive-keyframe edge, rotation [deg]");
+	c.write(s, "loop_sigma_xy", loop_sigma_xy, np, vp, "Std of a loop edge, translation [m]");
+	c.write(s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi), np, vp,
+			"Std of a loop edge, rotation [deg]");
+	c.write(s, "rebuild_min_correction", rebuild_min_correction, np, vp,
+			"Re-build the grid when a keyframe moved this far [m]");
+	c.write(s, "rebuild_field_min_value", rebuild_field_min_value, np, vp,
+			"Re-built grid: paper value at which a cell stamps the field (0,1]");
+}
+
+void TLoopClosureOptions::validate() const
+{
+	auto bad = [](const char* key, const std::string& why) {
+		throw std::invalid_argument(std::string("[LOOP_CLOSURE] ") + key + ": " + why);
+	};
+	if (min_keyframe_gap < 2) bad("min_keyframe_gap", "must be >= 2");
+	if (!(search_radius > 0)) bad("search_radius", "must be > 0");
+	if (!(min_score > 0 && min_score <= 1)) bad("min_score", "must be in (0, 1]");
+	if (!(min_conditioning >= 0 && min_conditioning <= 1))
+		bad("min_conditioning", "must be in [0, 1]");
+	if (!(max_drift_ratio >= 0)) bad("max_drift_ratio", "must be >= 0");
+	if (!(confirm_xy > 0)) bad("confirm_xy", "must be > 0");
+	if (!(confirm_phi > 0)) bad("confirm_phi_deg", "must be > 0");
+	if (!(search_sigma_xy >= 0)) bad("search_sigma_xy", "must be >= 0");
+	if (!(search_sigma_phi >= 0)) bad("search_sigma_phi_deg", "must be >= 0");
+	if (!(odom_sigma_xy > 0)) bad("odom_sigma_xy", "must be > 0");
+	if (!(odom_sigma_phi > 0)) bad("odom_sigma_phi_deg", "must be > 0");
+	if (!(loop_sigma_xy > 0)) bad("loop_sigma_xy", "must be > 0");
+	if (!(loop_sigma_phi > 0)) bad("loop_sigma_phi_deg", "must be > 0");
+	if (!(rebuild_min_correction >= 0)) bad("rebuild_min_correction", "must be >= 0");
+	if (!(rebuild_field_min_value > 0 && rebuild_field_min_value <= 1))
+		bad("rebuild_field_min_value", "must be in (0, 1]");
+}
+
+void LoopCloser::setOptions(
+	const TLoopClosureOptions& o, const TGridOptions& grid, const TSSGAOptions& ga,
+	const TMatcherOptions& m)
+{
+	opts_ = o;
+	grid_ = grid;
+	// The loop search is the front end's SSGA, wider and with a larger
+	// budget: the drift to undo can be a metre or more.
+	TSSGAOptions wide = ga;
+	wide.population = std::max(ga.population, 150u);
+	wide.max_offspring = std::max(ga.max_offspring, 3000u);
+	wide.stall_generations = std::max(ga.stall_generations, 40u);
+	wide.init_sigma_xy = o.search_sigma_xy;
+	wide.init_sigma_phi = o.search_sigma_phi;
+	TMatcherOptions mm = m;
+	mm.recovery_score = 0;
+	mm.prior_weight_xy = mm.prior_weight_phi = 0;
+	mm.odometry_prior_weight_xy = mm.odometry_prior_weight_phi = 0;
+	mm.refine = true;
+	matcher_.setOptions(wide, mm);
+	clear();
+}
+
+void LoopCloser::clear()
+{
+	graph_.clear();
+	graph_.root = 0;
+	closures_ = 0;
+	pending_.reset();
+}
+
+mrpt::poses::CPosePDFGaussianInf LoopCloser::edge(
+	const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
+	double sphi) const
+{
+	mrpt::poses::CPosePDFGaussianInf e;
+	e.mean = mrpt::poses::CPose2D(to) - mrpt::poses::CPose2D(from);
+	e.cov_inv.setZero();
+	e.cov_inv(0, 0) = e.cov_inv(1, 1) = 1.0 / (sxy * sxy);
+	e.cov_inv(2, 2) = 1.0 / (sphi * sphi);
+	return e;
+}
+
+LoopCloser::Result LoopCloser::addKeyframe(
+	std::vector<Keyframe>& kfs, std::mt19937_64& rng, bool search)
+{
+	Result r;
+	const std::size_t k = kfs.size() - 1;
+	graph_.nodes[k] = mrpt::poses::CPose2D(kfs[k].pose);
+	if (k > 0)
+		graph_.insertEdge(
+			k - 1, k,
+			edge(kfs[k - 1].pose, kfs[k].pose, opts_.odom_sigma_xy, opts_.odom_sigma_phi));
+	if (!search || !opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty())
+		return r;
+
+	// The nearest old keyframe within the search radius.
+	const auto& cur = kfs[k].pose;
+	double bestD = opts_.search_radius;
+	bool found = false;
+	for (std::size_t j = 0; j + opts_.min_keyframe_gap <= k; j++)
+	{
+		const double d = std::hypot(kfs[j].pose.x - cur.x, kfs[j].pose.y - cur.y);
+		if (d < bestD)
+		{
+			bestD = d;
+			r.candidate = j;
+			found = true;
+		}
+	}
+	if (!found) return r;
+
+	// Submap: the candidate and its neighbours, endpoints in the world frame.
+	const std::size_t j = r.candidate, w = opts_.submap_keyframes;
+	const std::size_t j0 = j >= w ? j - w : 0;
+	const std::size_t j1 = std::min(j + w, k - opts_.min_keyframe_gap / 2);
+	std::vector<float> xs, ys;
+	for (std::size_t i = j0; i <= j1; i++)
+	{
+		const auto& p = kfs[i].pose;
+		const double c = std::cos(p.phi), s = std::sin(p.phi);
+		for (std::size_t b = 0; b < kfs[i].beams.size(); b++)
+		{
+			xs.push_back(static_cast<float>(p.x + c * kfs[i].beams.x[b] - s * kfs[i].beams.y[b]));
+			ys.push_back(static_cast<float>(p.y + s * kfs[i].beams.x[b] + c * kfs[i].beams.y[b]));
+		}
+	}
+	if (xs.empty()) return r;
+	const GridMapper submap = makePointsReference(xs.data(), ys.data(), xs.size(), grid_);
+	const MatchResult m = matcher_.match(submap, kfs[k].beams, cur, rng);
+	r.tried = true;
+	r.score = m.score;
+	if (m.score < opts_.min_score) return r;
+	if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > opts_.search_radius) return r;
+	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
+	if (r.conditioning < opts_.min_conditioning) return r;
+	if (opts_.max_drift_ratio > 0)
+	{
+		double path = 0;
+		for (std::size_t i = j + 1; i <= k; i++)
+			path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
+		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
+			return r;
+	}
+
+	// Temporal consistency: the correction (matched (-) estimated) must be
+	// confirmed by the next keyframe before either becomes an edge.
+	using mrpt::poses::CPose2D;
+	const CPose2D corr = CPose2D(m.pose) + (-CPose2D(cur));
+	const Pending now{k, j, m.pose, cur};
+	const bool confirmed = pending_ && pending_->k + 1 == k && [&] {
+		const CPose2D prev = CPose2D(pending_->matched) + (-CPose2D(pending_->estimated));
+		const CPose2D d = corr - prev;
+		return std::hypot(d.x(), d.y()) < opts_.confirm_xy &&
+			std::abs(d.phi()) < opts_.confirm_phi;
+	}();
+	if (!confirmed)
+	{
+		pending_ = now;
+		return r;
+	}
+	// Loop edges: where each keyframe sits relative to its old one.
+	graph_.insertEdge(
+		pending_->j, pending_->k,
+		edge(kfs[pending_->j].pose, pending_->matched, opts_.loop_sigma_xy,
+			 opts_.loop_sigma_phi));
+	graph_.insertEdge(
+		j, k, edge(kfs[j].pose, m.pose, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
+	pending_ = now;
+	closures_++;
+	r.closed = true;
+
+	mrpt::graphslam::TResultInfoSpaLevMarq info;
+	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
+	params["max_iterations"] = 50;
+	mrpt::graphslam::optimize_graph_spa_levmarq(graph_, info, nullptr, params);
+	for (std::size_t i = 0; i <= k; i++)
+	{
+		const auto p = graph_.nodes.at(i).asTPose();
+		r.max_correction = std::max(
+			r.max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
+		kfs[i].pose = p;
+	}
+	return r;
+}
+
+}  // namespace mrpt_gbaram
