@@ -1,40 +1,63 @@
-# The app layer: data sources, outputs, logging, progress. Mains stay thin.
-add_library(gbaram_apps STATIC
-  common/src/ScanSource.cpp
-  common/src/CarmenLogReader.cpp
-  common/src/RawlogScanSource.cpp
-  common/src/RelationsFile.cpp
-  common/src/AtomicFile.cpp
-  common/src/Progress.cpp
-  common/src/OutputFolder.cpp
-  common/src/SlamApp.cpp
-  common/src/HybridMap.cpp
-  common/src/PlanApp.cpp
-  common/src/ArgParse.cpp
-  common/src/GbaramConfig.cpp
-  common/src/StopSignals.cpp
-  common/src/Percentile.cpp
-  common/src/BenchSuite.cpp
-  common/src/BenchRun.cpp
-  common/src/BenchProcess.cpp
-  common/src/BenchReport.cpp
-  common/src/BenchPlots.cpp
-  common/src/BenchApp.cpp
+# The app layer: one static library per concern (headers in
+# include/gbaram_apps/<concern>/, sources in src/<concern>/), and thin mains.
+#   io    readers (CARMEN, rawlog, relations), writers, atomic files, hybrid map files
+#   run   what every app shares (INI, signals, progress) and the offline app
+#   plan  gbaram-plan
+#   bench gbaram-bench's suite mode (ICP-SLAM peer, reports, plots)
+#   live  gbaram-slam-live (sensor thread, recorder, checkpoints, viewer)
+set(GBARAM_APPS_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+function(gbaram_app_library name)
+  cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${A_SOURCES})
+  target_include_directories(${name} PUBLIC ${GBARAM_APPS_INCLUDE})
+  target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
+endfunction()
+
+gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img SOURCES
+  src/io/ScanSource.cpp
+  src/io/CarmenLogReader.cpp
+  src/io/RawlogScanSource.cpp
+  src/io/RelationsFile.cpp
+  src/io/AtomicFile.cpp
+  src/io/OutputFolder.cpp
+  src/io/HybridMap.cpp
 )
-target_include_directories(gbaram_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(gbaram_apps PUBLIC mrpt_gbaram mrpt::io mrpt::img PRIVATE gbaram_warnings)
-target_compile_definitions(gbaram_apps PUBLIC GBARAM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+gbaram_app_library(gbaram_run DEPS gbaram_io SOURCES
+  src/run/ArgParse.cpp
+  src/run/GbaramConfig.cpp
+  src/run/StopSignals.cpp
+  src/run/Progress.cpp
+  src/run/Percentile.cpp
+  src/run/SlamApp.cpp
+)
+target_compile_definitions(gbaram_run PUBLIC GBARAM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+gbaram_app_library(gbaram_plan DEPS gbaram_run SOURCES
+  src/plan/PlanApp.cpp
+)
+gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
+  src/bench/BenchSuite.cpp
+  src/bench/BenchRun.cpp
+  src/bench/BenchProcess.cpp
+  src/bench/BenchReport.cpp
+  src/bench/BenchPlots.cpp
+  src/bench/BenchApp.cpp
+)
+
+# Everything but the live app, for the tests and tools.
+add_library(gbaram_apps INTERFACE)
+target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_bench)
 
 add_executable(gbaram-slam gbaram-slam/main.cpp)
-target_link_libraries(gbaram-slam PRIVATE gbaram_apps gbaram_warnings)
+target_link_libraries(gbaram-slam PRIVATE gbaram_run gbaram_warnings)
 install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gbaram-eval gbaram-eval/main.cpp)
-target_link_libraries(gbaram-eval PRIVATE gbaram_apps gbaram_warnings)
+target_link_libraries(gbaram-eval PRIVATE gbaram_run gbaram_warnings)
 install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gbaram-plan gbaram-plan/main.cpp)
-target_link_libraries(gbaram-plan PRIVATE gbaram_apps gbaram_warnings)
+target_link_libraries(gbaram-plan PRIVATE gbaram_plan gbaram_warnings)
 install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # gbaram-bench: the suite against ICP-SLAM, and Google Benchmark
@@ -42,29 +65,27 @@ install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(GBARAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(gbaram-bench gbaram-bench/main.cpp gbaram-bench/micro.cpp)
-  target_link_libraries(gbaram-bench PRIVATE gbaram_apps mrpt_gbaram_internal benchmark::benchmark gbaram_warnings)
+  target_link_libraries(gbaram-bench PRIVATE gbaram_bench mrpt_gbaram_internal benchmark::benchmark gbaram_warnings)
   install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-# ---- gbaram-slam-live: live mapping from an MRPT 2D laser driver (issue #5) ----
+# ---- gbaram-slam-live: live mapping from an MRPT 2D laser driver ----
 find_package(mrpt-hwdrivers REQUIRED)
 find_package(mrpt-gui REQUIRED)
 find_package(Threads REQUIRED)
-add_library(gbaram_apps_live STATIC
-  common/src/ScanQueue.cpp
-  common/src/RawlogRecorder.cpp
-  common/src/LidarSensor.cpp
-  common/src/LiveOptions.cpp
-  common/src/LiveStats.cpp
-  common/src/MapCheckpoint.cpp
-  common/src/LiveView.cpp
-  common/src/LiveSlamApp.cpp
-  common/src/LiveAppArgs.cpp
-  common/src/LinkWatchdog.cpp
+gbaram_app_library(gbaram_live DEPS gbaram_run mrpt::hwdrivers mrpt::gui Threads::Threads SOURCES
+  src/live/ScanQueue.cpp
+  src/live/RawlogRecorder.cpp
+  src/live/LidarSensor.cpp
+  src/live/LiveOptions.cpp
+  src/live/LiveStats.cpp
+  src/live/MapCheckpoint.cpp
+  src/live/LiveView.cpp
+  src/live/LiveSlamApp.cpp
+  src/live/LiveAppArgs.cpp
+  src/live/LinkWatchdog.cpp
 )
-target_link_libraries(gbaram_apps_live PUBLIC gbaram_apps mrpt::hwdrivers mrpt::gui Threads::Threads
-  PRIVATE gbaram_warnings)
 
 add_executable(gbaram-slam-live gbaram-slam-live/main.cpp)
-target_link_libraries(gbaram-slam-live PRIVATE gbaram_apps_live gbaram_warnings)
+target_link_libraries(gbaram-slam-live PRIVATE gbaram_live gbaram_warnings)
 install(TARGETS gbaram-slam-live RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -43,7 +43,7 @@ add_subdirectory(consumer_check)
 # ---- gbaram-slam-live and the SCIP 2.0 emulator (issue #5) ----
 add_library(gbaram_live_test_support STATIC live/LiveRig.cpp)
 target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_apps_live
+target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_live
   PRIVATE gbaram_warnings)
 foreach(t test_scip_emulator test_slam_live)
   add_executable(${t} ${t}.cpp)

@@ -1,9 +1,9 @@
 /* Bad input for the scan sources: missing, garbage, empty of scans,
  * malformed. Every error must be one line naming the file (and the line). */
 
-#include <gbaram_apps/CarmenLogReader.h>
-#include <gbaram_apps/RawlogScanSource.h>
-#include <gbaram_apps/ScanSource.h>
+#include <gbaram_apps/io/CarmenLogReader.h>
+#include <gbaram_apps/io/RawlogScanSource.h>
+#include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileOutputStream.h>
 #include <mrpt/obs/CObservationOdometry.h>

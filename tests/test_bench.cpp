@@ -3,10 +3,10 @@
  * path), with this plugin and ICP-SLAM, with and without odometry.
  * Expected values come from the rows and files the test writes itself, or
  * from the ground truth; never from the program's own earlier output. */
-#include <gbaram_apps/BenchApp.h>
-#include <gbaram_apps/BenchReport.h>
-#include <gbaram_apps/BenchSuite.h>
-#include <gbaram_apps/RelationsFile.h>
+#include <gbaram_apps/bench/BenchApp.h>
+#include <gbaram_apps/bench/BenchReport.h>
+#include <gbaram_apps/bench/BenchSuite.h>
+#include <gbaram_apps/io/RelationsFile.h>
 #include <gtest/gtest.h>
 
 #include <TestData.h>

@@ -2,8 +2,8 @@
  * logs. Expected values come from the text of the lines, never from the
  * reader. */
 
-#include <gbaram_apps/CarmenLogReader.h>
-#include <gbaram_apps/ScanSource.h>
+#include <gbaram_apps/io/CarmenLogReader.h>
+#include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/io/CFileGZOutputStream.h>

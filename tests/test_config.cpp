@@ -2,7 +2,7 @@
 // carry no key the code does not know.
 #include <SimWorld.h>
 #include <TestData.h>
-#include <gbaram_apps/SlamApp.h>
+#include <gbaram_apps/run/SlamApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>

@@ -5,9 +5,9 @@
  *  - Intel, ACES, Freiburg 079 (Radish CARMEN logs): Kümmerle et al. 2009
  *    relation metric, mean translational error.
  * Each test skips (with the reason) when its file is missing. */
-#include <gbaram_apps/GbaramConfig.h>
-#include <gbaram_apps/RelationsFile.h>
-#include <gbaram_apps/ScanSource.h>
+#include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/io/RelationsFile.h>
+#include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/core/Clock.h>

@@ -4,9 +4,9 @@
 // gbaram-plan (PlanApp and the binary) end to end.
 #include <SimWorld.h>
 #include <TestData.h>
-#include <gbaram_apps/HybridMap.h>
-#include <gbaram_apps/OutputFolder.h>
-#include <gbaram_apps/PlanApp.h>
+#include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/OutputFolder.h>
+#include <gbaram_apps/plan/PlanApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>

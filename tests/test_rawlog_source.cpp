@@ -2,8 +2,8 @@
  * (action/sensory-frame format) and small observation-format rawlogs
  * written here. */
 
-#include <gbaram_apps/RawlogScanSource.h>
-#include <gbaram_apps/ScanSource.h>
+#include <gbaram_apps/io/RawlogScanSource.h>
+#include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/io/CFileOutputStream.h>

@@ -1,5 +1,5 @@
 /* Relations / ground-truth / trajectory.txt files (gbaram_apps). */
-#include <gbaram_apps/RelationsFile.h>
+#include <gbaram_apps/io/RelationsFile.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
 

@@ -7,7 +7,7 @@
 #include <gbaram_scip/ScipCodec.h>
 #include <gbaram_scip/ScipEmulator.h>
 #include <gbaram_scip/ScipResponder.h>
-#include <gbaram_apps/RawlogRecorder.h>
+#include <gbaram_apps/live/RawlogRecorder.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/hwdrivers/CHokuyoURG.h>

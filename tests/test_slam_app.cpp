@@ -3,8 +3,8 @@
  * 180 beams over 180 deg, as the Radish logs), with an INI written inline.
  * Expected values come from the log and the INI the test wrote, never from
  * the app (except where two runs are compared). */
-#include <gbaram_apps/RelationsFile.h>
-#include <gbaram_apps/SlamApp.h>
+#include <gbaram_apps/io/RelationsFile.h>
+#include <gbaram_apps/run/SlamApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>

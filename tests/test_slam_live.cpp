@@ -4,12 +4,12 @@
  * fault, SIGINT and SIGKILL on the real program, configuration errors.
  * Ground truth is the simulated path; small beam counts and a fast scan
  * rate keep the runs short. */
-#include <gbaram_apps/HybridMap.h>
-#include <gbaram_apps/LinkWatchdog.h>
-#include <gbaram_apps/LiveSlamApp.h>
-#include <gbaram_apps/RawlogScanSource.h>
-#include <gbaram_apps/ScanQueue.h>
-#include <gbaram_apps/SlamApp.h>
+#include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/live/LinkWatchdog.h>
+#include <gbaram_apps/live/LiveSlamApp.h>
+#include <gbaram_apps/io/RawlogScanSource.h>
+#include <gbaram_apps/live/ScanQueue.h>
+#include <gbaram_apps/run/SlamApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose2D.h>

@@ -1,6 +1,6 @@
 // gbaram-bench: the benchmark suite against MRPT's ICP-SLAM (SUITE.ini), or
 // the Google Benchmark microbenchmarks (no suite given). See --help.
-#include <gbaram_apps/BenchApp.h>
+#include <gbaram_apps/bench/BenchApp.h>
 
 #include <cstdio>
 #include <exception>

@@ -1,6 +1,6 @@
 // gbaram-eval: scores a trajectory.txt against Kümmerle relations or a
 // ground-truth path (timestamp x y phi).
-#include <gbaram_apps/RelationsFile.h>
+#include <gbaram_apps/io/RelationsFile.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
 #include <mrpt_gbaram/eval/TrajectoryError.h>
 

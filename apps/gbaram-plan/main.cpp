@@ -1,5 +1,5 @@
 // gbaram-plan: shortest route between two places of a hybrid map (A*).
-#include <gbaram_apps/PlanApp.h>
+#include <gbaram_apps/plan/PlanApp.h>
 
 #include <cstdio>
 #include <exception>

@@ -1,5 +1,5 @@
 // gbaram-slam-live: live odometry-free SSGA laser SLAM from an MRPT 2D laser driver.
-#include <gbaram_apps/LiveSlamApp.h>
+#include <gbaram_apps/live/LiveSlamApp.h>
 
 #include <cstdio>
 #include <cstdlib>

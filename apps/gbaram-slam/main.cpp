@@ -1,5 +1,5 @@
 // gbaram-slam: odometry-free SSGA laser SLAM on a rawlog or CARMEN log.
-#include <gbaram_apps/SlamApp.h>
+#include <gbaram_apps/run/SlamApp.h>
 
 #include <cstdio>
 #include <exception>

@@ -1,8 +1,8 @@
 #include "LiveLagApp.h"
 
-#include <gbaram_apps/ArgParse.h>
-#include <gbaram_apps/AtomicFile.h>
-#include <gbaram_apps/LiveSlamApp.h>
+#include <gbaram_apps/run/ArgParse.h>
+#include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/live/LiveSlamApp.h>
 #include <gbaram_scip/ScanFeed.h>
 #include <gbaram_scip/ScipEmulator.h>
 

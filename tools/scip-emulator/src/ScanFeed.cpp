@@ -1,4 +1,4 @@
-#include <gbaram_apps/ScanSource.h>
+#include <gbaram_apps/io/ScanSource.h>
 #include <gbaram_scip/ScanFeed.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/random/RandomGenerators.h>

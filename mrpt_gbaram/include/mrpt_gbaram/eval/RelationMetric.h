@@ -2,7 +2,7 @@
  * accuracy of SLAM algorithms", Autonomous Robots 27(4), 2009.
  *
  * Algorithm only: reading relation files lives in the app layer
- * (gbaram_apps/RelationsFile.h). */
+ * (gbaram_apps/io/RelationsFile.h). */
 #pragma once
 
 #include <mrpt_gbaram/eval/Trajectory.h>

@@ -1,0 +1,71 @@
+/* gbaram_apps — the live SLAM application behind `gbaram-slam-live`: a 2D
+ * laser through MRPT's sensor factory ([LIDAR_SENSOR], rawlog-grabber
+ * style) in, the gbaram-slam map folder out, plus session.rawlog (every
+ * observation, as it arrived) and live.json (lag, drops, link events).
+ * A class with initialize(argc, argv) and run(), like SlamApp. */
+#pragma once
+
+#include <gbaram_apps/live/LiveAppArgs.h>
+#include <gbaram_apps/live/LiveOptions.h>
+#include <gbaram_apps/live/LiveStats.h>
+#include <gbaram_apps/io/OutputFolder.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/system/COutputLogger.h>
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace gbaram_apps
+{
+class LiveSlamApp : public mrpt::system::COutputLogger
+{
+   public:
+	LiveSlamApp();
+	~LiveSlamApp() override;
+
+	/** Parses arguments, loads and checks the INI (also the [LIDAR_SENSOR]
+	 * section through the driver's own loadConfig) without connecting.
+	 * Throws std::runtime_error (one line, naming file/section/key). Returns
+	 * false after --help / --version. */
+	bool initialize(int argc, const char* const* argv);
+	/** Maps until SIGINT/SIGTERM, requestStop() or --duration; then stops
+	 * the sensor, processes the queued scans, writes the final map folder.
+	 * Returns 0, or 1 when no scan ever arrived (no map written). */
+	int run();
+	/** Same as SIGINT (thread-safe). */
+	void requestStop() { stop_requested_ = true; }
+
+	// ---- results and progress, for tests and callers ----
+	const mrpt_gbaram::CMetricMapBuilderGBARAM& builder() const { return *builder_; }
+	const RunSummary& summary() const { return summary_; }
+	const LiveStats& liveStats() const { return live_; }
+	const std::string& outDir() const { return out_dir_; }
+	std::size_t scansProcessed() const { return processed_; }
+	std::size_t scansReceived() const { return received_; }
+	/** When run() started (steady clock); event times in liveStats() count from it. */
+	std::chrono::steady_clock::time_point runStart() const { return start_; }
+	/** False when the driver was stuck at the end (then exit with _Exit). */
+	bool sensorStoppedCleanly() const { return live_.sensor_stopped_cleanly; }
+
+   private:
+	void loadConfig();
+	std::string configText() const;
+
+	LiveAppArgs args_;
+	mrpt::config::CConfigFileMemory ini_;
+	mrpt_gbaram::TGBARAMParams params_;
+	TLiveOptions opts_;
+	std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> builder_;
+	std::string out_dir_;
+	RunSummary summary_;
+	LiveStats live_;
+	std::atomic<bool> stop_requested_{false};
+	std::chrono::steady_clock::time_point start_;
+	std::atomic<std::size_t> processed_{0}, received_{0};
+};
+
+}  // namespace gbaram_apps

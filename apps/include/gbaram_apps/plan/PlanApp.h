@@ -1,0 +1,103 @@
+/* gbaram_apps — the route planner behind `gbaram-plan`: a hybrid map folder
+ * in, the shortest place sequence (A* on the topological map) and a picture
+ * of it out. A class with initialize(argc, argv) and run(), like SlamApp, so
+ * a test can drive the whole app and look at its results.
+ *
+ * Exit codes: 0 route found; 1 bad input (usage, missing folder or file,
+ * malformed X,Y or id: initialize() throws, main prints one line); 2 no
+ * route (unreachable goal, a place id not in the map, an empty map: run()
+ * prints one line). */
+#pragma once
+
+#include <gbaram_apps/io/HybridMap.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/math/TPoint2D.h>
+#include <mrpt_gbaram/topology/TopologicalMap.h>
+
+#include <iostream>
+#include <optional>
+#include <string>
+
+namespace gbaram_apps
+{
+/** What the command line asked for. Exactly one of from_xy / from_place is
+ * set after a successful parse (same for to), unless help. */
+struct PlanAppArgs
+{
+	std::string map_dir;
+	std::string out_file;  //!< empty: MAPDIR/route.png
+	std::optional<mrpt::math::TPoint2D> from_xy, to_xy;
+	std::optional<long> from_place, to_place;
+	bool help = false;
+};
+
+/** Parses `gbaram-plan` arguments; throws std::invalid_argument with a
+ * one-line message on bad usage (unknown option, missing value, missing
+ * MAPDIR / start / goal, both --from and --from-place, malformed X,Y or id). */
+PlanAppArgs parsePlanArgs(int argc, const char* const* argv);
+
+/** Parses "X,Y" (two finite numbers, one comma); throws
+ * std::invalid_argument naming `opt` otherwise. */
+mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt);
+
+/** The --help text. */
+std::string planUsage();
+
+/** One end of the route. */
+struct RouteEnd
+{
+	std::optional<mrpt::math::TPoint2D> query;  //!< X,Y asked for (none: by id)
+	long place = -1;  //!< the place (snapped, or as given)
+	double snap_distance = 0;  //!< |query - place| [m] (0 when by id)
+};
+
+/** route.png's picture: hybridImage() with the route's links thicker in
+ * blue, the start place in green, the goal place in magenta, and the X,Y
+ * queries (when given) as crosses joined to their places. */
+mrpt::img::CImage routeImage(
+	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
+	const RouteEnd& to);
+
+class PlanApp
+{
+   public:
+	/** Results go to `out`; the exit-2 message to `err`. */
+	explicit PlanApp(std::ostream& out = std::cout, std::ostream& err = std::cerr);
+
+	/** Parses the arguments and loads the hybrid map. Throws
+	 * std::runtime_error (one line) on bad input. Returns false when there
+	 * is nothing to run (--help), after printing the usage. */
+	bool initialize(int argc, const char* const* argv);
+	/** Snaps, plans, prints and writes the picture; returns the exit code
+	 * (0 found, 2 no route). Throws std::runtime_error if the picture
+	 * cannot be written. */
+	int run();
+
+	// ---- results, for tests and for callers ----
+	const PlanAppArgs& args() const { return args_; }
+	const HybridMap& map() const { return map_; }
+	const RouteEnd& from() const { return from_; }
+	const RouteEnd& to() const { return to_; }
+	const mrpt_gbaram::PlanResult& route() const { return route_; }
+	/** The picture written (empty until run() found a route). */
+	const std::string& routeImageFile() const { return image_file_; }
+	/** Why there is no route (empty when there is one). */
+	const std::string& message() const { return message_; }
+
+   private:
+	/** Fills `end` from a point (snapped) or an id; false + message_ when
+	 * the id is not a place or the map is empty. */
+	bool resolve(
+		const std::optional<mrpt::math::TPoint2D>& xy, const std::optional<long>& id,
+		RouteEnd& end);
+
+	std::ostream& out_;
+	std::ostream& err_;
+	PlanAppArgs args_;
+	HybridMap map_;
+	RouteEnd from_, to_;
+	mrpt_gbaram::PlanResult route_;
+	std::string image_file_, message_;
+};
+
+}  // namespace gbaram_apps

@@ -1,0 +1,373 @@
+#include <gbaram_apps/run/ArgParse.h>
+#include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/bench/BenchApp.h>
+#include <gbaram_apps/bench/BenchPlots.h>
+#include <gbaram_apps/bench/BenchProcess.h>
+#include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/RelationsFile.h>
+#include <gbaram_apps/run/StopSignals.h>
+#include <mrpt/system/datetime.h>
+#include <mrpt_gbaram/eval/RelationMetric.h>
+#include <mrpt_gbaram/eval/TrajectoryError.h>
+#include <mrpt_gbaram/version.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <optional>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace gbaram_apps
+{
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string machineDescription()
+{
+	std::string model = "unknown CPU";
+	std::ifstream cpu("/proc/cpuinfo");
+	for (std::string line; std::getline(cpu, line);)
+		if (line.rfind("model name", 0) == 0)
+		{
+			model = line.substr(line.find(':') + 2);
+			break;
+		}
+	long memKb = 0;
+	std::ifstream mem("/proc/meminfo");
+	for (std::string line; std::getline(mem, line);)
+		if (line.rfind("MemTotal:", 0) == 0) memKb = std::stol(line.substr(9));
+	return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " +
+		std::to_string(static_cast<long>(std::lround(memKb / 1048576.0))) + " GiB";
+}
+
+/** A run of one log: which method/config, and where its files go. */
+struct PlannedRun
+{
+	BenchMethodConfig config;
+	bool odometry = false;
+	std::string dir, label;
+};
+
+/** Scores a finished run against the log's relations / ground truth. */
+BenchRow scoreRun(
+	const BenchLog& log, const PlannedRun& run, const BenchChildResult& res,
+	const std::vector<mrpt_gbaram::Relation>& rels, const mrpt_gbaram::Trajectory& gt,
+	mrpt_gbaram::RelationReport* report)
+{
+	BenchRow r;
+	r.log = log.name;
+	r.method = run.config.method;
+	r.config = run.config.name;
+	r.odometry = run.odometry;
+	r.status = res.status;
+	r.scans = res.scans;
+	r.wall_s = res.wall_s;
+	r.scan_median_ms = res.scan_median_ms;
+	r.scan_p95_ms = res.scan_p95_ms;
+	r.realtime_factor = res.wall_s > 0 ? res.data_s / res.wall_s : 0;
+	r.peak_rss_mb = res.peak_rss_mb;
+	r.nodes = res.nodes;
+	r.edges = res.edges;
+	r.relations = rels.size();
+	r.missing = rels.size();
+	if (res.status != "ok" || rels.empty())
+	{
+		r.trans_mean_m = r.trans_std_m = r.trans_max_m = kNaN;
+		r.rot_mean_deg = r.rot_std_deg = r.rot_max_deg = kNaN;
+		if (res.status != "ok") return r;
+	}
+	if (!rels.empty())
+	{
+		*report = mrpt_gbaram::evaluateRelations(res.trajectory, rels);
+		r.missing = report->missing;
+		r.trans_mean_m = report->trans_m.mean;
+		r.trans_std_m = report->trans_m.std;
+		r.trans_max_m = report->trans_m.max;
+		r.rot_mean_deg = report->rot_deg.mean;
+		r.rot_std_deg = report->rot_deg.std;
+		r.rot_max_deg = report->rot_deg.max;
+		if (report->trans_m.count == 0) r.trans_mean_m = r.rot_mean_deg = kNaN;
+	}
+	if (!gt.empty()) r.ate_rmse_m = mrpt_gbaram::absoluteTrajectoryError(res.trajectory, gt).rmse_m;
+	return r;
+}
+
+/** The grid the trajectories picture is drawn on: this plugin's grid,
+ * grown to hold every trajectory (up to 50 m beyond it). */
+mrpt::maps::COccupancyGridMap2D pictureGrid(
+	std::optional<mrpt::maps::COccupancyGridMap2D> grid,
+	const std::vector<LabelledTrajectory>& runs)
+{
+	if (!grid) grid.emplace(-10, 10, -10, 10, 0.05f);
+	const double x0 = grid->getXMin(), x1 = grid->getXMax(), y0 = grid->getYMin(),
+				 y1 = grid->getYMax();
+	double a = x0, b = x1, c = y0, d = y1;
+	for (const auto& r : runs)
+		for (const auto& p : r.trajectory)
+		{
+			a = std::min(a, std::max(p.pose.x - 1, x0 - 50));
+			b = std::max(b, std::min(p.pose.x + 1, x1 + 50));
+			c = std::min(c, std::max(p.pose.y - 1, y0 - 50));
+			d = std::max(d, std::min(p.pose.y + 1, y1 + 50));
+		}
+	grid->resizeGrid(
+		static_cast<float>(a), static_cast<float>(b), static_cast<float>(c),
+		static_cast<float>(d), 0.5f, false);
+	return *grid;
+}
+}  // namespace
+
+BenchArgs parseBenchArgs(int argc, const char* const* argv)
+{
+	BenchArgs a;
+	for (int i = 0; i < argc; i++) a.argv.push_back(argv[i]);
+	for (int i = 1; i < argc; i++)
+	{
+		const std::string s = argv[i];
+		auto value = [&](const std::string& opt) -> std::string {
+			if (i + 1 >= argc) throw std::invalid_argument(opt + ": missing value");
+			return argv[++i];
+		};
+		if (s == "--help" || s == "-h") a.help = true;
+		else if (s == "--quick") a.quick = true;
+		else if (s == "--out") a.out_dir = value(s);
+		else if (s == "--jobs")
+		{
+			const std::string v = value(s);
+			const uint64_t n = parseUnsignedArg(v, s);
+			if (n < 1 || n > 64)
+				throw std::invalid_argument("--jobs: expected an integer 1..64, got '" + v + "'");
+			a.jobs = static_cast<unsigned>(n);
+		}
+		else if (!s.empty() && s[0] == '-')
+			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
+		else if (a.suite.empty()) a.suite = s;
+		else throw std::invalid_argument("more than one SUITE.ini given: '" + s + "'");
+	}
+	if (!a.help && a.suite.empty()) throw std::invalid_argument("no SUITE.ini given (see --help)");
+	if (a.out_dir.empty()) throw std::invalid_argument("--out: empty folder name");
+	return a;
+}
+
+bool isSuiteMode(int argc, const char* const* argv)
+{
+	for (int i = 1; i < argc; i++)
+	{
+		const std::string s = argv[i];
+		if (s == "--out" || s == "--quick" || s == "--jobs" || s.empty() || s[0] != '-')
+			return true;
+	}
+	return false;
+}
+
+std::string benchUsage()
+{
+	return "Usage:\n"
+		   "  gbaram-bench [--out DIR] [--quick] [--jobs N] SUITE.ini\n"
+		   "      Runs this plugin and MRPT's ICP-SLAM on the suite's logs (see\n"
+		   "      config/bench-radish.ini), scores them with the Kuemmerle relation\n"
+		   "      metric and writes DIR/results.csv, DIR/results.md and, per log,\n"
+		   "      DIR/<log>-trajectories.png and DIR/<log>-error.png.\n"
+		   "      --out DIR   output folder (default bench_out)\n"
+		   "      --quick     only the first quick_max_scans scans of each log\n"
+		   "      --jobs N    runs at a time (default: [BENCH] jobs)\n"
+		   "  gbaram-bench [--benchmark_filter=REGEX] [other --benchmark_* options]\n"
+		   "      Google Benchmark microbenchmarks: fitness, one SSGA scan (180, 361,\n"
+		   "      1081 beams), a grid update, one ARAM step (10 .. 10000 places).\n";
+}
+
+BenchApp::BenchApp() : mrpt::system::COutputLogger("gbaram-bench") {}
+
+bool BenchApp::initialize(int argc, const char* const* argv)
+{
+	try
+	{
+		args_ = parseBenchArgs(argc, argv);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(e.what());
+	}
+	if (args_.help)
+	{
+		std::cout << benchUsage();
+		return false;
+	}
+	suite_ = loadBenchSuite(args_.suite);
+	if (args_.jobs) suite_.jobs = *args_.jobs;
+	ctx_.date = mrpt::system::dateTimeLocalToString(mrpt::Clock::now()).substr(0, 19);
+	ctx_.machine = machineDescription();
+	for (const auto& a : args_.argv) ctx_.command += (ctx_.command.empty() ? "" : " ") + a;
+	ctx_.suite = suite_.file;
+	ctx_.jobs = suite_.jobs;
+	ctx_.quick = args_.quick;
+	ctx_.headline = suite_.headline;
+	return true;
+}
+
+void BenchApp::writeTables() const
+{
+	writeTextAtomically(args_.out_dir + "/results.csv", benchCsv(rows_));
+	writeTextAtomically(args_.out_dir + "/results.md", benchMarkdown(rows_, ctx_));
+}
+
+void BenchApp::runLog(const BenchLog& log)
+{
+	std::vector<mrpt_gbaram::Relation> rels;
+	mrpt_gbaram::Trajectory gt;
+	if (!log.relations.empty()) rels = loadRelations(log.relations);
+	if (!log.ground_truth.empty()) gt = loadGroundTruthPath(log.ground_truth);
+
+	std::printf("== %s: reading %s\n", log.name.c_str(), log.file.c_str());
+	std::fflush(stdout);
+	const auto scans =
+		loadScans(log.file, log.sensor_label, args_.quick ? suite_.quick_max_scans : 0);
+
+	std::vector<PlannedRun> plan;
+	for (const auto& c : suite_.configs)
+		for (bool odo : suite_.odometry)
+		{
+			PlannedRun p{c, odo, {}, {}};
+			p.label = c.method + " " + c.name + " odo " + (odo ? "on" : "off");
+			p.dir = args_.out_dir + "/runs/" + log.name + "_" + c.method + "_" + c.name +
+				"_odo-" + (odo ? "on" : "off");
+			plan.push_back(p);
+		}
+	std::printf(
+		"== %s: %zu scans, %zu runs, %u at a time\n", log.name.c_str(), scans.size(),
+		plan.size(), suite_.jobs);
+	std::fflush(stdout);
+
+	std::vector<std::optional<BenchChildResult>> results(plan.size());
+	std::vector<mrpt_gbaram::RelationReport> reports(plan.size());
+	std::vector<std::pair<std::size_t, BenchChild>> active;
+	std::size_t next = 0, done = 0;
+	double lastBeat = steadySeconds();
+	while (done < plan.size())
+	{
+		if (StopSignals::requested())
+		{
+			for (auto& [i, ch] : active) killBenchChild(ch);
+			return;
+		}
+		while (next < plan.size() && active.size() < suite_.jobs)
+		{
+			BenchRunSpec spec{plan[next].config.method, plan[next].config.file,
+							  plan[next].odometry, suite_.seed};
+			active.emplace_back(next, startBenchChild(scans, spec, plan[next].dir));
+			next++;
+		}
+		for (auto it = active.begin(); it != active.end();)
+		{
+			auto res = pollBenchChild(it->second, suite_.run_timeout_s);
+			if (!res)
+			{
+				++it;
+				continue;
+			}
+			const std::size_t i = it->first;
+			results[i] = std::move(*res);
+			rows_.push_back(scoreRun(log, plan[i], *results[i], rels, gt, &reports[i]));
+			const auto& row = rows_.back();
+			failed_ = failed_ || row.status != "ok";
+			done++;
+			char err[96];
+			if (row.ate_rmse_m && rels.empty())
+				std::snprintf(err, sizeof(err), "ATE rmse %.4f m", *row.ate_rmse_m);
+			else
+				std::snprintf(
+					err, sizeof(err), "trans %.4f m  rot %.3f deg", row.trans_mean_m,
+					row.rot_mean_deg);
+			std::printf(
+				"[%s %zu/%zu] %-34s %s  wall %.1f s  (%.0fx real time, %.2f ms/scan "
+				"median)%s%s\n",
+				log.name.c_str(), done, plan.size(), plan[i].label.c_str(), err, row.wall_s,
+				row.realtime_factor, row.scan_median_ms,
+				row.status == "ok" ? "" : "  ", row.status == "ok" ? "" : row.status.c_str());
+			std::fflush(stdout);
+			writeTables();
+			it = active.erase(it);
+		}
+		if (steadySeconds() - lastBeat > 30)
+		{
+			lastBeat = steadySeconds();
+			for (const auto& [i, ch] : active)
+				std::fprintf(
+					stderr, "   ... %s %s running for %.0f s\n", log.name.c_str(),
+					plan[i].label.c_str(), lastBeat - ch.started_s);
+		}
+		std::this_thread::sleep_for(std::chrono::milliseconds(20));
+	}
+
+	// The pictures of this log.
+	std::vector<LabelledTrajectory> trajs;
+	std::vector<ErrorSeries> errors;
+	std::optional<mrpt::maps::COccupancyGridMap2D> grid;
+	for (std::size_t i = 0; i < plan.size(); i++)
+	{
+		if (!results[i] || results[i]->status != "ok") continue;
+		const auto& res = *results[i];
+		if (!grid && fs::exists(plan[i].dir + "/grid.gridmap.gz"))
+			grid = loadGridFile(plan[i].dir + "/grid.gridmap.gz");
+		trajs.push_back({plan[i].label, res.trajectory});
+		if (!rels.empty())
+		{
+			const auto& rep = reports[i];
+			ErrorSeries s{plan[i].label, {}};
+			for (std::size_t k = 0; k < rep.per_relation_trans.size(); k++)
+				s.t_err.push_back({rep.per_relation_t2[k], rep.per_relation_trans[k]});
+			std::sort(s.t_err.begin(), s.t_err.end());
+			errors.push_back(std::move(s));
+		}
+	}
+	if (trajs.empty()) return;
+	const auto pg = pictureGrid(grid, trajs);
+	saveImageAtomically(
+		args_.out_dir + "/" + log.name + "-trajectories.png",
+		trajectoriesImage(pg, trajs, log.name + ": trajectories over gbaram's grid"));
+	if (!errors.empty())
+		saveImageAtomically(
+			args_.out_dir + "/" + log.name + "-error.png", errorPlotImage(errors, log.name));
+}
+
+int BenchApp::run()
+{
+	fs::create_directories(args_.out_dir);
+	std::optional<StopSignals> stopSignals(std::in_place);
+	try
+	{
+		for (const auto& log : suite_.logs)
+		{
+			if (StopSignals::requested()) break;
+			runLog(log);
+		}
+	}
+	catch (...)
+	{
+		stopSignals.reset();
+		throw;
+	}
+	stopSignals.reset();
+	writeTables();
+	std::printf(
+		"gbaram-bench %s: %zu runs%s\n  %s/results.md\n  %s/results.csv\n", MRPT_GBARAM_VERSION,
+		rows_.size(), StopSignals::requested() ? " (INTERRUPTED)" : "", args_.out_dir.c_str(),
+		args_.out_dir.c_str());
+	if (StopSignals::requested()) return 130;
+	return failed_ ? 1 : 0;
+}
+
+}  // namespace gbaram_apps

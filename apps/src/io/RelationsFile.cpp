@@ -1,0 +1,124 @@
+/* gbaram_apps — relations / ground truth / trajectory text files.
+ * See RelationsFile.h for the formats. */
+#include <gbaram_apps/io/RelationsFile.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+namespace gbaram_apps
+{
+namespace
+{
+[[noreturn]] void fail(const std::string& path, std::size_t line,
+					   const std::string& what)
+{
+	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+}
+
+/** Calls onRow(lineNumber, fields) for each data line (not blank, not '#'),
+ * with every whitespace-separated field parsed as a finite double and the
+ * field count checked against [minFields, maxFields]. */
+void forEachRow(
+	const std::string& path, std::size_t minFields, std::size_t maxFields,
+	const std::function<void(std::size_t, const std::vector<double>&)>& onRow)
+{
+	std::ifstream in(path);
+	if (!in) throw std::runtime_error(path + ": cannot open file");
+
+	std::string text;
+	std::vector<double> fields;
+	for (std::size_t lineNo = 1; std::getline(in, text); ++lineNo)
+	{
+		if (!text.empty() && text.back() == '\r') text.pop_back();  // CRLF
+		std::istringstream ss(text);
+		std::string tok;
+		fields.clear();
+		while (ss >> tok)
+		{
+			if (fields.empty() && tok[0] == '#') break;  // comment line
+			if (fields.size() == maxFields)
+				fail(path, lineNo,
+					 "too many fields (expected at most " +
+						 std::to_string(maxFields) + ")");
+			errno = 0;
+			char* end = nullptr;
+			const double v = std::strtod(tok.c_str(), &end);
+			if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
+				fail(path, lineNo, "field " + std::to_string(fields.size() + 1) +
+									   " is not a number: '" + tok + "'");
+			if (!std::isfinite(v))
+				fail(path, lineNo, "field " + std::to_string(fields.size() + 1) +
+									   " is not finite: '" + tok + "'");
+			fields.push_back(v);
+		}
+		if (fields.empty()) continue;  // blank or comment
+		if (fields.size() < minFields)
+			fail(path, lineNo,
+				 "too few fields (" + std::to_string(fields.size()) +
+					 ", expected " + std::to_string(minFields) + ")");
+		onRow(lineNo, fields);
+	}
+	if (in.bad()) throw std::runtime_error(path + ": read error");
+}
+
+/** `t x y theta ...` rows into a trajectory, time must not go backwards. */
+mrpt_gbaram::Trajectory loadPoses(
+	const std::string& path, std::size_t maxFields)
+{
+	mrpt_gbaram::Trajectory traj;
+	forEachRow(
+		path, 4, maxFields,
+		[&](std::size_t lineNo, const std::vector<double>& f)
+		{
+			if (!traj.empty() && f[0] < traj.back().t)
+				fail(path, lineNo, "timestamp goes backwards");
+			traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
+		});
+	return traj;
+}
+}  // namespace
+
+std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path)
+{
+	std::vector<mrpt_gbaram::Relation> rels;
+	forEachRow(
+		path, 8, 8,
+		[&](std::size_t, const std::vector<double>& f)
+		{
+			// t1 t2 x y z roll pitch yaw: z, roll, pitch dropped (2D).
+			rels.push_back({f[0], f[1], mrpt::math::TPose2D(f[2], f[3], f[7])});
+		});
+	return rels;
+}
+
+mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path)
+{
+	// Extra columns allowed and ignored; a large cap keeps forEachRow simple.
+	return loadPoses(path, 64);
+}
+
+mrpt_gbaram::Trajectory loadTrajectoryTxt(const std::string& path)
+{
+	return loadPoses(path, 5);
+}
+
+void writeTrajectoryTxt(std::ostream& out, const mrpt_gbaram::Trajectory& traj)
+{
+	// %.6f of a finite double is at most ~317 chars, so this never truncates.
+	char buf[1400];
+	for (const auto& p : traj)
+	{
+		std::snprintf(
+			buf, sizeof(buf), "%.6f %.6f %.6f %.6f\n", p.t, p.pose.x, p.pose.y,
+			p.pose.phi);
+		out << buf;
+	}
+}
+
+}  // namespace gbaram_apps

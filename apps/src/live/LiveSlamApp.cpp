@@ -1,0 +1,317 @@
+#include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/live/LidarSensor.h>
+#include <gbaram_apps/live/LinkWatchdog.h>
+#include <gbaram_apps/live/LiveSlamApp.h>
+#include <gbaram_apps/run/StopSignals.h>
+#include <gbaram_apps/live/LiveView.h>
+#include <gbaram_apps/live/MapCheckpoint.h>
+#include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/run/SlamApp.h>
+#include <mrpt/system/datetime.h>
+#include <mrpt_gbaram/version.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <optional>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace gbaram_apps
+{
+namespace fs = std::filesystem;
+using steady = std::chrono::steady_clock;
+
+namespace
+{
+
+double secondsSince(steady::time_point t)
+{
+	return std::chrono::duration<double>(steady::now() - t).count();
+}
+
+const std::set<std::string> kLiveKeys = {"save_period_s", "backlog_policy", "queue_max",
+	"no_scan_timeout_s", "reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
+	"rawlog_sync_period_s", "stop_timeout_s", "view_period_s"};
+}  // namespace
+
+LiveSlamApp::LiveSlamApp() : mrpt::system::COutputLogger("gbaram-slam-live") {}
+LiveSlamApp::~LiveSlamApp() = default;
+
+bool LiveSlamApp::initialize(int argc, const char* const* argv)
+{
+	try
+	{
+		args_ = parseLiveArgs(argc, argv);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(std::string("gbaram-slam-live: ") + e.what());
+	}
+	if (args_.help)
+	{
+		std::cout << liveUsage();
+		return false;
+	}
+	if (args_.version)
+	{
+		std::cout << "gbaram-slam-live " << MRPT_GBARAM_VERSION << "\n";
+		return false;
+	}
+	if (args_.quiet) setMinLoggingLevel(mrpt::system::LVL_WARN);
+	loadConfig();
+	return true;
+}
+
+void LiveSlamApp::loadConfig()
+{
+	const std::string& cfg = args_.config_file;
+	readIniFile(cfg, ini_);
+	for (const auto& w : warnUnknownKeys(ini_, cfg)) MRPT_LOG_WARN(w);
+	std::vector<std::string> keys;
+	ini_.getAllKeys("LIVE", keys);
+	for (const auto& k : keys)
+		if (!kLiveKeys.count(k)) MRPT_LOG_WARN(cfg + ": [LIVE] unknown key '" + k + "' (ignored)");
+	params_ = loadGbaramParams(ini_, cfg);  // as gbaram-slam reads it
+	if (args_.seed) params_.builder.seed = *args_.seed;
+	validateGbaramParams(params_, cfg);
+	try
+	{
+		opts_.loadFromConfigFile(ini_, "LIVE");
+	}
+	catch (const std::exception& e)
+	{
+		throw std::runtime_error(cfg + ": " + e.what());
+	}
+	// The sensor section, checked by the driver itself (no connection yet).
+	LidarSensor check(ini_, cfg, LidarSensorOptions{}, std::make_shared<ScanQueue>(BacklogPolicy::ProcessAll, 1), nullptr);
+
+	out_dir_ = args_.out_dir;
+	if (out_dir_.empty()) out_dir_ = ini_.read_string("MappingApplication", "logOutput_dir", "gbaram_live_out");
+	builder_ = std::make_unique<mrpt_gbaram::CMetricMapBuilderGBARAM>(params_);
+	builder_->setMinLoggingLevel(getMinLoggingLevel());
+}
+
+std::string LiveSlamApp::configText() const
+{
+	mrpt::config::CConfigFileMemory used;
+	params_.saveToConfigFile(used);
+	opts_.saveToConfigFile(used, "LIVE");
+	std::vector<std::string> keys;
+	ini_.getAllKeys("LIDAR_SENSOR", keys);
+	for (const auto& k : keys) used.write("LIDAR_SENSOR", k, ini_.read_string("LIDAR_SENSOR", k, ""));
+	used.write("MappingApplication", "logOutput_dir", out_dir_);
+	return used.getContent();
+}
+
+int LiveSlamApp::run()
+{
+	start_ = steady::now();
+	try
+	{
+		fs::create_directories(out_dir_);
+	}
+	catch (const std::exception& e)
+	{
+		throw std::runtime_error("cannot create output folder '" + out_dir_ + "': " + e.what());
+	}
+	const std::string cfg = args_.config_file;
+	auto queue = std::make_shared<ScanQueue>(opts_.backlog_policy, opts_.queue_max);
+	auto rec = std::make_shared<RawlogRecorder>((fs::path(out_dir_) / "session.rawlog").string(),
+		opts_.rawlog_sync_period_s);
+	LidarSensorOptions so;
+	so.no_scan_timeout_s = opts_.no_scan_timeout_s;
+	so.backoff_min_s = opts_.reconnect_backoff_min_s;
+	so.backoff_max_s = opts_.reconnect_backoff_max_s;
+	LidarSensor sensor(ini_, cfg, so, queue, rec);
+	live_ = LiveStats();
+	live_.driver = sensor.describe();
+	live_.backlog_policy = backlogPolicyName(opts_.backlog_policy);
+	live_.queue_max = opts_.queue_max;
+	if (!args_.quiet)
+	{
+		builder_->logOptions();
+		std::ostringstream o;
+		opts_.dumpToTextStream(o);
+		MRPT_LOG_INFO(o.str());
+	}
+	MRPT_LOG_INFO_STREAM("Sensor: " << sensor.describe() << "; backlog policy "
+									<< live_.backlog_policy << "; output " << out_dir_);
+
+	std::unique_ptr<LiveView> view;
+	MapCheckpoint checkpoint(out_dir_);
+
+	std::optional<StopSignals> stopSignals(std::in_place);
+	const auto start = start_;
+	auto event = [&](const std::string& m, bool warn) {
+		char b[32];
+		std::snprintf(b, sizeof b, "t=%.2f s: ", secondsSince(start));
+		live_.events.push_back(b + m);
+		if (warn) MRPT_LOG_WARN(m);
+		else MRPT_LOG_INFO(m);
+	};
+
+	double tFirst = 0, tLast = 0;
+	std::vector<double> scanMs;
+	auto process = [&](const LiveScan& s) {
+		const auto t0 = steady::now();
+		builder_->processScan(*s.scan, std::nullopt);
+		const auto t1 = steady::now();
+		scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+		live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
+		live_.seq.push_back(s.seq);
+		live_.pose_at_s.push_back(std::chrono::duration<double>(t1.time_since_epoch()).count());
+		live_.stamp_lag_ms.push_back(
+			1000.0 * (mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
+		const double t = mrpt::Clock::toDouble(s.scan->timestamp);
+		if (processed_ == 0) tFirst = t;
+		tLast = t;
+		processed_++;
+	};
+
+	const bool tty = ::isatty(STDERR_FILENO);
+	auto lastStatus = start, lastSave = start, lastView = start;
+	std::size_t statusScans = 0;
+	LinkWatchdog watchdog(opts_.no_scan_timeout_s);
+	bool stoppedBySignal = false;
+	try
+	{
+		sensor.start();	 // first: opening a window may take a while
+		if (args_.view)
+		{
+			std::string why;
+			view = LiveView::open(why);
+			if (!view) MRPT_LOG_WARN("--view: " + why + "; view off");
+		}
+		for (;;)
+		{
+			if (StopSignals::requested()) stoppedBySignal = true;
+			if (StopSignals::requested() || stop_requested_) break;
+			if (args_.duration_s && secondsSince(start) >= *args_.duration_s) break;
+			if (auto s = queue->pop(std::chrono::milliseconds(20))) process(*s);
+			received_ = sensor.stats().scans;
+			for (const auto& m : sensor.takeMessages()) event(m, true);
+			if (const auto err = sensor.recordingError(); !err.empty())
+				throw std::runtime_error("session.rawlog: " + err);
+
+			// Link watchdog: reported within no_scan_timeout_s (< 2 s).
+			const auto now = steady::now();
+			const double quiet = std::chrono::duration<double>(now - sensor.lastScanTime()).count();
+			if (const auto m = watchdog.update(now, sensor.lastScanTime(), sensor.describe()))
+				event(*m, !watchdog.up());
+			if (opts_.save_period_s > 0 && secondsSince(lastSave) >= opts_.save_period_s && processed_ > 0)
+			{
+				lastSave = now;
+				live_.scans_processed = processed_;
+				checkpoint.startWrite(hybridMapOf(*builder_), "live.json", live_.toJson());
+			}
+			if (const auto e = checkpoint.takeError(); !e.empty()) event("periodic map save failed: " + e, true);
+			if (view && secondsSince(lastView) >= opts_.view_period_s)
+			{
+				lastView = now;
+				if (!view->show(hybridMapOf(*builder_)))
+				{
+					view.reset();
+					MRPT_LOG_WARN("--view: window closed; view off");
+				}
+			}
+			if (!args_.quiet && opts_.status_period_s > 0 && secondsSince(lastStatus) >= opts_.status_period_s)
+			{
+				const double dt = secondsSince(lastStatus);
+				const std::size_t n = processed_ - statusScans;
+				statusScans = processed_;
+				lastStatus = now;
+				const std::size_t k = std::min<std::size_t>(live_.lag_ms.size(), 200);
+				std::vector<double> recent(live_.lag_ms.end() - static_cast<long>(k), live_.lag_ms.end());
+				const std::string line = statusLine(n / dt, quantile(recent, 0.5), quantile(recent, 0.95),
+					queue->size(), builder_->places().topology().numPlaces(), quiet, watchdog.up());
+				std::fprintf(stderr, tty ? "\r%s\033[K" : "%s\n", line.c_str());
+			}
+		}
+		if (tty && !args_.quiet) std::fprintf(stderr, "\n");
+		MRPT_LOG_INFO("Stopping: sensor off, processing the queued scans, writing the map");
+		live_.sensor_stopped_cleanly =
+			sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
+		if (!live_.sensor_stopped_cleanly)
+			event("the driver did not return within stop_timeout_s; leaving it", true);
+		for (const auto& m : sensor.takeMessages()) event(m, true);
+		while (auto s = queue->pop(std::chrono::milliseconds(0))) process(*s);
+	}
+	catch (...)
+	{
+		stopSignals.reset();
+		sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
+		throw;
+	}
+	stopSignals.reset();
+	checkpoint.wait();
+	rec->sync();
+
+	const auto st = sensor.stats();
+	received_ = st.scans;
+	live_.scans_received = st.scans;
+	live_.scans_processed = processed_;
+	live_.scans_dropped = queue->dropped();
+	live_.max_backlog = queue->maxDepth();
+	live_.driver_starts = st.driver_starts;
+	live_.driver_start_failures = st.start_failures;
+	live_.driver_messages = st.driver_messages;
+	live_.checkpoints = checkpoint.written();
+	live_.rawlog_entries = rec->count();
+	live_.wall_s = secondsSince(start);
+	live_.outages = watchdog.outages();
+	live_.downtime_s = watchdog.downtimeSeconds();
+	live_.stopped_by_signal = stoppedBySignal;
+	writeTextAtomically((fs::path(out_dir_) / "live.json").string(), live_.toJson());
+	if (processed_ == 0)
+	{
+		MRPT_LOG_ERROR("no scan received from " + sensor.describe() + "; no map written (see live.json)");
+		return 1;
+	}
+
+	auto& s = summary_;
+	s.version = MRPT_GBARAM_VERSION;
+	s.input = sensor.describe();
+	s.config_file = cfg;
+	s.scans = processed_;
+	s.scans_matched = builder_->trajectory().size() - builder_->scansSkipped();
+	s.scans_skipped = builder_->scansSkipped();
+	s.recoveries = builder_->recoveries();
+	s.keyframes = builder_->keyframes().size();
+	s.nodes = builder_->places().topology().numPlaces();
+	s.edges = builder_->places().topology().numEdges();
+	s.data_duration_s = tLast - tFirst;
+	s.wall_s = live_.wall_s;
+	s.realtime_factor = s.wall_s > 0 ? s.data_duration_s / s.wall_s : 0;
+	s.scan_ms_median = quantile(scanMs, 0.5);
+	s.scan_ms_p95 = quantile(scanMs, 0.95);
+	s.seed = params_.builder.seed;
+	s.odometry = false;
+	s.interrupted = stoppedBySignal;
+	s.beams = builder_->beamCounts();
+	writeMapFolder(out_dir_, *builder_, s, configText());
+
+	const auto& p = builder_->currentPose();
+	std::printf(
+		"gbaram-slam-live %s: %zu scans from %s in %.1f s\n"
+		"  lag (scan received -> pose) %.1f ms median, %.1f ms p95; per scan %.2f ms median\n"
+		"  backlog policy %s: %zu dropped, max backlog %zu; link outages %zu (%.1f s down)\n"
+		"  topological map: %zu places, %zu links; final pose x=%.3f y=%.3f theta=%.2f deg\n"
+		"  map folder: %s (session.rawlog: %zu entries)\n",
+		MRPT_GBARAM_VERSION, s.scans, s.input.c_str(), s.wall_s, quantile(live_.lag_ms, 0.5),
+		quantile(live_.lag_ms, 0.95), s.scan_ms_median, live_.backlog_policy.c_str(),
+		live_.scans_dropped, live_.max_backlog, live_.outages, live_.downtime_s, s.nodes, s.edges, p.x,
+		p.y, mrpt::RAD2DEG(p.phi), out_dir_.c_str(), live_.rawlog_entries);
+	std::fflush(stdout);
+	return 0;
+}
+
+}  // namespace gbaram_apps

@@ -1,0 +1,276 @@
+/* gbaram_apps — gbaram-plan. See PlanApp.h. */
+#include <gbaram_apps/plan/PlanApp.h>
+#include <mrpt_gbaram/eval/MapImage.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace gbaram_apps
+{
+namespace fs = std::filesystem;
+
+namespace
+{
+double parseNumber(const std::string& tok, const std::string& opt, const std::string& whole)
+{
+	errno = 0;
+	char* end = nullptr;
+	const double v = std::strtod(tok.c_str(), &end);
+	if (tok.empty() || end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+		throw std::invalid_argument(opt + ": expected X,Y (two numbers in metres), got '" + whole + "'");
+	return v;
+}
+
+long parseId(const std::string& tok, const std::string& opt)
+{
+	errno = 0;
+	char* end = nullptr;
+	const long v = std::strtol(tok.c_str(), &end, 10);
+	if (tok.empty() || end == tok.c_str() || *end != '\0' || errno == ERANGE)
+		throw std::invalid_argument(opt + ": expected a place id (integer), got '" + tok + "'");
+	return v;
+}
+
+std::string fmt(const char* f, double a, double b)
+{
+	char buf[128];
+	std::snprintf(buf, sizeof(buf), f, a, b);
+	return buf;
+}
+
+std::string fmt1(const char* f, double a)
+{
+	char buf[128];
+	std::snprintf(buf, sizeof(buf), f, a);
+	return buf;
+}
+}  // namespace
+
+mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt)
+{
+	const auto comma = text.find(',');
+	if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+		throw std::invalid_argument(opt + ": expected X,Y (two numbers in metres), got '" + text + "'");
+	return {parseNumber(text.substr(0, comma), opt, text),
+			parseNumber(text.substr(comma + 1), opt, text)};
+}
+
+std::string planUsage()
+{
+	return R"(Usage: gbaram-plan MAPDIR --from X,Y --to X,Y [--out FILE.png]
+       gbaram-plan MAPDIR --from-place ID --to-place ID [--out FILE.png]
+
+Shortest route between two places of a hybrid map (A* on the topological
+map, Euclidean heuristic). MAPDIR is a folder written by gbaram-slam: it
+needs grid.gridmap.gz, topology.graphml and trajectory.txt.
+
+  --from X,Y         start point [m, map frame]: snapped to the nearest place
+  --to X,Y           goal point [m]: snapped to the nearest place
+  --from-place ID    start place id (as in topology.graphml, "n<ID>")
+  --to-place ID      goal place id
+  --out FILE.png     picture of the route (default MAPDIR/route.png): the
+                     grid, places and links as in hybrid.png, the route in
+                     thick blue, the start place green, the goal magenta
+  -h, --help         this text
+
+Prints the snapped places and their distances, the place sequence and the
+route length (sum of the link lengths).
+Exit status: 0 route found; 1 bad input (usage, missing folder or file,
+malformed X,Y); 2 no route (goal unreachable, no such place id).
+)";
+}
+
+PlanAppArgs parsePlanArgs(int argc, const char* const* argv)
+{
+	PlanAppArgs a;
+	std::vector<std::string> positional;
+	for (int i = 1; i < argc; i++)
+	{
+		std::string opt = argv[i], val;
+		bool hasInline = false;
+		if (opt.rfind("--", 0) == 0)
+		{
+			const auto eq = opt.find('=');
+			if (eq != std::string::npos)
+			{
+				val = opt.substr(eq + 1);
+				opt.resize(eq);
+				hasInline = true;
+			}
+		}
+		auto value = [&]() -> std::string {
+			if (hasInline) return val;
+			if (i + 1 >= argc) throw std::invalid_argument(opt + ": missing value");
+			return argv[++i];  // may start with '-' (negative coordinates)
+		};
+		if (opt == "-h" || opt == "--help")
+			a.help = true;
+		else if (opt == "--from")
+			a.from_xy = parsePoint(value(), opt);
+		else if (opt == "--to")
+			a.to_xy = parsePoint(value(), opt);
+		else if (opt == "--from-place")
+			a.from_place = parseId(value(), opt);
+		else if (opt == "--to-place")
+			a.to_place = parseId(value(), opt);
+		else if (opt == "--out")
+		{
+			a.out_file = value();
+			if (a.out_file.empty()) throw std::invalid_argument("--out: empty file name");
+		}
+		else if (!opt.empty() && opt[0] == '-' && opt != "-")
+			throw std::invalid_argument("unknown option '" + opt + "' (see --help)");
+		else
+			positional.push_back(opt);
+	}
+	if (a.help) return a;
+	if (positional.size() != 1)
+		throw std::invalid_argument(
+			positional.empty() ? "missing MAPDIR (see --help)"
+							   : "one MAPDIR expected, got " + std::to_string(positional.size()) +
+					" ('" + positional[1] + "'...)");
+	a.map_dir = positional[0];
+	if (a.from_xy && a.from_place) throw std::invalid_argument("give --from or --from-place, not both");
+	if (a.to_xy && a.to_place) throw std::invalid_argument("give --to or --to-place, not both");
+	if (!a.from_xy && !a.from_place) throw std::invalid_argument("missing start: --from X,Y or --from-place ID");
+	if (!a.to_xy && !a.to_place) throw std::invalid_argument("missing goal: --to X,Y or --to-place ID");
+	return a;
+}
+
+mrpt::img::CImage routeImage(
+	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
+	const RouteEnd& to)
+{
+	const auto& grid = map.grid;
+	const auto& topo = map.topology;
+	auto img = hybridImage(grid, topo);
+	const mrpt_gbaram::PixelMapper m{grid};
+	const unsigned w = std::max(1u, static_cast<unsigned>(0.05 / grid.getResolution()));
+	const mrpt::img::TColor blue(20, 90, 255), green(0, 170, 0), magenta(210, 0, 210);
+	auto at = [&](long id) { return topo.place(static_cast<std::size_t>(id)); };
+	for (std::size_t k = 1; k < route.places.size(); k++)
+	{
+		const auto& a = topo.place(route.places[k - 1]);
+		const auto& b = topo.place(route.places[k]);
+		img.line(m.px(a.x), m.py(a.y), m.px(b.x), m.py(b.y), blue, 4 * w);
+	}
+	const int r = std::max(3, static_cast<int>(0.4 / grid.getResolution()));
+	for (const auto* e : {&from, &to})
+	{
+		if (e->place < 0 || static_cast<std::size_t>(e->place) >= topo.numPlaces()) continue;
+		const auto& color = (e == &from) ? green : magenta;
+		const auto& p = at(e->place);
+		if (e->query)
+		{
+			img.line(
+				m.px(e->query->x), m.py(e->query->y), m.px(p.x), m.py(p.y), color, w);
+			img.drawMark(m.px(e->query->x), m.py(e->query->y), color, 'x', r, 2 * w);
+		}
+		for (int rr = r; rr > 0; rr -= static_cast<int>(2 * w))
+			img.drawCircle(m.px(p.x), m.py(p.y), rr, color, 2 * w);
+	}
+	return img;
+}
+
+PlanApp::PlanApp(std::ostream& out, std::ostream& err) : out_(out), err_(err) {}
+
+bool PlanApp::initialize(int argc, const char* const* argv)
+{
+	try
+	{
+		args_ = parsePlanArgs(argc, argv);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(e.what());
+	}
+	if (args_.help)
+	{
+		out_ << planUsage();
+		return false;
+	}
+	map_ = loadHybridMap(args_.map_dir);
+	return true;
+}
+
+bool PlanApp::resolve(
+	const std::optional<mrpt::math::TPoint2D>& xy, const std::optional<long>& id, RouteEnd& end)
+{
+	const auto& topo = map_.topology;
+	end = RouteEnd();
+	if (topo.numPlaces() == 0)
+	{
+		message_ = "no route: the map has no places";
+		return false;
+	}
+	if (xy)
+	{
+		end.query = *xy;
+		end.place = static_cast<long>(*topo.nearestPlace(xy->x, xy->y));
+		const auto& p = topo.place(static_cast<std::size_t>(end.place));
+		end.snap_distance = std::hypot(p.x - xy->x, p.y - xy->y);
+		return true;
+	}
+	end.place = *id;
+	if (end.place < 0 || static_cast<std::size_t>(end.place) >= topo.numPlaces())
+	{
+		message_ = "no place " + std::to_string(end.place) + ": the map has " +
+			std::to_string(topo.numPlaces()) + " places (ids 0.." +
+			std::to_string(topo.numPlaces() - 1) + ")";
+		return false;
+	}
+	return true;
+}
+
+int PlanApp::run()
+{
+	message_.clear();
+	image_file_.clear();
+	route_ = mrpt_gbaram::PlanResult();
+	if (!resolve(args_.from_xy, args_.from_place, from_) ||
+		!resolve(args_.to_xy, args_.to_place, to_))
+	{
+		err_ << "gbaram-plan: " << message_ << "\n";
+		return 2;
+	}
+	const auto& topo = map_.topology;
+	auto describe = [&](const char* label, const RouteEnd& e) {
+		const auto& p = topo.place(static_cast<std::size_t>(e.place));
+		out_ << label;
+		if (e.query)
+			out_ << fmt("(%.3f, %.3f) snapped to ", e.query->x, e.query->y);
+		out_ << "place " << e.place << fmt(" at (%.3f, %.3f)", p.x, p.y);
+		if (e.query) out_ << fmt1(", %.3f m away", e.snap_distance);
+		out_ << "\n";
+	};
+	describe("from: ", from_);
+	describe("to:   ", to_);
+
+	route_ = topo.shortestPath(
+		static_cast<std::size_t>(from_.place), static_cast<std::size_t>(to_.place));
+	if (!route_.found)
+	{
+		message_ = route_.message;
+		err_ << "gbaram-plan: " << message_ << "\n";
+		return 2;
+	}
+	out_ << "route:";
+	for (const auto id : route_.places) out_ << " " << id;
+	out_ << " (" << route_.places.size() << " places, " << route_.places.size() - 1
+		 << " links)\n";
+	out_ << fmt1("length: %.3f m\n", route_.length);
+
+	image_file_ = args_.out_file.empty() ? (fs::path(args_.map_dir) / "route.png").string()
+										 : args_.out_file;
+	saveImageAtomically(image_file_, routeImage(map_, route_, from_, to_));
+	out_ << "picture: " << image_file_ << "\n";
+	return 0;
+}
+
+}  // namespace gbaram_apps
