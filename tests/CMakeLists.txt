@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests mirror the code: metric/, topology/, eval/ and builder/ test the
+# library; apps/<concern>/ test the app layer. support/ holds the simulated
+# worlds and data helpers they share.
 add_library(gbaram_test_support STATIC
   support/SimWorld.cpp
   support/TestData.cpp
@@ -11,44 +14,35 @@ target_compile_definitions(gbaram_test_support PUBLIC
   GBARAM_SHARED_DIR="${GBARAM_SHARED_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# One executable per area; each test is discovered and run by CTest.
-set(GBARAM_TESTS
-  test_grid_update
-  test_fitness
-  test_ssga
-  test_ssga_matcher
-  test_builder_sim
-  test_carmen_reader
-  test_rawlog_source
-  test_relations
-  test_evaluation
-  test_slam_app
-  test_bad_input
-  test_datasets
-  test_config
-  test_aram
-  test_topology
-  test_places_sim
-  test_hybrid_map
-  test_bench
-)
-foreach(t ${GBARAM_TESTS})
-  add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE gbaram_test_support GTest::gtest_main gbaram_warnings)
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# One executable per file; each test is discovered and run by CTest.
+function(gbaram_add_test path support timeout)
+  get_filename_component(name ${path} NAME_WE)
+  add_executable(${name} ${path})
+  target_link_libraries(${name} PRIVATE ${support} GTest::gtest_main gbaram_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
+endfunction()
+
+foreach(t
+    metric/test_grid_update.cpp metric/test_fitness.cpp metric/test_ssga.cpp
+    metric/test_ssga_matcher.cpp
+    topology/test_aram.cpp topology/test_topology.cpp topology/test_places_sim.cpp
+    eval/test_evaluation.cpp eval/test_relations.cpp
+    builder/test_builder_sim.cpp builder/test_config.cpp
+    apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
+    apps/run/test_slam_app.cpp apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
+    apps/bench/test_bench.cpp)
+  gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
 
 add_subdirectory(consumer_check)
 
-# ---- gbaram-slam-live and the SCIP 2.0 emulator (issue #5) ----
-add_library(gbaram_live_test_support STATIC live/LiveRig.cpp)
-target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# ---- gbaram-slam-live and the SCIP 2.0 emulator ----
+add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
+target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/live)
 target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_live
   PRIVATE gbaram_warnings)
-foreach(t test_scip_emulator test_slam_live)
-  add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE gbaram_live_test_support GTest::gtest_main gbaram_warnings)
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+foreach(t apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp)
+  gbaram_add_test(${t} gbaram_live_test_support 300)
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)

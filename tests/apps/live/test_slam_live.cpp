@@ -26,7 +26,7 @@
 #include <regex>
 #include <thread>
 
-#include "live/LiveRig.h"
+#include "LiveRig.h"
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;

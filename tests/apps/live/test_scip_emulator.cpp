@@ -27,7 +27,7 @@
 
 #include <TestData.h>
 
-#include "live/LiveRig.h"
+#include "LiveRig.h"
 
 using namespace gbaram_scip;
 using namespace std::chrono_literals;
