@@ -14,12 +14,19 @@ add_library(mrpt_gbaram
   src/CSSGAMatcher.cpp
   src/metric/LoopCloser.cpp
   src/eval/MapImage.cpp
+  src/BuilderOptions.cpp
+  src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp
+  src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp
+  src/topology/BayesianARAMOptions.cpp
   src/topology/BayesianARAM.cpp
+  src/topology/BayesianARAMRecognize.cpp
+  src/topology/BayesianARAMLearn.cpp
   src/topology/ARAMChannels.cpp
   src/topology/TopologicalMap.cpp
+  src/topology/TopologyIO.cpp
   src/topology/PlaceLayer.cpp
 )
 add_library(mrpt_gbaram::mrpt_gbaram ALIAS mrpt_gbaram)
@@ -27,8 +34,9 @@ target_include_directories(mrpt_gbaram PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Internal headers (kernels: fitness, grid values, Table I, match field) live
-# beside the sources under src/ and are not installed.
+# Internal headers (kernels: fitness, grid values, Table I, match field; the
+# ARAM arithmetic, the topology's angle wrap and helpers) live beside the
+# sources under src/ and are not installed.
 target_include_directories(mrpt_gbaram PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrpt_gbaram
   PUBLIC mrpt::slam mrpt::graphslam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph

@@ -126,7 +126,7 @@ BENCHMARK(BM_GridUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 static void BM_ARAMStep(benchmark::State& st)
 {
 	const auto n = static_cast<std::size_t>(st.range(0));
-	BayesianARAM aram;
+	BayesianARAM aram(paperARAMOptions());
 	std::mt19937_64 rng(1);
 	std::uniform_real_distribution<double> U(0, 1);
 	// N places along a line, 1 m apart, each a distinct scan signature.

@@ -1,3 +1,6 @@
+/* mrpt_gbaram — the map builder: scan in, SSGA match against the grid,
+ * insertion, keyframes and loop closure, places. Its options are in
+ * BuilderOptions.cpp and GbaramParams.cpp. See CMetricMapBuilderGBARAM.h. */
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -10,166 +13,12 @@
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/MapImage.h>
 
-#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace mrpt_gbaram
 {
-// ---------------------------------------------------------------- options
-void TBuilderOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
-{
-	use_odometry = c.read_bool(s, "use_odometry", use_odometry);
-	cv_damping = c.read_double(s, "cv_damping", cv_damping);
-	cv_max_dt = c.read_double(s, "cv_max_dt", cv_max_dt);
-	cv_max_speed = c.read_double(s, "cv_max_speed", cv_max_speed);
-	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
-	cv_max_turn_rate = mrpt::DEG2RAD(
-		c.read_double(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
-	insertion_lin_distance =
-		c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
-	insertion_ang_distance = mrpt::DEG2RAD(c.read_double(
-		s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
-	keyframe_lin_distance =
-		c.read_double(s, "keyframe_lin_distance", keyframe_lin_distance);
-	keyframe_ang_distance = mrpt::DEG2RAD(c.read_double(
-		s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
-	min_valid_beams = c.read_uint64_t(s, "min_valid_beams", min_valid_beams);
-	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
-	max_insert_score = c.read_double(s, "max_insert_score", max_insert_score);
-	sensor_label = c.read_string(s, "sensor_label", sensor_label);
-	// An empty value followed by a `// comment` reads back as the comment.
-	if (const auto cut = sensor_label.find("//"); cut != std::string::npos)
-		sensor_label = sensor_label.substr(0, cut);
-	while (!sensor_label.empty() && std::isspace(static_cast<unsigned char>(sensor_label.back())))
-		sensor_label.pop_back();
-	seed = c.read_uint64_t(s, "seed", seed);
-	validate();
-}
-
-void TBuilderOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
-{
-	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
-	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
-	c.write(s, "use_odometry", use_odometry, np, vp,
-			"Use odometry as motion prior when present (default off)");
-	c.write(s, "cv_damping", cv_damping, np, vp,
-			"Constant-velocity prior: fraction of the last step [0,1]");
-	c.write(s, "cv_max_dt", cv_max_dt, np, vp,
-			"Constant-velocity prior: longest gap extrapolated [s]");
-	c.write(s, "seed_zero_motion", seed_zero_motion, np, vp,
-			"Also seed the SSGA with the last pose (robot stopped)");
-	c.write(s, "cv_max_speed", cv_max_speed, np, vp,
-			"Constant-velocity prior: speed cap [m/s]");
-	c.write(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
-			"Constant-velocity prior: turn rate cap [deg/s]");
-	c.write(s, "insertion_lin_distance", insertion_lin_distance, np, vp,
-			"Insert into the grid after moving this far [m]");
-	c.write(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance),
-			np, vp, "... or turning this much [deg]");
-	c.write(s, "keyframe_lin_distance", keyframe_lin_distance, np, vp,
-			"New CSimpleMap keyframe after moving this far [m]");
-	c.write(s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance),
-			np, vp, "... or turning this much [deg]");
-	c.write(s, "min_valid_beams", min_valid_beams, np, vp,
-			"Scans with fewer valid beams are skipped");
-	c.write(s, "min_insert_score", min_insert_score, np, vp,
-			"Matches scoring below this (fitness/beams) are not inserted");
-	c.write(s, "max_insert_score", max_insert_score, np, vp,
-			"Matches scoring at/above this are not inserted: nothing new (1: off)");
-	c.write(s, "sensor_label", sensor_label, np, vp,
-			"Laser sensor label (empty: first 2D scan seen)");
-	c.write(s, "seed", seed, np, vp, "Random seed: same seed, same map");
-}
-
-void TBuilderOptions::validate() const
-{
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[GBARAM] ") + key + ": " + why);
-	};
-	if (!(cv_damping >= 0 && cv_damping <= 1)) bad("cv_damping", "must be in [0, 1]");
-	if (!(cv_max_dt >= 0)) bad("cv_max_dt", "must be >= 0");
-	if (!(cv_max_speed > 0)) bad("cv_max_speed", "must be > 0");
-	if (!(cv_max_turn_rate > 0)) bad("cv_max_turn_rate_deg", "must be > 0");
-	if (!(insertion_lin_distance >= 0)) bad("insertion_lin_distance", "must be >= 0");
-	if (!(insertion_ang_distance >= 0))
-		bad("insertion_ang_distance_deg", "must be >= 0");
-	if (!(keyframe_lin_distance >= 0)) bad("keyframe_lin_distance", "must be >= 0");
-	if (!(keyframe_ang_distance >= 0))
-		bad("keyframe_ang_distance_deg", "must be >= 0");
-	if (!(min_insert_score >= 0 && min_insert_score <= 1))
-		bad("min_insert_score", "must be in [0, 1]");
-	if (!(max_insert_score > min_insert_score && max_insert_score <= 1))
-		bad("max_insert_score", "must be in (min_insert_score, 1]");
-}
-
-TGBARAMParams::TGBARAMParams()
-{
-	aram.var_floor_ratio = 1.0;
-	if (const auto k = aram.channelIndex("pose"); k) aram.channels[*k].s_max = 1e-5;
-}
-
-void TGBARAMParams::loadFromConfigFile(const mrpt::config::CConfigFileBase& c)
-{
-	builder.loadFromConfigFile(c, "GBARAM");
-	grid.loadFromConfigFile(c, "GRID");
-	ssga.loadFromConfigFile(c, "SSGA");
-	matcher.loadFromConfigFile(c, "MATCHER");
-	loop.loadFromConfigFile(c, "LOOP_CLOSURE");
-	topology.loadFromConfigFile(c, "TOPOLOGY");
-	aram.loadFromConfigFile(c, "ARAM");
-}
-
-void TGBARAMParams::saveToConfigFile(mrpt::config::CConfigFileBase& c) const
-{
-	builder.saveToConfigFile(c, "GBARAM");
-	grid.saveToConfigFile(c, "GRID");
-	ssga.saveToConfigFile(c, "SSGA");
-	matcher.saveToConfigFile(c, "MATCHER");
-	loop.saveToConfigFile(c, "LOOP_CLOSURE");
-	topology.saveToConfigFile(c, "TOPOLOGY");
-	aram.saveToConfigFile(c, "ARAM");
-}
-
-void TGBARAMParams::validate() const
-{
-	builder.validate();
-	grid.validate();
-	ssga.validate();
-	matcher.validate();
-	loop.validate();
-	topology.validate();
-	aram.validate();
-}
-
-TGBARAMParams TGBARAMParams::paperPreset()
-{
-	TGBARAMParams p;
-	p.grid.grid_update = GridUpdateMode::TableI;
-	p.grid.fitness = FitnessMode::Paper;
-	p.ssga = TSSGAOptions::paperPreset();
-	p.matcher.refine = false;
-	p.matcher.recovery_score = 0;
-	p.matcher.seed_rotation_span = 0;
-	p.matcher.ga_max_beams = 0;  // every beam, as the paper's eq. 6
-	p.matcher.prior_weight_xy = p.matcher.prior_weight_phi = 0;
-	p.matcher.odometry_prior_weight_xy = p.matcher.odometry_prior_weight_phi = 0;
-	p.builder.insertion_lin_distance = 0;
-	p.builder.insertion_ang_distance = 0;
-	p.builder.seed_zero_motion = false;
-	p.loop.enabled = false;
-	p.aram = TARAMOptions();  // the paper's S_MAX = 1, sigma2_init = 0.01
-	return p;
-}
-
-std::vector<std::string> TGBARAMParams::sectionNames()
-{
-	return {"GBARAM", "GRID", "SSGA", "MATCHER", "LOOP_CLOSURE", "TOPOLOGY", "ARAM"};
-}
-
 // ---------------------------------------------------------------- builder
 CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM()
 	: CMetricMapBuilderGBARAM(TGBARAMParams())
@@ -274,18 +123,7 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 
 	if (beams.size() < params_.builder.min_valid_beams)
 	{
-		// Too little to match: keep the prediction, insert nothing.
-		skipped_++;
-		if (!startsMap) pose_ = prior_.predict(t, odometry);
-		if (kfs_.empty())
-			scan_refs_.push_back({t, std::string::npos, pose_});
-		else
-			scan_refs_.push_back(
-				{t, kfs_.size() - 1,
-				 (mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose))
-					 .asTPose()});
-		trajectory_.push_back({t, pose_});
-		scan_places_.push_back(places_.currentPlace() ? static_cast<long>(*places_.currentPlace()) : -1);
+		skipScan(t, startsMap, odometry);
 		return out;
 	}
 
@@ -296,45 +134,15 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		out.match.score = 1.0;
 	}
 	else
-	{
-		const auto predicted = prior_.predict(t, odometry);
-		std::vector<mrpt::math::TPose2D> seeds;
-		// The zero-motion hypothesis: constant velocity overshoots when the
-		// robot stops or turns back.
-		if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
-			seeds.push_back(prior_.lastPose());
-		out.match = matcher_.match(
-			mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
-		pose_ = out.match.pose;
-		cov_ = out.match.cov;
-		if (out.match.recovered) recoveries_++;
-		MRPT_LOG_DEBUG_FMT(
-			"scan %zu t=%.3f score=%.3f evals=%u%s", scans_, t, out.match.score,
-			out.match.evaluations, out.match.recovered ? " (wide search)" : "");
-	}
+		out.match = matchScan(beams, t, odometry);
 	out.used = true;
 	prior_.update(t, pose_, odometry);
 
-	const bool movedEnough = !last_insert_ ||
-		std::hypot(pose_.x - last_insert_->x, pose_.y - last_insert_->y) >=
-			params_.builder.insertion_lin_distance ||
-		std::abs(mrpt::math::wrapToPi(pose_.phi - last_insert_->phi)) >=
-			params_.builder.insertion_ang_distance;
-	if (options.enableMapUpdating && movedEnough &&
-		out.match.score >= params_.builder.min_insert_score &&
-		(out.match.score < params_.builder.max_insert_score ||
-		 params_.builder.max_insert_score >= 1.0))
-	{
-		mapper_.insert(scan, beams, pose_);
-		last_insert_ = pose_;
-		out.inserted = true;
-	}
+	out.inserted = insertIfMoved(scan, beams, out.match.score);
 	const bool mapMoved = insertKeyframeIfNeeded(scan, beams, t);
 	// The scan's pose, relative to the newest keyframe (itself, if it just
 	// became one).
-	scan_refs_.push_back(
-		{t, kfs_.size() - 1,
-		 (mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose)).asTPose()});
+	scan_refs_.push_back(refToNewestKeyframe(t));
 	if (mapMoved)
 		recomputeTrajectory();
 	else
@@ -342,8 +150,73 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 	syncMetricMap();
 	// Topological layer (Algorithm 2), fed with the corrected pose.
 	places_.observe(t, pose_, scan);
-	scan_places_.push_back(places_.currentPlace() ? static_cast<long>(*places_.currentPlace()) : -1);
+	recordScanPlace();
 	return out;
+}
+
+void CMetricMapBuilderGBARAM::skipScan(
+	double t, bool startsMap, const std::optional<mrpt::poses::CPose2D>& odometry)
+{
+	// Too little to match: keep the prediction, insert nothing.
+	skipped_++;
+	if (!startsMap) pose_ = prior_.predict(t, odometry);
+	if (kfs_.empty())
+		scan_refs_.push_back({t, std::string::npos, pose_});
+	else
+		scan_refs_.push_back(refToNewestKeyframe(t));
+	trajectory_.push_back({t, pose_});
+	recordScanPlace();
+}
+
+MatchResult CMetricMapBuilderGBARAM::matchScan(
+	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry)
+{
+	const auto predicted = prior_.predict(t, odometry);
+	std::vector<mrpt::math::TPose2D> seeds;
+	// The zero-motion hypothesis: constant velocity overshoots when the
+	// robot stops or turns back.
+	if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
+		seeds.push_back(prior_.lastPose());
+	const MatchResult m =
+		matcher_.match(mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
+	pose_ = m.pose;
+	cov_ = m.cov;
+	if (m.recovered) recoveries_++;
+	MRPT_LOG_DEBUG_FMT(
+		"scan %zu t=%.3f score=%.3f evals=%u%s", scans_, t, m.score, m.evaluations,
+		m.recovered ? " (wide search)" : "");
+	return m;
+}
+
+bool CMetricMapBuilderGBARAM::insertIfMoved(
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double score)
+{
+	const bool movedEnough = !last_insert_ ||
+		std::hypot(pose_.x - last_insert_->x, pose_.y - last_insert_->y) >=
+			params_.builder.insertion_lin_distance ||
+		std::abs(mrpt::math::wrapToPi(pose_.phi - last_insert_->phi)) >=
+			params_.builder.insertion_ang_distance;
+	if (!(options.enableMapUpdating && movedEnough &&
+		  score >= params_.builder.min_insert_score &&
+		  (score < params_.builder.max_insert_score ||
+		   params_.builder.max_insert_score >= 1.0)))
+		return false;
+	mapper_.insert(scan, beams, pose_);
+	last_insert_ = pose_;
+	return true;
+}
+
+CMetricMapBuilderGBARAM::ScanRef CMetricMapBuilderGBARAM::refToNewestKeyframe(double t) const
+{
+	return {
+		t, kfs_.size() - 1,
+		(mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose)).asTPose()};
+}
+
+void CMetricMapBuilderGBARAM::recordScanPlace()
+{
+	scan_places_.push_back(
+		places_.currentPlace() ? static_cast<long>(*places_.currentPlace()) : -1);
 }
 
 bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(

@@ -10,12 +10,15 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/slam/CMetricMapBuilder.h>
+#include <mrpt_gbaram/BuilderOptions.h>
+#include <mrpt_gbaram/GbaramParams.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/Keyframe.h>
 #include <mrpt_gbaram/metric/LoopCloser.h>
-#include <mrpt_gbaram/topology/PlaceLayer.h>
 #include <mrpt_gbaram/metric/MotionPrior.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
-#include <mrpt_gbaram/eval/Trajectory.h>
+#include <mrpt_gbaram/topology/PlaceLayer.h>
 
 #include <cstdint>
 #include <optional>
@@ -23,78 +26,6 @@
 
 namespace mrpt_gbaram
 {
-/** Builder options. INI section [GBARAM]; angles in degrees in the file. */
-struct TBuilderOptions : public mrpt::config::CLoadableOptions
-{
-	/** Use the odometry increment as motion prior when the input has it.
-	 * Default off: the paper localizes without odometry. */
-	bool use_odometry = false;
-	/** Constant-velocity prior: fraction of the last step extrapolated, and
-	 * the longest gap extrapolated over [s]. */
-	double cv_damping = 1.0;
-	double cv_max_dt = 1.0;
-	/** Caps of the constant-velocity estimate [m/s], [rad/s]. */
-	double cv_max_speed = 1.5;
-	double cv_max_turn_rate = mrpt::DEG2RAD(120.0);
-	/** Also seed the SSGA with the last pose (the robot stopped). */
-	bool seed_zero_motion = true;
-	/** Insert a scan into the grid only after moving this much since the
-	 * last insertion [m], [rad] (0, 0: every scan). */
-	double insertion_lin_distance = 0.10;
-	double insertion_ang_distance = mrpt::DEG2RAD(3.0);
-	/** Add a keyframe to the CSimpleMap after this much motion [m], [rad]. */
-	double keyframe_lin_distance = 0.5;
-	double keyframe_ang_distance = mrpt::DEG2RAD(20.0);
-	/** Scans with fewer valid beams are not matched nor inserted. */
-	unsigned min_valid_beams = 10;
-	/** A match scoring below this (fitness / beams) is not inserted. */
-	double min_insert_score = 0.0;
-	/** A match scoring at or above this is not inserted either: the scan
-	 * adds nothing the map does not already hold, and on a revisit the old
-	 * map (consistent with itself) is kept free of a second, drifted copy
-	 * of the same walls. 1: insert regardless. */
-	double max_insert_score = 1.0;
-	/** The laser to use (empty: the first 2D scan seen fixes it). */
-	std::string sensor_label;
-	/** Seed of the one random generator; same seed, same map. */
-	uint64_t seed = 1;
-
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
-	void validate() const;
-};
-
-/** All options of the builder, one INI section each. */
-struct TGBARAMParams
-{
-	/** Defaults. The ARAM differs from the paper's values (paperPreset()):
-	 * with S_MAX = 1 and a variance floor of 1e-4 a place swallows a whole
-	 * corridor (5 places on the 70 m simulated loop). Measured on that loop
-	 * (3 laps): pose S_MAX = 1e-5 with the floor at sigma2_init gives 69
-	 * places in lap 1, 9 more in laps 2-3, all later scans within 1 m of
-	 * the place that won them. */
-	TGBARAMParams();
-
-	TBuilderOptions builder;  //!< [GBARAM]
-	TGridOptions grid;	//!< [GRID]
-	TSSGAOptions ssga;	//!< [SSGA]
-	TMatcherOptions matcher;  //!< [MATCHER]
-	TLoopClosureOptions loop;  //!< [LOOP_CLOSURE]
-	TPlaceOptions topology;	 //!< [TOPOLOGY]
-	TARAMOptions aram;	//!< [ARAM]
-
-	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
-	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
-	void validate() const;
-	/** The paper's method: Table I grid, literal eq. 6, mu = 1000,
-	 * lambda = 500, no refinement, no recovery, insertion every scan. */
-	static TGBARAMParams paperPreset();
-	/** Section names used in INI files. */
-	static std::vector<std::string> sectionNames();
-};
-
 /** What happened to one scan (for logs, progress and tests). */
 struct ScanOutcome
 {
@@ -166,14 +97,6 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	const std::vector<long>& scanPlaces() const { return scan_places_; }
 
    private:
-	/** Adds a keyframe when the robot moved enough; returns whether the
-	 * pose graph moved the map. */
-	bool insertKeyframeIfNeeded(
-		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t);
-	void rebuildGrid();
-	void recomputeTrajectory();
-	void syncMetricMap();
-
 	/** A scan's pose, kept relative to its keyframe so that it follows
 	 * the keyframe when the graph is optimized. */
 	struct ScanRef
@@ -182,6 +105,29 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 		std::size_t kf;	 //!< keyframe index, or npos: `rel` is absolute
 		mrpt::math::TPose2D rel;
 	};
+
+	/** A scan with too few beams: the pose is the prediction, nothing is
+	 * inserted. */
+	void skipScan(
+		double t, bool startsMap, const std::optional<mrpt::poses::CPose2D>& odometry);
+	/** SSGA match around the motion prior's prediction; sets the pose. */
+	MatchResult matchScan(
+		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry);
+	/** Inserts the scan at the current pose when the robot moved enough
+	 * since the last insertion and the score is in the insertion range. */
+	bool insertIfMoved(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double score);
+	/** Adds a keyframe when the robot moved enough; returns whether the
+	 * pose graph moved the map. */
+	bool insertKeyframeIfNeeded(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t);
+	/** The current pose at time t, relative to the newest keyframe. */
+	ScanRef refToNewestKeyframe(double t) const;
+	/** Appends the current place to scanPlaces(). */
+	void recordScanPlace();
+	void rebuildGrid();
+	void recomputeTrajectory();
+	void syncMetricMap();
 
 	TGBARAMParams params_;
 	GridMapper mapper_;

@@ -1,5 +1,5 @@
 /* mrpt_gbaram — absolute trajectory error. See TrajectoryError.h. */
-#include <mrpt_gbaram/eval/RelationMetric.h>  // nearestInTime, composePose
+#include <mrpt_gbaram/eval/PoseHelpers.h>
 #include <mrpt_gbaram/eval/TrajectoryError.h>
 
 #include <algorithm>

@@ -144,6 +144,26 @@ mrpt::poses::CPosePDFGaussianInf LoopCloser::edge(
 	return e;
 }
 
+namespace
+{
+/** The scan endpoints of keyframes j0..j1 in the world frame. */
+void submapPoints(
+	const std::vector<Keyframe>& kfs, std::size_t j0, std::size_t j1, std::vector<float>& xs,
+	std::vector<float>& ys)
+{
+	for (std::size_t i = j0; i <= j1; i++)
+	{
+		const auto& p = kfs[i].pose;
+		const double c = std::cos(p.phi), s = std::sin(p.phi);
+		for (std::size_t b = 0; b < kfs[i].beams.size(); b++)
+		{
+			xs.push_back(static_cast<float>(p.x + c * kfs[i].beams.x[b] - s * kfs[i].beams.y[b]));
+			ys.push_back(static_cast<float>(p.y + s * kfs[i].beams.x[b] + c * kfs[i].beams.y[b]));
+		}
+	}
+}
+}  // namespace
+
 LoopCloser::Result LoopCloser::addKeyframe(
 	std::vector<Keyframe>& kfs, std::mt19937_64& rng, bool search)
 {
@@ -157,67 +177,27 @@ LoopCloser::Result LoopCloser::addKeyframe(
 	if (!search || !opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty())
 		return r;
 
-	// The nearest old keyframe within the search radius.
-	const auto& cur = kfs[k].pose;
-	double bestD = opts_.search_radius;
-	bool found = false;
-	for (std::size_t j = 0; j + opts_.min_keyframe_gap <= k; j++)
-	{
-		const double d = std::hypot(kfs[j].pose.x - cur.x, kfs[j].pose.y - cur.y);
-		if (d < bestD)
-		{
-			bestD = d;
-			r.candidate = j;
-			found = true;
-		}
-	}
+	const auto found = nearestOldKeyframe(kfs, k);
 	if (!found) return r;
+	r.candidate = *found;
 
 	// Submap: the candidate and its neighbours, endpoints in the world frame.
 	const std::size_t j = r.candidate, w = opts_.submap_keyframes;
 	const std::size_t j0 = j >= w ? j - w : 0;
 	const std::size_t j1 = std::min(j + w, k - opts_.min_keyframe_gap / 2);
 	std::vector<float> xs, ys;
-	for (std::size_t i = j0; i <= j1; i++)
-	{
-		const auto& p = kfs[i].pose;
-		const double c = std::cos(p.phi), s = std::sin(p.phi);
-		for (std::size_t b = 0; b < kfs[i].beams.size(); b++)
-		{
-			xs.push_back(static_cast<float>(p.x + c * kfs[i].beams.x[b] - s * kfs[i].beams.y[b]));
-			ys.push_back(static_cast<float>(p.y + s * kfs[i].beams.x[b] + c * kfs[i].beams.y[b]));
-		}
-	}
+	submapPoints(kfs, j0, j1, xs, ys);
 	if (xs.empty()) return r;
 	const GridMapper submap = makePointsReference(xs.data(), ys.data(), xs.size(), grid_);
-	const MatchResult m = matcher_.match(submap, kfs[k].beams, cur, rng);
+	const MatchResult m = matcher_.match(submap, kfs[k].beams, kfs[k].pose, rng);
 	r.tried = true;
 	r.score = m.score;
-	if (m.score < opts_.min_score) return r;
-	if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > opts_.search_radius) return r;
-	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
-	if (r.conditioning < opts_.min_conditioning) return r;
-	if (opts_.max_drift_ratio > 0)
-	{
-		double path = 0;
-		for (std::size_t i = j + 1; i <= k; i++)
-			path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
-		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
-			return r;
-	}
+	if (!acceptMatch(kfs, k, j, submap, m, r)) return r;
 
 	// Temporal consistency: the correction (matched (-) estimated) must be
 	// confirmed by the next keyframe before either becomes an edge.
-	using mrpt::poses::CPose2D;
-	const CPose2D corr = CPose2D(m.pose) + (-CPose2D(cur));
-	const Pending now{k, j, m.pose, cur};
-	const bool confirmed = pending_ && pending_->k + 1 == k && [&] {
-		const CPose2D prev = CPose2D(pending_->matched) + (-CPose2D(pending_->estimated));
-		const CPose2D d = corr - prev;
-		return std::hypot(d.x(), d.y()) < opts_.confirm_xy &&
-			std::abs(d.phi()) < opts_.confirm_phi;
-	}();
-	if (!confirmed)
+	const Pending now{k, j, m.pose, kfs[k].pose};
+	if (!confirms(now))
 	{
 		pending_ = now;
 		return r;
@@ -232,19 +212,76 @@ LoopCloser::Result LoopCloser::addKeyframe(
 	pending_ = now;
 	closures_++;
 	r.closed = true;
+	r.max_correction = optimize(kfs);
+	return r;
+}
 
+std::optional<std::size_t> LoopCloser::nearestOldKeyframe(
+	const std::vector<Keyframe>& kfs, std::size_t k) const
+{
+	// The nearest old keyframe within the search radius.
+	const auto& cur = kfs[k].pose;
+	double bestD = opts_.search_radius;
+	std::optional<std::size_t> best;
+	for (std::size_t j = 0; j + opts_.min_keyframe_gap <= k; j++)
+	{
+		const double d = std::hypot(kfs[j].pose.x - cur.x, kfs[j].pose.y - cur.y);
+		if (d < bestD)
+		{
+			bestD = d;
+			best = j;
+		}
+	}
+	return best;
+}
+
+bool LoopCloser::acceptMatch(
+	const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j, const GridMapper& submap,
+	const MatchResult& m, Result& r) const
+{
+	const auto& cur = kfs[k].pose;
+	if (m.score < opts_.min_score) return false;
+	if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > opts_.search_radius) return false;
+	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
+	if (r.conditioning < opts_.min_conditioning) return false;
+	if (opts_.max_drift_ratio > 0)
+	{
+		double path = 0;
+		for (std::size_t i = j + 1; i <= k; i++)
+			path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
+		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
+			return false;
+	}
+	return true;
+}
+
+bool LoopCloser::confirms(const Pending& now) const
+{
+	// The pending match of the previous keyframe, with the same correction
+	// (matched (-) estimated) within confirm_xy / confirm_phi.
+	using mrpt::poses::CPose2D;
+	if (!(pending_ && pending_->k + 1 == now.k)) return false;
+	const CPose2D corr = CPose2D(now.matched) + (-CPose2D(now.estimated));
+	const CPose2D prev = CPose2D(pending_->matched) + (-CPose2D(pending_->estimated));
+	const CPose2D d = corr - prev;
+	return std::hypot(d.x(), d.y()) < opts_.confirm_xy && std::abs(d.phi()) < opts_.confirm_phi;
+}
+
+double LoopCloser::optimize(std::vector<Keyframe>& kfs)
+{
 	mrpt::graphslam::TResultInfoSpaLevMarq info;
 	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
 	params["max_iterations"] = 50;
 	mrpt::graphslam::optimize_graph_spa_levmarq(graph_, info, nullptr, params);
-	for (std::size_t i = 0; i <= k; i++)
+	double max_correction = 0;
+	for (std::size_t i = 0; i < kfs.size(); i++)
 	{
 		const auto p = graph_.nodes.at(i).asTPose();
-		r.max_correction = std::max(
-			r.max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
+		max_correction =
+			std::max(max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
 		kfs[i].pose = p;
 	}
-	return r;
+	return max_correction;
 }
 
 }  // namespace mrpt_gbaram

@@ -88,6 +88,111 @@ TSSGAOptions TSSGAOptions::paperPreset()
 	return o;
 }
 
+namespace
+{
+using Population = std::vector<SSGAIndividual>;
+
+bool lessFit(const SSGAIndividual& a, const SSGAIndividual& b) { return a.fitness < b.fitness; }
+
+/** The working state of one run: the population, its best and the
+ * fitness range of eq. 5. */
+struct GaState
+{
+	Population pop;
+	unsigned best = 0;
+	double fmax = 0, fmin = 0;
+};
+
+/** The initial population: the zero gene (the prediction itself), the
+ * seeds, then random genes around the prediction (sxy, sphi). */
+void initialPopulation(
+	GaState& st, const TSSGAOptions& o, const GeneFitness& fitness,
+	const std::vector<std::array<double, 3>>& seeds, double sxy, double sphi,
+	std::mt19937_64& rng, std::normal_distribution<double>& N01, SSGAResult& res)
+{
+	st.pop.resize(o.population);
+	for (unsigned k = 0; k < o.population; k++)
+	{
+		auto& ind = st.pop[k];
+		if (k == 0)
+			ind.g = {0, 0, 0};
+		else if (k <= seeds.size())
+			ind.g = seeds[k - 1];
+		else
+			ind.g = {sxy * N01(rng), sxy * N01(rng), sphi * N01(rng)};
+		ind.fitness = fitness(ind.g);
+		res.evaluations++;
+	}
+	st.best = static_cast<unsigned>(
+		std::max_element(st.pop.begin(), st.pop.end(), lessFit) - st.pop.begin());
+	st.fmax = st.pop[st.best].fitness;
+	st.fmin = std::min_element(st.pop.begin(), st.pop.end(), lessFit)->fitness;
+}
+
+/** One child: elitist crossover of a random individual k with the best,
+ * then the adaptive mutation of eq. 5, scaled by how bad parent k is. */
+SSGAIndividual makeChild(
+	const GaState& st, const TSSGAOptions& o, std::mt19937_64& rng,
+	std::normal_distribution<double>& N01, std::uniform_real_distribution<double>& U01,
+	std::uniform_int_distribution<unsigned>& pick)
+{
+	const double alpha[3] = {o.alpha_xy, o.alpha_xy, o.alpha_phi};
+	const double beta[3] = {o.beta_xy, o.beta_xy, o.beta_phi};
+	const unsigned k = pick(rng);
+	SSGAIndividual child;
+	for (int h = 0; h < 3; h++)
+		child.g[h] = (U01(rng) < o.crossover_best_prob) ? st.pop[st.best].g[h] : st.pop[k].g[h];
+	const double rel = (st.fmax > st.fmin) ? (st.fmax - st.pop[k].fitness) / (st.fmax - st.fmin) : 1.0;
+	for (int h = 0; h < 3; h++) child.g[h] += (alpha[h] * rel + beta[h]) * N01(rng);
+	return child;
+}
+
+/** Steady state: the child replaces the worst individual if it is better. */
+void replaceWorst(GaState& st, const SSGAIndividual& child)
+{
+	auto& pop = st.pop;
+	unsigned worst = 0;
+	for (unsigned i = 1; i < pop.size(); i++)
+		if (pop[i].fitness < pop[worst].fitness) worst = i;
+	if (!(child.fitness > pop[worst].fitness)) return;
+	pop[worst] = child;
+	if (child.fitness > st.fmax)
+	{
+		st.fmax = child.fitness;
+		st.best = worst;
+	}
+	st.fmin = pop[0].fitness;
+	for (const auto& ind : pop) st.fmin = std::min(st.fmin, ind.fitness);
+}
+
+/** Covariance of the genes of the better half of the population (its
+ * spread around where it converged), plus the floor of SSGAResult::cov. */
+mrpt::math::CMatrixDouble33 betterHalfCovariance(const Population& pop, const TSSGAOptions& o)
+{
+	std::vector<unsigned> idx(pop.size());
+	std::iota(idx.begin(), idx.end(), 0u);
+	std::sort(idx.begin(), idx.end(), [&](unsigned a, unsigned b) {
+		return pop[a].fitness > pop[b].fitness;
+	});
+	const std::size_t half = std::max<std::size_t>(2, idx.size() / 2);
+	double mean[3] = {0, 0, 0};
+	for (std::size_t i = 0; i < half; i++)
+		for (int h = 0; h < 3; h++) mean[h] += pop[idx[i]].g[h] / half;
+	mrpt::math::CMatrixDouble33 cov;
+	cov.setZero();
+	for (std::size_t i = 0; i < half; i++)
+		for (int a = 0; a < 3; a++)
+			for (int b = 0; b < 3; b++)
+				cov(a, b) += (pop[idx[i]].g[a] - mean[a]) *
+					(pop[idx[i]].g[b] - mean[b]) / (half - 1);
+	const double floorVar[3] = {
+		std::max(1e-6, o.beta_xy * o.beta_xy), std::max(1e-6, o.beta_xy * o.beta_xy),
+		std::max(1e-8, o.beta_phi * o.beta_phi)};
+	for (int h = 0; h < 3; h++) cov(h, h) += floorVar[h];
+	return cov;
+}
+}  // namespace
+
 SSGAResult SSGA::run(
 	const GeneFitness& fitness, std::mt19937_64& rng,
 	const std::vector<std::array<double, 3>>& seeds, double spread_xy,
@@ -99,75 +204,25 @@ SSGAResult SSGA::run(
 	std::uniform_int_distribution<unsigned> pick(0, o.population - 1);
 
 	SSGAResult res;
-	std::vector<SSGAIndividual> pop(o.population);
-	const double sxy = o.init_sigma_xy * spread_xy;
-	const double sphi = o.init_sigma_phi * spread_phi;
-	for (unsigned k = 0; k < o.population; k++)
-	{
-		auto& ind = pop[k];
-		if (k == 0)
-			ind.g = {0, 0, 0};
-		else if (k <= seeds.size())
-			ind.g = seeds[k - 1];
-		else
-			ind.g = {sxy * N01(rng), sxy * N01(rng), sphi * N01(rng)};
-		ind.fitness = fitness(ind.g);
-		res.evaluations++;
-	}
+	GaState st;
+	initialPopulation(
+		st, o, fitness, seeds, o.init_sigma_xy * spread_xy, o.init_sigma_phi * spread_phi, rng,
+		N01, res);
 
-	auto bestIt = [&]() {
-		return std::max_element(
-			pop.begin(), pop.end(),
-			[](const auto& a, const auto& b) { return a.fitness < b.fitness; });
-	};
-	unsigned best = static_cast<unsigned>(bestIt() - pop.begin());
-	double fmax = pop[best].fitness;
-	double fmin = std::min_element(pop.begin(), pop.end(), [](const auto& a,
-																const auto& b) {
-					  return a.fitness < b.fitness;
-				  })->fitness;
-
-	const double alpha[3] = {o.alpha_xy, o.alpha_xy, o.alpha_phi};
-	const double beta[3] = {o.beta_xy, o.beta_xy, o.beta_phi};
 	unsigned offspring = 0, stall = 0;
 	while (offspring + o.offspring_per_generation <= o.max_offspring)
 	{
-		const double bestBefore = fmax;
+		const double bestBefore = st.fmax;
 		for (unsigned c = 0; c < o.offspring_per_generation; c++)
 		{
-			// Elitist crossover: a random individual k mixed with the best.
-			const unsigned k = pick(rng);
-			SSGAIndividual child;
-			for (int h = 0; h < 3; h++)
-				child.g[h] = (U01(rng) < o.crossover_best_prob) ? pop[best].g[h]
-																: pop[k].g[h];
-			// Adaptive mutation, eq. 5, scaled by how bad parent k is.
-			const double rel =
-				(fmax > fmin) ? (fmax - pop[k].fitness) / (fmax - fmin) : 1.0;
-			for (int h = 0; h < 3; h++)
-				child.g[h] += (alpha[h] * rel + beta[h]) * N01(rng);
+			SSGAIndividual child = makeChild(st, o, rng, N01, U01, pick);
 			child.fitness = fitness(child.g);
 			res.evaluations++;
 			offspring++;
-
-			// Steady state: the child replaces the worst if it is better.
-			unsigned worst = 0;
-			for (unsigned i = 1; i < o.population; i++)
-				if (pop[i].fitness < pop[worst].fitness) worst = i;
-			if (child.fitness > pop[worst].fitness)
-			{
-				pop[worst] = child;
-				if (child.fitness > fmax)
-				{
-					fmax = child.fitness;
-					best = worst;
-				}
-				fmin = pop[0].fitness;
-				for (const auto& ind : pop) fmin = std::min(fmin, ind.fitness);
-			}
+			replaceWorst(st, child);
 		}
 		res.generations++;
-		if (fmax > bestBefore)
+		if (st.fmax > bestBefore)
 			stall = 0;
 		else if (o.stall_generations > 0 && ++stall >= o.stall_generations)
 		{
@@ -175,29 +230,9 @@ SSGAResult SSGA::run(
 			break;
 		}
 	}
-	res.best = pop[best];
-
-	// Covariance of the better half (the population's spread around where
-	// it converged) — the uncertainty CSSGAMatcher reports.
-	std::vector<unsigned> idx(pop.size());
-	std::iota(idx.begin(), idx.end(), 0u);
-	std::sort(idx.begin(), idx.end(), [&](unsigned a, unsigned b) {
-		return pop[a].fitness > pop[b].fitness;
-	});
-	const std::size_t half = std::max<std::size_t>(2, idx.size() / 2);
-	double mean[3] = {0, 0, 0};
-	for (std::size_t i = 0; i < half; i++)
-		for (int h = 0; h < 3; h++) mean[h] += pop[idx[i]].g[h] / half;
-	res.cov.setZero();
-	for (std::size_t i = 0; i < half; i++)
-		for (int a = 0; a < 3; a++)
-			for (int b = 0; b < 3; b++)
-				res.cov(a, b) += (pop[idx[i]].g[a] - mean[a]) *
-					(pop[idx[i]].g[b] - mean[b]) / (half - 1);
-	const double floorVar[3] = {
-		std::max(1e-6, o.beta_xy * o.beta_xy), std::max(1e-6, o.beta_xy * o.beta_xy),
-		std::max(1e-8, o.beta_phi * o.beta_phi)};
-	for (int h = 0; h < 3; h++) res.cov(h, h) += floorVar[h];
+	res.best = st.pop[st.best];
+	// The uncertainty CSSGAMatcher reports.
+	res.cov = betterHalfCovariance(st.pop, o);
 	return res;
 }
 

@@ -95,6 +95,72 @@ mrpt::math::TPose2D applyGene(
 {
 	return {p.x + g[0], p.y + g[1], mrpt::math::wrapToPi(p.phi + g[2])};
 }
+
+/** The extra seeds as genes (corrections to the prediction) and, with
+ * seed_rotation_span, turned copies of the prediction and of every seed. */
+std::vector<std::array<double, 3>> seedGenesFor(
+	const TMatcherOptions& o, const mrpt::math::TPose2D& predicted,
+	const std::vector<mrpt::math::TPose2D>& seeds)
+{
+	std::vector<std::array<double, 3>> seedGenes;
+	for (const auto& s : seeds)
+		seedGenes.push_back(
+			{s.x - predicted.x, s.y - predicted.y,
+			 mrpt::math::wrapToPi(s.phi - predicted.phi)});
+	if (o.seed_rotation_span > 0)
+	{
+		const std::size_t base = seedGenes.size();
+		const int k = static_cast<int>(o.seed_rotation_span / o.seed_rotation_step);
+		for (int i = -k; i <= k; i++)
+		{
+			if (i == 0) continue;
+			const double d = i * o.seed_rotation_step;
+			seedGenes.push_back({0, 0, d});
+			for (std::size_t j = 0; j < base; j++)
+				seedGenes.push_back({seedGenes[j][0], seedGenes[j][1], seedGenes[j][2] + d});
+		}
+	}
+	return seedGenes;
+}
+
+/** The Gauss-Newton system at p: H = sum J J^T and g = sum J r over the
+ * beams, r_i = 1 - F(T(p) b_i), plus the motion-prior residuals
+ * sqrt(n w) (p - pred), then H's diagonal damped (x 1.1 + 1e-9). */
+void gaussNewtonSystem(
+	const MatchField& field, const ScanBeams& b, const mrpt::math::TPose2D& p,
+	const mrpt::math::TPose2D& pred, double wxy, double wphi, mrpt::math::CMatrixDouble33& H,
+	double g[3])
+{
+	const double n = static_cast<double>(b.size());
+	H.setZero();
+	g[0] = g[1] = g[2] = 0;
+	const double c = std::cos(p.phi), s = std::sin(p.phi);
+	for (std::size_t i = 0; i < b.size(); i++)
+	{
+		const double lx = b.x[i], ly = b.y[i];
+		const double wx = p.x + c * lx - s * ly;
+		const double wy = p.y + s * lx + c * ly;
+		double fx, fy;
+		const double f = field.bilinear(wx, wy, fx, fy);
+		const double J[3] = {
+			fx, fy, fx * (-s * lx - c * ly) + fy * (c * lx - s * ly)};
+		const double res = 1.0 - f;
+		for (int a = 0; a < 3; a++)
+		{
+			g[a] += J[a] * res;
+			for (int k = 0; k < 3; k++) H(a, k) += J[a] * J[k];
+		}
+	}
+	const double wd[3] = {n * wxy, n * wxy, n * wphi};
+	const double dp[3] = {
+		p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
+	for (int a = 0; a < 3; a++)
+	{
+		H(a, a) += wd[a];
+		g[a] -= wd[a] * dp[a];
+	}
+	for (int a = 0; a < 3; a++) H(a, a) = H(a, a) * 1.1 + 1e-9;
+}
 }  // namespace
 
 MatchResult ScanMatcher::match(
@@ -120,25 +186,7 @@ MatchResult ScanMatcher::match(
 		return map.fitness(gaBeams, applyGene(predicted, g)) -
 			nGa * (wxy * (g[0] * g[0] + g[1] * g[1]) + wphi * g[2] * g[2]);
 	};
-	std::vector<std::array<double, 3>> seedGenes;
-	for (const auto& s : seeds)
-		seedGenes.push_back(
-			{s.x - predicted.x, s.y - predicted.y,
-			 mrpt::math::wrapToPi(s.phi - predicted.phi)});
-	if (opts_.seed_rotation_span > 0)
-	{
-		// Turned copies of the prediction and of every seed.
-		const std::size_t base = seedGenes.size();
-		const int k = static_cast<int>(opts_.seed_rotation_span / opts_.seed_rotation_step);
-		for (int i = -k; i <= k; i++)
-		{
-			if (i == 0) continue;
-			const double d = i * opts_.seed_rotation_step;
-			seedGenes.push_back({0, 0, d});
-			for (std::size_t j = 0; j < base; j++)
-				seedGenes.push_back({seedGenes[j][0], seedGenes[j][1], seedGenes[j][2] + d});
-		}
-	}
+	std::vector<std::array<double, 3>> seedGenes = seedGenesFor(opts_, predicted, seeds);
 
 	SSGAResult ga = ga_.run(fit, rng, seedGenes);
 	r.evaluations = ga.evaluations;
@@ -215,35 +263,8 @@ mrpt::math::TPose2D ScanMatcher::refine(
 	for (unsigned it = 0; it < opts_.refine_iterations; it++)
 	{
 		mrpt::math::CMatrixDouble33 H;
-		H.setZero();
-		double g[3] = {0, 0, 0};
-		const double c = std::cos(p.phi), s = std::sin(p.phi);
-		for (std::size_t i = 0; i < b.size(); i++)
-		{
-			const double lx = b.x[i], ly = b.y[i];
-			const double wx = p.x + c * lx - s * ly;
-			const double wy = p.y + s * lx + c * ly;
-			double fx, fy;
-			const double f = field.bilinear(wx, wy, fx, fy);
-			const double J[3] = {
-				fx, fy, fx * (-s * lx - c * ly) + fy * (c * lx - s * ly)};
-			const double res = 1.0 - f;
-			for (int a = 0; a < 3; a++)
-			{
-				g[a] += J[a] * res;
-				for (int k = 0; k < 3; k++) H(a, k) += J[a] * J[k];
-			}
-		}
-		// Prior residuals sqrt(n w) (p - pred).
-		const double wd[3] = {n * wxy, n * wxy, n * wphi};
-		const double dp[3] = {
-			p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
-		for (int a = 0; a < 3; a++)
-		{
-			H(a, a) += wd[a];
-			g[a] -= wd[a] * dp[a];
-		}
-		for (int a = 0; a < 3; a++) H(a, a) = H(a, a) * 1.1 + 1e-9;
+		double g[3];
+		gaussNewtonSystem(field, b, p, pred, wxy, wphi, H, g);
 		if (std::abs(H.det()) < 1e-18) break;
 		const auto Hi = H.inverse_LLt();
 		double d[3];

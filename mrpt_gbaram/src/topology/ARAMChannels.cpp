@@ -1,5 +1,6 @@
 /* mrpt_gbaram — input encoders of the paper's ARAM channels. See
  * ARAMChannels.h. */
+#include "topology/AngleWrap.h"
 #include <mrpt/core/bits_math.h>
 #include <mrpt_gbaram/topology/ARAMChannels.h>
 
@@ -9,18 +10,9 @@
 
 namespace mrpt_gbaram
 {
-namespace
-{
-double wrapPi(double a)
-{
-	a = std::remainder(a, 2 * M_PI);  // [-pi, pi]
-	return a <= -M_PI ? a + 2 * M_PI : a;
-}
-}  // namespace
-
 std::vector<double> encodePose(const mrpt::math::TPose2D& p)
 {
-	return {p.x, p.y, wrapPi(p.phi)};
+	return {p.x, p.y, wrapAngle(p.phi)};
 }
 
 ARAMChannelSpec poseChannelSpec(double alpha, double s_max, double sigma2_init)
@@ -80,6 +72,13 @@ ARAMChannelSpec laserChannelSpec(
 std::vector<ARAMChannelSpec> paperChannels(std::size_t sectors)
 {
 	return {poseChannelSpec(), laserChannelSpec(sectors)};
+}
+
+TARAMOptions paperARAMOptions(std::size_t sectors)
+{
+	TARAMOptions o;
+	o.channels = paperChannels(sectors);
+	return o;
 }
 
 }  // namespace mrpt_gbaram

@@ -38,6 +38,8 @@ void TPlaceOptions::validate() const
 		throw std::invalid_argument("[TOPOLOGY] feed_ang_distance_deg: must be >= 0");
 }
 
+PlaceLayer::PlaceLayer() : aram_(paperARAMOptions()) {}
+
 void PlaceLayer::setOptions(const TPlaceOptions& o, const TARAMOptions& aram)
 {
 	o.validate();

@@ -2,9 +2,11 @@
  * accuracy of SLAM algorithms", Autonomous Robots 27(4), 2009.
  *
  * Algorithm only: reading relation files lives in the app layer
- * (gbaram_apps/io/RelationsFile.h). */
+ * (gbaram_apps/io/RelationsFile.h); the pose helpers it uses are in
+ * PoseHelpers.h. */
 #pragma once
 
+#include <mrpt_gbaram/eval/PoseHelpers.h>  // relativePose, nearestInTime, ...
 #include <mrpt_gbaram/eval/Trajectory.h>
 
 #include <cstddef>
@@ -61,24 +63,5 @@ RelationReport evaluateRelations(
 
 /** Mean, population std and max of `values` (zeros if empty). */
 ErrorStats computeErrorStats(const std::vector<double>& values);
-
-/** Index of the pose of `traj` nearest in time to `t` (binary search; on a
- * tie the earlier pose), or nullopt if `traj` is empty or the nearest pose
- * is more than `maxTimeGap` s away. `traj` must be sorted by time (not
- * checked here; see requireSortedByTime). */
-std::optional<std::size_t> nearestInTime(
-	const Trajectory& traj, double t, double maxTimeGap);
-
-/** @throws std::invalid_argument (message mentions `what`) unless `traj` is
- * sorted by non-decreasing t. */
-void requireSortedByTime(const Trajectory& traj, const char* what);
-
-/** a⁻¹ ⊕ b: pose b expressed in the frame of pose a (phi wrapped to ±π). */
-mrpt::math::TPose2D relativePose(
-	const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b);
-
-/** a ⊕ b: pose b (given in the frame of a) in a's parent frame. */
-mrpt::math::TPose2D composePose(
-	const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b);
 
 }  // namespace mrpt_gbaram

@@ -16,6 +16,7 @@
 #include <mrpt/math/TPose2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/Keyframe.h>
 #include <mrpt_gbaram/metric/ScanBeams.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 
@@ -71,15 +72,6 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	void validate() const;
 };
 
-/** A keyframe: a scan and the pose it was taken at. */
-struct Keyframe
-{
-	double t = 0;
-	mrpt::math::TPose2D pose;
-	ScanBeams beams;
-	mrpt::obs::CObservation2DRangeScan::Ptr scan;
-};
-
 class LoopCloser
 {
    public:
@@ -107,21 +99,38 @@ class LoopCloser
 	const mrpt::graphs::CNetworkOfPoses2DInf& graph() const { return graph_; }
 
    private:
-	mrpt::poses::CPosePDFGaussianInf edge(
-		const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
-		double sphi) const;
-
-	TLoopClosureOptions opts_;
-	TGridOptions grid_;
-	ScanMatcher matcher_;
-	mrpt::graphs::CNetworkOfPoses2DInf graph_;
-	std::size_t closures_ = 0;
 	/** A match waiting for confirmation by the next keyframe. */
 	struct Pending
 	{
 		std::size_t k = 0, j = 0;
 		mrpt::math::TPose2D matched, estimated;
 	};
+
+	mrpt::poses::CPosePDFGaussianInf edge(
+		const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
+		double sphi) const;
+	/** The keyframe nearest to keyframe k, at least min_keyframe_gap older
+	 * and within search_radius; nullopt if none. */
+	std::optional<std::size_t> nearestOldKeyframe(
+		const std::vector<Keyframe>& kfs, std::size_t k) const;
+	/** The loop match m of keyframe k on the submap of keyframe j passes
+	 * min_score, search_radius, min_conditioning (sets r.conditioning) and
+	 * max_drift_ratio. */
+	bool acceptMatch(
+		const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j,
+		const GridMapper& submap, const MatchResult& m, Result& r) const;
+	/** The pending match is the previous keyframe's and its correction
+	 * agrees with `now`'s (confirm_xy, confirm_phi). */
+	bool confirms(const Pending& now) const;
+	/** Optimizes the graph, writes the poses back into kfs; returns the
+	 * largest keyframe move [m]. */
+	double optimize(std::vector<Keyframe>& kfs);
+
+	TLoopClosureOptions opts_;
+	TGridOptions grid_;
+	ScanMatcher matcher_;
+	mrpt::graphs::CNetworkOfPoses2DInf graph_;
+	std::size_t closures_ = 0;
 	std::optional<Pending> pending_;
 };
 

@@ -30,9 +30,8 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	unsigned ga_decimation = 1;
 	/** ... and on at most about this many beams: a denser scan is thinned
 	 * further, to every ceil(beams / ga_max_beams)-th beam. 0 (default): no
-	 * limit. Faster on 1081-beam scans, but less accurate: on the simulated
-	 * 1081-beam loop of test_builder_sim, 600 (every 2nd beam) takes the
-	 * ATE from 0.084 m to 0.283 m. */
+	 * limit. Faster on 1081-beam scans, but less accurate (docs/ACCURACY.md,
+	 * "Measurements behind the defaults"). */
 	unsigned ga_max_beams = 0;
 	/** Motion-prior weights: a candidate pays, per beam,
 	 * prior_weight_xy * (g_x^2 + g_y^2) + prior_weight_phi * g_r^2 for

@@ -20,6 +20,7 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt_gbaram/topology/BayesianARAM.h>
 
+#include <cstddef>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -53,5 +54,11 @@ ARAMChannelSpec laserChannelSpec(
 /** The paper's two channels, in this order: pose (alpha 0.2), laser (alpha
  * 0.8, `sectors` dims); S_MAX = 1 and sigma2_init = 0.01 for both. */
 std::vector<ARAMChannelSpec> paperChannels(std::size_t sectors);
+
+/** The paper's ARAM set-up, the place layer's default (PlaceLayer;
+ * TGBARAMParams starts from it, then changes S_MAX and the floor):
+ * paperChannels(sectors), P_init = 1, var_floor_ratio 0.01, scan_max_range
+ * 0 (the scan's own maxRange). */
+TARAMOptions paperARAMOptions(std::size_t sectors = 32);
 
 }  // namespace mrpt_gbaram

@@ -67,11 +67,10 @@ struct ARAMChannelSpec
  * channel name, e.g. `laser.alpha`. */
 struct TARAMOptions : public mrpt::config::CLoadableOptions
 {
-	/** Default: the paper's two channels (ARAMChannels.h paperChannels()
-	 * with 32 laser sectors): pose (x, y, theta circular) alpha 0.2 and
-	 * laser alpha 0.8, S_MAX = 1, sigma2_init = 0.01. */
-	TARAMOptions();
-
+	/** No channels by default: the user of the ARAM lists them (the SLAM
+	 * place layer starts from paperARAMOptions() of ARAMChannels.h, the
+	 * paper's pose and laser channels). loadFromConfigFile() starts each
+	 * channel from the one of the same name already here. */
 	std::vector<ARAMChannelSpec> channels;
 	/** P_init: prior weight of a new node, in units of inputs. The prior of
 	 * node j is P(w_j) = w_j / sum_l w_l with w_j = N_j - 1 + prior_init
@@ -143,8 +142,11 @@ struct ARAMCompetition
 class BayesianARAM
 {
    public:
+	/** No channels: learn() and compete() throw std::logic_error until
+	 * setOptions() is called. */
+	BayesianARAM() = default;
 	/** Throws std::invalid_argument if the options do not validate. */
-	explicit BayesianARAM(const TARAMOptions& o = TARAMOptions());
+	explicit BayesianARAM(const TARAMOptions& o);
 
 	/** Validates, sets the options and clears the nodes (their layout may
 	 * no longer match the channels). */
@@ -153,7 +155,8 @@ class BayesianARAM
 
 	/** Algorithm 2 on one input: competition, vigilance search, learning or
 	 * node creation. Throws std::invalid_argument if x does not match the
-	 * channels (count, lengths) or holds a non-finite value. */
+	 * channels (count, lengths) or holds a non-finite value, and
+	 * std::logic_error if there are no channels. */
 	ARAMResult learn(const ARAMInput& x);
 
 	/** Place recognition: the MAP node (eq. 12) for x, no vigilance, no
@@ -204,6 +207,10 @@ class BayesianARAM
 		const ARAMInput& x, std::vector<std::vector<double>>& lp) const;
 	/** Eqs. 13-14, every channel, on node j's covariance after learning x. */
 	bool passesVigilance(std::size_t j, const ARAMInput& x) const;
+	/** Stage 2 from the MAP node J: the node that passes vigilance, or
+	 * nullopt if none does; `tried` counts the nodes tested. */
+	std::optional<std::size_t> vigilanceSearch(
+		std::size_t J, const ARAMInput& x, std::size_t& tried);
 	void learnNode(std::size_t J, const ARAMInput& x);	// eqs. 15-18
 	std::size_t createNode(const ARAMInput& x);
 

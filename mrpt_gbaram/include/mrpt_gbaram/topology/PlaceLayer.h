@@ -20,12 +20,11 @@ struct TPlaceOptions : public mrpt::config::CLoadableOptions
 {
 	bool enabled = true;
 	/** Feed a scan once the robot moved this far [m] or turned this much
-	 * [rad] since the last fed one (0, 0: every scan). Measured on the
-	 * simulated 3-lap loop (places on lap 1 / added on laps 2-3): every
-	 * scan 69 / 45, 0.25 m or 10 deg 69 / 9, 0.5 m or 20 deg 69 / 1; all
-	 * with every later scan within 1 m of its place. Feeding every scan
-	 * lets a robot that stands still shrink a place's variances to the
-	 * floor, and the next step then fails vigilance. */
+	 * [rad] since the last fed one (0, 0: every scan). Not every scan: a
+	 * robot that stands still would shrink a place's variances to the
+	 * floor, and the next step would then fail vigilance. The measurements
+	 * behind 0.25 m / 10 deg are in docs/ACCURACY.md ("Measurements behind
+	 * the defaults"). */
 	double feed_lin_distance = 0.25;
 	double feed_ang_distance = mrpt::DEG2RAD(10.0);
 
@@ -39,6 +38,11 @@ struct TPlaceOptions : public mrpt::config::CLoadableOptions
 class PlaceLayer
 {
    public:
+	/** Default options, and the ARAM set-up the layer feeds:
+	 * paperARAMOptions() (ARAMChannels.h), the paper's pose and laser
+	 * channels. */
+	PlaceLayer();
+	/** The ARAM channels must be named "pose" and/or "laser" (encode()). */
 	void setOptions(const TPlaceOptions& o, const TARAMOptions& aram);
 	void clear();
 

@@ -29,8 +29,8 @@
  * shortestPath admissible. A map read from GraphML keeps the file's values
  * verbatim (lossless round trip) and is not re-derived.
  *
- * No file I/O here: GraphML and DOT go through std::istream/std::ostream;
- * the app layer opens the files. */
+ * No file I/O here: GraphML and DOT (TopologyIO.h) go through
+ * std::istream/std::ostream; the app layer opens the files. */
 #pragma once
 
 #include <mrpt_gbaram/topology/ChannelGaussian.h>
@@ -96,6 +96,10 @@ struct PlanResult
 	std::string message;  //!< why not found (empty when found)
 };
 
+class TopologicalMap;
+/** GraphML reader, declared here for the friend below; see TopologyIO.h. */
+TopologicalMap readGraphML(std::istream& in);
+
 class TopologicalMap
 {
    public:
@@ -144,34 +148,11 @@ class TopologicalMap
 	 * from == to gives the one-place path of length 0. */
 	PlanResult shortestPath(std::size_t from, std::size_t to) const;
 
-	/** GraphML through boost::write_graphml. Keys (attr.name):
-	 *  graph: mrpt_gbaram_format (string, "topology-1")
-	 *  node:  x, y, theta, count, prior, first_seen, last_seen (double);
-	 *         channel_names (string: names joined by one space);
-	 *         channels (string: channels joined by '|', each
-	 *         "mean0 mean1 ...;var0 var1 ...", no channels = "")
-	 *  edge:  bearing, length, heading_change, first_traversed,
-	 *         last_traversed (double); count (long)
-	 * Node ids are "n<place id>". Every double is written with %.17g, so
-	 * write -> read -> write is byte-identical. */
+	/** GraphML and DOT, as the free functions of TopologyIO.h (which
+	 * document the formats): writeGraphML(*this, out), readGraphML(in),
+	 * writeDot(*this, out). */
 	void writeGraphML(std::ostream& out) const;
-
-	/** Reads what writeGraphML writes (boost::read_graphml; attributes the
-	 * map does not know are ignored, missing ones keep their defaults).
-	 * Throws std::runtime_error with a one-line message on malformed input:
-	 * bad XML, bad numbers or channel strings, self loops, parallel edges,
-	 * negative or non-finite edge lengths, non-finite poses, an unknown
-	 * mrpt_gbaram_format. Place ids are the node order in the file. An edge
-	 * written with source > target (other tools) is stored the other way
-	 * round with its bearing turned by pi and its heading change negated.
-	 * Note: boost::read_graphml silently creates a node for an edge end that
-	 * names no declared node (it gets default attributes). */
 	static TopologicalMap readGraphML(std::istream& in);
-
-	/** Graphviz DOT (boost::write_graphviz): node label "id (N)", pos="x,y!"
-	 * in metres, pinned. neato reads input pos in inches, so `neato -Tpng`
-	 * draws the places at their metric positions with 1 m = 1 in (rescale
-	 * with neato's -s flag). Edge label "<length> m x<count>". */
 	void writeDot(std::ostream& out) const;
 
 	/** Same places (all fields) and same edges in the same storage order. */
@@ -184,6 +165,9 @@ class TopologicalMap
 	static void validatePlace(const PlaceNode& node);
 
    private:
+	/** Fills graph_ verbatim from the file (TopologyIO.cpp). */
+	friend TopologicalMap mrpt_gbaram::readGraphML(std::istream& in);
+
 	void checkId(std::size_t id, const char* what) const;
 	/** Re-derives an edge's geometry from its end places' poses. */
 	void refreshGeometry(TopologyGraph::edge_descriptor e);

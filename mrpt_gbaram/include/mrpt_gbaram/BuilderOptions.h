@@ -1,0 +1,57 @@
+/* mrpt_gbaram — options of the map builder itself (CMetricMapBuilderGBARAM):
+ * motion prior, insertion and keyframe thresholds, sensor, seed. INI
+ * section [GBARAM]. */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/core/bits_math.h>
+
+#include <cstdint>
+#include <string>
+
+namespace mrpt_gbaram
+{
+/** Builder options. INI section [GBARAM]; angles in degrees in the file. */
+struct TBuilderOptions : public mrpt::config::CLoadableOptions
+{
+	/** Use the odometry increment as motion prior when the input has it.
+	 * Default off: the paper localizes without odometry. */
+	bool use_odometry = false;
+	/** Constant-velocity prior: fraction of the last step extrapolated, and
+	 * the longest gap extrapolated over [s]. */
+	double cv_damping = 1.0;
+	double cv_max_dt = 1.0;
+	/** Caps of the constant-velocity estimate [m/s], [rad/s]. */
+	double cv_max_speed = 1.5;
+	double cv_max_turn_rate = mrpt::DEG2RAD(120.0);
+	/** Also seed the SSGA with the last pose (the robot stopped). */
+	bool seed_zero_motion = true;
+	/** Insert a scan into the grid only after moving this much since the
+	 * last insertion [m], [rad] (0, 0: every scan). */
+	double insertion_lin_distance = 0.10;
+	double insertion_ang_distance = mrpt::DEG2RAD(3.0);
+	/** Add a keyframe to the CSimpleMap after this much motion [m], [rad]. */
+	double keyframe_lin_distance = 0.5;
+	double keyframe_ang_distance = mrpt::DEG2RAD(20.0);
+	/** Scans with fewer valid beams are not matched nor inserted. */
+	unsigned min_valid_beams = 10;
+	/** A match scoring below this (fitness / beams) is not inserted. */
+	double min_insert_score = 0.0;
+	/** A match scoring at or above this is not inserted either: the scan
+	 * adds nothing the map does not already hold, and on a revisit the old
+	 * map (consistent with itself) is kept free of a second, drifted copy
+	 * of the same walls. 1: insert regardless. */
+	double max_insert_score = 1.0;
+	/** The laser to use (empty: the first 2D scan seen fixes it). */
+	std::string sensor_label;
+	/** Seed of the one random generator; same seed, same map. */
+	uint64_t seed = 1;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void validate() const;
+};
+
+}  // namespace mrpt_gbaram

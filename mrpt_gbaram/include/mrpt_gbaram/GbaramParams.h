@@ -1,0 +1,46 @@
+/* mrpt_gbaram — the parameter aggregate: every option of the SLAM pipeline,
+ * one INI section each (what CMetricMapBuilderGBARAM and the apps read). */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt_gbaram/BuilderOptions.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/LoopCloser.h>
+#include <mrpt_gbaram/metric/SSGA.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
+#include <mrpt_gbaram/topology/BayesianARAM.h>
+#include <mrpt_gbaram/topology/PlaceLayer.h>
+
+#include <string>
+#include <vector>
+
+namespace mrpt_gbaram
+{
+/** All options of the builder, one INI section each. */
+struct TGBARAMParams
+{
+	/** Defaults. The ARAM differs from the paper's values (paperPreset()):
+	 * pose S_MAX = 1e-5 and the variance floor at sigma2_init, because with
+	 * S_MAX = 1 a place swallows a whole corridor. The measurements are in
+	 * docs/ACCURACY.md ("Measurements behind the defaults"). */
+	TGBARAMParams();
+
+	TBuilderOptions builder;  //!< [GBARAM]
+	TGridOptions grid;	//!< [GRID]
+	TSSGAOptions ssga;	//!< [SSGA]
+	TMatcherOptions matcher;  //!< [MATCHER]
+	TLoopClosureOptions loop;  //!< [LOOP_CLOSURE]
+	TPlaceOptions topology;	 //!< [TOPOLOGY]
+	TARAMOptions aram;	//!< [ARAM]
+
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
+	void validate() const;
+	/** The paper's method: Table I grid, literal eq. 6, mu = 1000,
+	 * lambda = 500, no refinement, no recovery, insertion every scan. */
+	static TGBARAMParams paperPreset();
+	/** Section names used in INI files. */
+	static std::vector<std::string> sectionNames();
+};
+
+}  // namespace mrpt_gbaram

@@ -1,0 +1,42 @@
+/* mrpt_gbaram — GraphML and Graphviz DOT for the topological map
+ * (TopologicalMap.h). Streams only: the app layer opens the files. */
+#pragma once
+
+#include <mrpt_gbaram/topology/TopologicalMap.h>
+
+#include <iosfwd>
+
+namespace mrpt_gbaram
+{
+/** GraphML through boost::write_graphml. Keys (attr.name):
+ *  graph: mrpt_gbaram_format (string, "topology-1")
+ *  node:  x, y, theta, count, prior, first_seen, last_seen (double);
+ *         channel_names (string: names joined by one space);
+ *         channels (string: channels joined by '|', each
+ *         "mean0 mean1 ...;var0 var1 ...", no channels = "")
+ *  edge:  bearing, length, heading_change, first_traversed,
+ *         last_traversed (double); count (long)
+ * Node ids are "n<place id>". Every double is written with %.17g, so
+ * write -> read -> write is byte-identical. */
+void writeGraphML(const TopologicalMap& map, std::ostream& out);
+
+/** Reads what writeGraphML writes (boost::read_graphml; attributes the
+ * map does not know are ignored, missing ones keep their defaults).
+ * Throws std::runtime_error with a one-line message ("readGraphML: ...")
+ * on malformed input: bad XML, bad numbers or channel strings, self loops,
+ * parallel edges, negative or non-finite edge lengths, non-finite poses, an
+ * unknown mrpt_gbaram_format. Place ids are the node order in the file. An
+ * edge written with source > target (other tools) is stored the other way
+ * round with its bearing turned by pi and its heading change negated. The
+ * edge geometry is kept verbatim, not re-derived from the poses.
+ * Note: boost::read_graphml silently creates a node for an edge end that
+ * names no declared node (it gets default attributes). */
+TopologicalMap readGraphML(std::istream& in);
+
+/** Graphviz DOT (boost::write_graphviz): node label "id (N)", pos="x,y!"
+ * in metres, pinned. neato reads input pos in inches, so `neato -Tpng`
+ * draws the places at their metric positions with 1 m = 1 in (rescale
+ * with neato's -s flag). Edge label "<length> m x<count>". */
+void writeDot(const TopologicalMap& map, std::ostream& out);
+
+}  // namespace mrpt_gbaram
