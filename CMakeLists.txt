@@ -28,9 +28,16 @@ find_package(mrpt-random REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 
-# Warnings for our own targets only.
+# Warnings for our own targets only. Dependencies (MRPT, Eigen, Boost, GTest)
+# come in through imported targets, whose include folders are SYSTEM, so these
+# flags apply to the project's code alone.
 add_library(gbaram_warnings INTERFACE)
-target_compile_options(gbaram_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+target_compile_options(gbaram_warnings INTERFACE -Wall -Wextra -Wpedantic
+  # A local that shadows another local or a parameter. GCC spells it
+  # -Wshadow=local; Clang has no such option (it fails the build under -Werror)
+  # and its nearest equivalent is -Wshadow-uncaptured-local.
+  $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
+  $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wshadow-uncaptured-local>)
 if(GBARAM_WARNINGS_AS_ERRORS)
   target_compile_options(gbaram_warnings INTERFACE -Werror)
 endif()

@@ -389,7 +389,7 @@ TEST(SlamApp, OutOfRangeValuesThrow)
 		 {std::pair{pop, std::string("population")}, std::pair{res, std::string("resolution")}})
 	{
 		SlamApp app;
-		const std::string msg = runtimeErrorOf([&] { init(app, {"--quiet", file, clf}); });
+		const std::string msg = runtimeErrorOf([&, &file = file] { init(app, {"--quiet", file, clf}); });
 		ASSERT_FALSE(msg.empty()) << "no std::runtime_error for " << key;
 		EXPECT_NE(msg.find(file), std::string::npos) << msg;
 		EXPECT_NE(msg.find(key), std::string::npos) << msg;
