@@ -17,6 +17,11 @@ endfunction()
 gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img SOURCES
   src/io/ScanSource.cpp
   src/io/CarmenLogReader.cpp
+  src/io/carmen/LineReader.cpp
+  src/io/carmen/CarmenFields.cpp
+  src/io/carmen/RobotLaserRecord.cpp
+  src/io/carmen/FLaserRecord.cpp
+  src/io/carmen/OdomRecord.cpp
   src/io/RawlogScanSource.cpp
   src/io/RelationsFile.cpp
   src/io/AtomicFile.cpp
