@@ -19,6 +19,39 @@ namespace gbaram_live_lag
 {
 namespace fs = std::filesystem;
 
+namespace
+{
+/** The emulated laser: a UTM-30LX, or a device of `beams` steps. */
+gbaram_scip::EmulatorOptions emulatorOptions(unsigned beams, double rateHz)
+{
+	gbaram_scip::EmulatorOptions o;
+	if (beams != o.device.steps()) o.device = gbaram_scip::ScipDeviceInfo::ofSteps(beams);
+	o.rate_hz = rateHz;
+	return o;
+}
+
+/** OUT/lag.ini: the INI `config` (if any) and a [LIDAR_SENSOR] section for
+ * CHokuyoURG on the emulator's port. Returns its path. */
+std::string writeLagIni(const std::string& out, const std::string& config, uint16_t port)
+{
+	std::string extra;
+	if (!config.empty())
+	{
+		std::ifstream f(config);
+		if (!f) throw std::runtime_error("cannot open config '" + config + "': no such file");
+		std::stringstream ss;
+		ss << f.rdbuf();
+		extra = ss.str();
+	}
+	std::ostringstream ini;
+	ini << extra << "\n[LIDAR_SENSOR]\ndriver = CHokuyoURG\nIP_DIR = 127.0.0.1\nPORT_DIR = " << port
+		<< "\nprocess_rate = 80\n";
+	const std::string iniPath = (fs::path(out) / "lag.ini").string();
+	gbaram_apps::writeTextAtomically(iniPath, ini.str());
+	return iniPath;
+}
+}  // namespace
+
 bool LiveLagApp::initialize(int argc, const char* const* argv)
 {
 	for (int i = 1; i < argc; i++)
@@ -66,33 +99,13 @@ bool LiveLagApp::initialize(int argc, const char* const* argv)
 
 int LiveLagApp::run()
 {
-	gbaram_scip::EmulatorOptions o;
-	if (beams_ != o.device.steps())
-	{
-		o.device.amax = beams_ - 1;
-		o.device.afrt = beams_ / 2;
-		o.device.ares = static_cast<uint32_t>(std::lround(beams_ * 4.0 / 3.0));
-	}
-	o.rate_hz = rate_;
+	const gbaram_scip::EmulatorOptions o = emulatorOptions(beams_, rate_);
 	const unsigned laps = static_cast<unsigned>(seconds_ / 30) + 2;
 	gbaram_scip::ScipEmulator emu(o, gbaram_scip::simulateScans(gbaram_scip::builtinRoom(),
 										 gbaram_scip::builtinRoomPath(0.5, rate_, laps), o.device, 0.01, 1));
 	emu.start();
 	fs::create_directories(out_);
-	std::string extra;
-	if (!config_.empty())
-	{
-		std::ifstream f(config_);
-		if (!f) throw std::runtime_error("cannot open config '" + config_ + "': no such file");
-		std::stringstream ss;
-		ss << f.rdbuf();
-		extra = ss.str();
-	}
-	std::ostringstream ini;
-	ini << extra << "\n[LIDAR_SENSOR]\ndriver = CHokuyoURG\nIP_DIR = 127.0.0.1\nPORT_DIR = " << emu.port()
-		<< "\nprocess_rate = 80\n";
-	const std::string iniPath = (fs::path(out_) / "lag.ini").string();
-	gbaram_apps::writeTextAtomically(iniPath, ini.str());
+	const std::string iniPath = writeLagIni(out_, config_, emu.port());
 	gbaram_apps::LiveSlamApp app;
 	const std::string dur = std::to_string(seconds_), outMap = (fs::path(out_) / "map").string();
 	const char* argv[] = {"gbaram-slam-live", iniPath.c_str(), "--out", outMap.c_str(), "--duration", dur.c_str(), "--quiet"};

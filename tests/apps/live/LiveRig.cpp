@@ -17,12 +17,27 @@ namespace gbaram_test
 {
 gbaram_scip::ScipDeviceInfo smallDevice(uint32_t steps)
 {
-	gbaram_scip::ScipDeviceInfo d;
-	d.amin = 0;
-	d.amax = steps - 1;
-	d.afrt = steps / 2;
-	d.ares = static_cast<uint32_t>(std::lround(steps * 4.0 / 3.0));
-	return d;
+	return gbaram_scip::ScipDeviceInfo::ofSteps(steps);
+}
+
+std::vector<std::string> lines(const std::string& s)
+{
+	std::vector<std::string> out;
+	std::size_t a = 0, b;
+	while ((b = s.find('\n', a)) != std::string::npos)
+	{
+		out.push_back(s.substr(a, b - a));
+		a = b + 1;
+	}
+	return out;
+}
+
+gbaram_scip::ScipScan rampScan(const gbaram_scip::ScipDeviceInfo& d)
+{
+	gbaram_scip::ScipScan s;
+	for (uint32_t i = 0; i < d.steps(); i++) s.ranges_mm.push_back(100 + 7 * i);
+	s.timestamp_ms = 123456;
+	return s;
 }
 
 SimLog corridorLog(const gbaram_scip::ScipDeviceInfo& device, double seconds, double v, double hz)

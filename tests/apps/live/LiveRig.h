@@ -20,6 +20,12 @@ namespace gbaram_test
 /** A device of `steps` steps over ~270 deg (ARES = steps * 4 / 3, rounded). */
 gbaram_scip::ScipDeviceInfo smallDevice(uint32_t steps);
 
+/** The LF-terminated lines of a SCIP reply (without their LF). */
+std::vector<std::string> lines(const std::string& s);
+
+/** A scan of `d` whose step i is 100 + 7 i mm, stamped 123456 ms. */
+gbaram_scip::ScipScan rampScan(const gbaram_scip::ScipDeviceInfo& d);
+
 struct SimLog
 {
 	gbaram_scip::ScipDeviceInfo device;

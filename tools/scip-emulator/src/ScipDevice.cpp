@@ -7,6 +7,16 @@ namespace gbaram_scip
 {
 double ScipDeviceInfo::driverAperture() const { return steps() * 2.0 * M_PI / ares; }
 
+ScipDeviceInfo ScipDeviceInfo::ofSteps(uint32_t steps)
+{
+	ScipDeviceInfo d;
+	d.amin = 0;
+	d.amax = steps - 1;
+	d.afrt = steps / 2;
+	d.ares = static_cast<uint32_t>(std::lround(steps * 4.0 / 3.0));
+	return d;
+}
+
 void ScipDeviceInfo::validate() const
 {
 	if (ares == 0) throw std::invalid_argument("ScipDeviceInfo: ares must be > 0");

@@ -245,6 +245,96 @@ std::string ScipEmulator::scanBytes(ScipResponder& r, const ScipScan& s)
 	return msg;
 }
 
+ScipScan ScipEmulator::currentScan()
+{
+	ScipScan s;
+	std::lock_guard<std::mutex> lk(mtx_);
+	if (!scans_.empty()) s.ranges_mm = scans_[std::min(next_, scans_.size() - 1)];
+	s.timestamp_ms = static_cast<uint32_t>(
+		std::chrono::duration_cast<std::chrono::milliseconds>(clock_type::now() - t0_).count());
+	return s;
+}
+
+ScipEmulator::Link ScipEmulator::linkState(clock_type::time_point now)
+{
+	std::lock_guard<std::mutex> lk(mtx_);
+	if (kick_)
+	{
+		kick_ = false;
+		down_since_ = now;
+		return Link::Kicked;
+	}
+	if (!(now < stall_until_)) return Link::Up;
+	if (down_since_ == clock_type::time_point{}) down_since_ = now;
+	return Link::Stalled;
+}
+
+void ScipEmulator::skipDownScans(clock_type::time_point now)
+{
+	if (opts_.pause_while_down || down_since_ == clock_type::time_point{}) return;
+	const double s = std::chrono::duration<double>(now - down_since_).count();
+	std::lock_guard<std::mutex> lk(mtx_);
+	next_ += static_cast<std::size_t>(s * opts_.rate_hz);
+	down_since_ = {};
+}
+
+bool ScipEmulator::serveCommands(int fd, ScipResponder& r, std::string& in, int timeoutMs)
+{
+	pollfd p{fd, POLLIN, 0};
+	if (::poll(&p, 1, timeoutMs) <= 0) return true;
+	char buf[512];
+	const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+	if (n <= 0) return false;  // client closed
+	in.append(buf, static_cast<std::size_t>(n));
+	std::size_t lf;
+	while ((lf = in.find('\n')) != std::string::npos)
+	{
+		std::string cmd = in.substr(0, lf);
+		in.erase(0, lf + 1);
+		if (!cmd.empty() && cmd.back() == '\r') cmd.pop_back();
+		if (cmd.empty()) continue;
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			stats_.commands++;
+			if (stats_.command_log.size() < 10000) stats_.command_log.push_back(cmd);
+		}
+		if (!sendAll(fd, r.handle(cmd, currentScan()))) return false;
+	}
+	return true;
+}
+
+bool ScipEmulator::sendNextScan(int fd, ScipResponder& r, clock_type::time_point stampAt)
+{
+	std::size_t idx;
+	{
+		std::lock_guard<std::mutex> lk(mtx_);
+		if (next_ >= scans_.size())
+		{
+			if (opts_.loop && !scans_.empty())
+				next_ = 0;
+			else
+			{
+				stats_.finished = true;
+				return true;
+			}
+		}
+		idx = next_;
+	}
+	ScipScan s;
+	s.ranges_mm = scans_[idx];
+	s.timestamp_ms = static_cast<uint32_t>(
+		std::chrono::duration_cast<std::chrono::milliseconds>(stampAt - t0_).count());
+	const std::string msg = scanBytes(r, s);
+	if (msg.empty()) return true;
+	if (!sendAll(fd, msg)) return false;
+	const double sentAt = std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
+	std::lock_guard<std::mutex> lk(mtx_);
+	next_++;
+	stats_.scans_sent++;
+	stats_.sent_at_s.push_back(sentAt);
+	return true;
+}
+
 void ScipEmulator::session(int fd)
 {
 	ScipResponder r(opts_.device);
@@ -253,39 +343,13 @@ void ScipEmulator::session(int fd)
 	auto nextDue = clock_type::now();
 	bool wasStreaming = false;
 	std::string in;
-	auto currentScan = [&] {
-		ScipScan s;
-		std::lock_guard<std::mutex> lk(mtx_);
-		if (!scans_.empty()) s.ranges_mm = scans_[std::min(next_, scans_.size() - 1)];
-		s.timestamp_ms = static_cast<uint32_t>(
-			std::chrono::duration_cast<std::chrono::milliseconds>(clock_type::now() - t0_).count());
-		return s;
-	};
-	auto& downSince = down_since_;
-	auto skipDownScans = [&](clock_type::time_point now) {
-		if (opts_.pause_while_down || downSince == clock_type::time_point{}) return;
-		const double s = std::chrono::duration<double>(now - downSince).count();
-		std::lock_guard<std::mutex> lk(mtx_);
-		next_ += static_cast<std::size_t>(s * opts_.rate_hz);
-		downSince = {};
-	};
 	while (!stop_)
 	{
 		auto now = clock_type::now();
-		bool stalled;
+		const Link link = linkState(now);
+		if (link == Link::Kicked) return;  // closes the connection
+		if (link == Link::Stalled)
 		{
-			std::lock_guard<std::mutex> lk(mtx_);
-			if (kick_)
-			{
-				kick_ = false;
-				down_since_ = now;
-				return;	 // closes the connection
-			}
-			stalled = now < stall_until_;
-		}
-		if (stalled)
-		{
-			if (downSince == clock_type::time_point{}) downSince = now;
 			std::this_thread::sleep_for(std::chrono::milliseconds(5));
 			nextDue = clock_type::now();
 			continue;
@@ -295,28 +359,7 @@ void ScipEmulator::session(int fd)
 		if (r.streaming())
 			timeoutMs = static_cast<int>(std::clamp<long>(
 				std::chrono::duration_cast<std::chrono::milliseconds>(nextDue - now).count(), 0, 20));
-		pollfd p{fd, POLLIN, 0};
-		if (::poll(&p, 1, timeoutMs) > 0)
-		{
-			char buf[512];
-			const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-			if (n <= 0) return;	 // client closed
-			in.append(buf, static_cast<std::size_t>(n));
-			std::size_t lf;
-			while ((lf = in.find('\n')) != std::string::npos)
-			{
-				std::string cmd = in.substr(0, lf);
-				in.erase(0, lf + 1);
-				if (!cmd.empty() && cmd.back() == '\r') cmd.pop_back();
-				if (cmd.empty()) continue;
-				{
-					std::lock_guard<std::mutex> lk(mtx_);
-					stats_.commands++;
-					if (stats_.command_log.size() < 10000) stats_.command_log.push_back(cmd);
-				}
-				if (!sendAll(fd, r.handle(cmd, currentScan()))) return;
-			}
-		}
+		if (!serveCommands(fd, r, in, timeoutMs)) return;
 		now = clock_type::now();
 		if (!r.streaming())
 		{
@@ -335,33 +378,7 @@ void ScipEmulator::session(int fd)
 		const auto stampAt = nextDue;
 		nextDue += period;
 		if (nextDue < now) nextDue = now + period;	// fell behind (e.g. paused): no burst
-		std::size_t idx;
-		{
-			std::lock_guard<std::mutex> lk(mtx_);
-			if (next_ >= scans_.size())
-			{
-				if (opts_.loop && !scans_.empty())
-					next_ = 0;
-				else
-				{
-					stats_.finished = true;
-					continue;
-				}
-			}
-			idx = next_;
-		}
-		ScipScan s;
-		s.ranges_mm = scans_[idx];
-		s.timestamp_ms = static_cast<uint32_t>(
-			std::chrono::duration_cast<std::chrono::milliseconds>(stampAt - t0_).count());
-		const std::string msg = scanBytes(r, s);
-		if (msg.empty()) continue;
-		if (!sendAll(fd, msg)) return;
-		const double sentAt = std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
-		std::lock_guard<std::mutex> lk(mtx_);
-		next_++;
-		stats_.scans_sent++;
-		stats_.sent_at_s.push_back(sentAt);
+		if (!sendNextScan(fd, r, stampAt)) return;
 	}
 }
 

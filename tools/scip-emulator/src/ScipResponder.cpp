@@ -65,6 +65,16 @@ std::string ScipResponder::handle(const std::string& command, const ScipScan& no
 	if (!cmd.empty() && cmd.back() == '\r') cmd.pop_back();
 	const std::string op = cmd.substr(0, 2);
 
+	if (auto r = modeCommand(cmd)) return *r;
+	if (op == "HS" || op == "CR" || op == "SS") return settingCommand(cmd);
+	if (op == "TM") return timeCommand(cmd, now);
+	if (cmd == "VV" || cmd == "PP" || cmd == "II") return infoCommand(cmd, now);
+	if (op == "MD" || op == "MS" || op == "GD" || op == "GS") return measurement(cmd, now);
+	return reply(cmd, "0E");
+}
+
+std::optional<std::string> ScipResponder::modeCommand(const std::string& cmd)
+{
 	if (cmd == "SCIP2.0") return reply(cmd, "00");
 	if (cmd == "QT")
 	{
@@ -86,28 +96,39 @@ std::string ScipResponder::handle(const std::string& command, const ScipScan& no
 		stream_.reset();
 		return reply(cmd, "00");
 	}
+	return std::nullopt;
+}
+
+std::string ScipResponder::settingCommand(const std::string& cmd)
+{
+	const std::string op = cmd.substr(0, 2);
 	if (op == "HS") return (cmd.size() == 3 && (cmd[2] == '0' || cmd[2] == '1')) ? reply(cmd, "00") : reply(cmd, "01");
 	if (op == "CR") return allDigits(cmd, 2, 2) && cmd.size() == 4 ? reply(cmd, "00") : reply(cmd, "01");
-	if (op == "SS") return allDigits(cmd, 2, 6) && cmd.size() == 8 ? reply(cmd, "00") : reply(cmd, "01");
-	if (op == "TM")
+	return allDigits(cmd, 2, 6) && cmd.size() == 8 ? reply(cmd, "00") : reply(cmd, "01");  // SS
+}
+
+std::string ScipResponder::timeCommand(const std::string& cmd, const ScipScan& now)
+{
+	if (cmd == "TM0")
 	{
-		if (cmd == "TM0")
-		{
-			const bool was = time_mode_;
-			time_mode_ = true;
-			return reply(cmd, was ? "02" : "00");
-		}
-		if (cmd == "TM1")
-			return time_mode_ ? reply(cmd, "00", line(encode(now.timestamp_ms & 0xFFFFFFu, 4)))
-							  : reply(cmd, "01");
-		if (cmd == "TM2")
-		{
-			const bool was = time_mode_;
-			time_mode_ = false;
-			return reply(cmd, was ? "00" : "03");
-		}
-		return reply(cmd, "0E");
+		const bool was = time_mode_;
+		time_mode_ = true;
+		return reply(cmd, was ? "02" : "00");
 	}
+	if (cmd == "TM1")
+		return time_mode_ ? reply(cmd, "00", line(encode(now.timestamp_ms & 0xFFFFFFu, 4)))
+						  : reply(cmd, "01");
+	if (cmd == "TM2")
+	{
+		const bool was = time_mode_;
+		time_mode_ = false;
+		return reply(cmd, was ? "00" : "03");
+	}
+	return reply(cmd, "0E");
+}
+
+std::string ScipResponder::infoCommand(const std::string& cmd, const ScipScan& now) const
+{
 	if (cmd == "VV")
 		return reply(cmd, "00",
 			infoLine("VEND", dev_.vendor) + infoLine("PROD", dev_.product) +
@@ -122,19 +143,14 @@ std::string ScipResponder::handle(const std::string& command, const ScipScan& no
 				infoLine("AMAX", std::to_string(dev_.amax)) +
 				infoLine("AFRT", std::to_string(dev_.afrt)) +
 				infoLine("SCAN", std::to_string(dev_.scan_rpm)));
-	if (cmd == "II")
-	{
-		char t[16];
-		std::snprintf(t, sizeof t, "%06X", now.timestamp_ms & 0xFFFFFFu);
-		return reply(cmd, "00",
-			infoLine("MODL", dev_.model) + infoLine("LASR", laser_on_ ? "ON" : "OFF") +
-				infoLine("SCSP", "Initial(" + std::to_string(dev_.scan_rpm) + "[rpm])") +
-				infoLine("MESM", stream_ ? "Measuring by Sensitive Mode" : "Idle") +
-				infoLine("SBPS", "Ethernet 100 [Mbps]") + infoLine("TIME", t) +
-				infoLine("STAT", "Stable 000 no error."));
-	}
-	if (op == "MD" || op == "MS" || op == "GD" || op == "GS") return measurement(cmd, now);
-	return reply(cmd, "0E");
+	char t[16];  // II
+	std::snprintf(t, sizeof t, "%06X", now.timestamp_ms & 0xFFFFFFu);
+	return reply(cmd, "00",
+		infoLine("MODL", dev_.model) + infoLine("LASR", laser_on_ ? "ON" : "OFF") +
+			infoLine("SCSP", "Initial(" + std::to_string(dev_.scan_rpm) + "[rpm])") +
+			infoLine("MESM", stream_ ? "Measuring by Sensitive Mode" : "Idle") +
+			infoLine("SBPS", "Ethernet 100 [Mbps]") + infoLine("TIME", t) +
+			infoLine("STAT", "Stable 000 no error."));
 }
 
 std::string ScipResponder::measurement(const std::string& cmd, const ScipScan& now)

@@ -30,6 +30,10 @@ struct ScipDeviceInfo
 	double driverAperture() const;
 	/** Throws std::invalid_argument naming the field when inconsistent. */
 	void validate() const;
+
+	/** This device with `steps` steps over ~270 deg: AMIN 0, AMAX steps-1,
+	 * AFRT steps/2, ARES steps * 4/3 (rounded). */
+	static ScipDeviceInfo ofSteps(uint32_t steps);
 };
 
 }  // namespace gbaram_scip

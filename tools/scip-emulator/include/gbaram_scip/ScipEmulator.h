@@ -76,8 +76,31 @@ class ScipEmulator
 	std::size_t nextIndex() const;
 
    private:
+	using time_point = std::chrono::steady_clock::time_point;
+	/** The link as a session sees it: Kicked (a Disconnect fault: close the
+	 * connection), Stalled (send and answer nothing) or Up. */
+	enum class Link
+	{
+		Up,
+		Stalled,
+		Kicked
+	};
+
 	void serve();
+	/** One client, until it closes, a send fails, a Disconnect or stop(). */
 	void session(int fd);
+	Link linkState(time_point now);
+	/** pause_while_down off: skips the scans of the list that went by while
+	 * the link was down. */
+	void skipDownScans(time_point now);
+	/** Waits up to `timeoutMs` for input and answers every complete command
+	 * line; false when the client closed or a reply could not be sent. */
+	bool serveCommands(int fd, ScipResponder& r, std::string& in, int timeoutMs);
+	/** The scan GD/GS return: the current one of the list, stamped now. */
+	ScipScan currentScan();
+	/** Sends the next scan of the list (MD/MS), stamped at `stampAt`; false
+	 * when the send failed. */
+	bool sendNextScan(int fd, ScipResponder& r, time_point stampAt);
 	bool sendAll(int fd, const std::string& bytes);
 	std::string scanBytes(ScipResponder& r, const ScipScan& s);
 

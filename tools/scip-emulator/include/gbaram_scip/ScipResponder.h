@@ -62,6 +62,15 @@ class ScipResponder
 		uint32_t remaining;	 //!< 0: forever
 		uint32_t skipped = 0;
 	};
+	/** SCIP2.0, QT, BM, RS, RT; nullopt for any other command. */
+	std::optional<std::string> modeCommand(const std::string& cmd);
+	/** HSn, CRnn, SSbbbbbb: checked, and accepted (nothing changes). */
+	static std::string settingCommand(const std::string& cmd);
+	/** TM0, TM1, TM2 (others: 0E). */
+	std::string timeCommand(const std::string& cmd, const ScipScan& now);
+	/** VV, PP, II. */
+	std::string infoCommand(const std::string& cmd, const ScipScan& now) const;
+	/** MD, MS, GD, GS. */
 	std::string measurement(const std::string& cmd, const ScipScan& now);
 
 	ScipDeviceInfo dev_;
