@@ -24,6 +24,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img SOURCES
   src/io/carmen/OdomRecord.cpp
   src/io/RawlogScanSource.cpp
   src/io/RelationsFile.cpp
+  src/io/TrajectoryFile.cpp
   src/io/AtomicFile.cpp
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp

@@ -1,8 +1,7 @@
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/bench/BenchProcess.h>
-#include <gbaram_apps/io/OutputFolder.h>
+#include <gbaram_apps/io/TrajectoryFile.h>
 #include <gbaram_apps/run/Percentile.h>
-#include <gbaram_apps/io/RelationsFile.h>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
@@ -15,7 +14,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace gbaram_apps
@@ -26,9 +24,7 @@ namespace
 {
 void writeChildOutputs(const BenchRunOutput& out, const std::string& dir)
 {
-	std::ostringstream traj;
-	writeTrajectoryTxt(traj, out.trajectory);
-	writeTextAtomically(dir + "/trajectory.txt", traj.str());
+	writeTrajectoryFile(dir + "/trajectory.txt", out.trajectory);
 	if (out.grid) writeGzAtomically(dir + "/grid.gridmap.gz", *out.grid);
 
 	mrpt::config::CConfigFileMemory ini;

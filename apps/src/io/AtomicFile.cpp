@@ -1,4 +1,6 @@
 #include <gbaram_apps/io/AtomicFile.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/serialization/CArchive.h>
 
 #include <filesystem>
 #include <fstream>
@@ -39,6 +41,16 @@ void writeTextAtomically(const std::string& path, const std::string& text)
 		f << text;
 		f.flush();
 		if (!f) throw std::runtime_error("write error on '" + tmp + "'");
+	});
+}
+
+void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj)
+{
+	writeAtomically(path, [&](const std::string& tmp) {
+		mrpt::io::CFileGZOutputStream f;
+		if (!f.open(tmp)) throw std::runtime_error("cannot create '" + tmp + "'");
+		mrpt::serialization::archiveFrom(f) << obj;
+		f.close();
 	});
 }
 

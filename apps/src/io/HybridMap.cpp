@@ -1,15 +1,12 @@
 /* gbaram_apps — the hybrid map folder. See HybridMap.h for the layout. */
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/io/HybridMap.h>
-#include <gbaram_apps/io/OutputFolder.h>
+#include <gbaram_apps/io/TrajectoryFile.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/MapImage.h>
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,11 +18,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what)
-{
-	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
-}
-
 std::string requireFile(const fs::path& dir, const char* name)
 {
 	const fs::path p = dir / name;
@@ -49,68 +41,6 @@ mrpt_gbaram::TopologicalMap loadTopology(const std::string& path)
 	}
 }
 
-double parseDouble(const std::string& path, std::size_t line, std::size_t field, const std::string& tok)
-{
-	errno = 0;
-	char* end = nullptr;
-	const double v = std::strtod(tok.c_str(), &end);
-	if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-		fail(path, line, "field " + std::to_string(field) + " is not a number: '" + tok + "'");
-	if (!std::isfinite(v))
-		fail(path, line, "field " + std::to_string(field) + " is not finite: '" + tok + "'");
-	return v;
-}
-
-long parsePlace(const std::string& path, std::size_t line, const std::string& tok, std::size_t places)
-{
-	errno = 0;
-	char* end = nullptr;
-	const long v = std::strtol(tok.c_str(), &end, 10);
-	if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-		fail(path, line, "field 5 (place) is not an integer: '" + tok + "'");
-	if (v < -1 || (v >= 0 && static_cast<std::size_t>(v) >= places))
-		fail(path, line, "field 5: place " + tok + " is not in the topology (" +
-							 std::to_string(places) + " places)");
-	return v;
-}
-
-void loadTrajectory(const std::string& path, std::size_t places, HybridMap& map)
-{
-	std::ifstream in(path);
-	if (!in) throw std::runtime_error(path + ": cannot open file");
-	std::string text;
-	std::vector<std::string> tok;
-	bool fourColumnsSeen = false;
-	for (std::size_t lineNo = 1; std::getline(in, text); ++lineNo)
-	{
-		if (!text.empty() && text.back() == '\r') text.pop_back();
-		std::istringstream ss(text);
-		tok.clear();
-		for (std::string t; ss >> t;)
-		{
-			if (tok.empty() && t[0] == '#') break;
-			tok.push_back(t);
-		}
-		if (tok.empty()) continue;
-		if (tok.size() < 4 || tok.size() > 5)
-			fail(path, lineNo,
-				 std::to_string(tok.size()) + " fields (expected 't x y theta [place]')");
-		double f[4];
-		for (std::size_t k = 0; k < 4; k++) f[k] = parseDouble(path, lineNo, k + 1, tok[k]);
-		if (!map.trajectory.empty() && f[0] < map.trajectory.back().t)
-			fail(path, lineNo, "timestamp goes backwards");
-		if (tok.size() == 5)
-		{
-			if (fourColumnsSeen)
-				fail(path, lineNo, "5 fields after a 4-field line (places must come first)");
-			map.scan_places.push_back(parsePlace(path, lineNo, tok[4], places));
-		}
-		else
-			fourColumnsSeen = true;
-		map.trajectory.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
-	}
-	if (in.bad()) throw std::runtime_error(path + ": read error");
-}
 }  // namespace
 
 mrpt::maps::COccupancyGridMap2D loadGridFile(const std::string& path)
@@ -146,7 +76,7 @@ HybridMap hybridMapOf(const mrpt_gbaram::CMetricMapBuilderGBARAM& builder)
 const std::vector<std::string>& hybridMapFiles()
 {
 	static const std::vector<std::string> names = {
-		"trajectory.txt", "topology.graphml", "topology.dot", "grid.gridmap.gz", "hybrid.png"};
+		"topology.graphml", "topology.dot", "grid.gridmap.gz", "hybrid.png", "trajectory.txt"};
 	return names;
 }
 
@@ -180,17 +110,15 @@ void saveHybridMap(const std::string& dir, const HybridMap& map)
 			" scan places for " + std::to_string(map.trajectory.size()) + " poses");
 	fs::create_directories(dir);
 	const fs::path d(dir);
-	writeTextAtomically(
-		(d / "trajectory.txt").string(), trajectoryText(map.trajectory, &map.scan_places));
-	{
-		std::ostringstream g, o;
-		map.topology.writeGraphML(g);
-		map.topology.writeDot(o);
-		writeTextAtomically((d / "topology.graphml").string(), g.str());
-		writeTextAtomically((d / "topology.dot").string(), o.str());
-	}
+	std::ostringstream g, o;
+	map.topology.writeGraphML(g);
+	map.topology.writeDot(o);
+	writeTextAtomically((d / "topology.graphml").string(), g.str());
+	writeTextAtomically((d / "topology.dot").string(), o.str());
 	writeGzAtomically((d / "grid.gridmap.gz").string(), map.grid);
 	saveImageAtomically((d / "hybrid.png").string(), hybridImage(map.grid, map.topology));
+	// Last: its fifth column names places of topology.graphml.
+	writeTrajectoryFile((d / "trajectory.txt").string(), map.trajectory, &map.scan_places);
 }
 
 HybridMap loadHybridMap(const std::string& dir)
@@ -204,7 +132,9 @@ HybridMap loadHybridMap(const std::string& dir)
 	HybridMap m;
 	m.grid = loadGridFile(gridFile);
 	m.topology = loadTopology(topoFile);
-	loadTrajectory(trajFile, m.topology.numPlaces(), m);
+	auto traj = readTrajectoryFile(trajFile, m.topology.numPlaces());
+	m.trajectory = std::move(traj.trajectory);
+	m.scan_places = std::move(traj.scan_places);
 	return m;
 }
 

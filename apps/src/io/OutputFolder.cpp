@@ -1,7 +1,6 @@
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/io/OutputFolder.h>
-#include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/eval/MapImage.h>
@@ -42,16 +41,6 @@ std::string num(double v)
 
 }  // namespace
 
-void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj)
-{
-	writeAtomically(path, [&](const std::string& tmp) {
-		mrpt::io::CFileGZOutputStream f;
-		if (!f.open(tmp)) throw std::runtime_error("cannot create '" + tmp + "'");
-		mrpt::serialization::archiveFrom(f) << obj;
-		f.close();
-	});
-}
-
 std::string RunSummary::toJson() const
 {
 	std::ostringstream o;
@@ -90,26 +79,6 @@ std::string RunSummary::toJson() const
 	return o.str();
 }
 
-std::string trajectoryText(const mrpt_gbaram::Trajectory& traj, const std::vector<long>* places)
-{
-	std::string s;
-	s.reserve(traj.size() * 56);
-	char b[160];
-	for (std::size_t i = 0; i < traj.size(); i++)
-	{
-		const auto& p = traj[i];
-		if (places && i < places->size())
-			std::snprintf(
-				b, sizeof(b), "%.6f %.6f %.6f %.6f %ld\n", p.t, p.pose.x, p.pose.y, p.pose.phi,
-				(*places)[i]);
-		else
-			std::snprintf(
-				b, sizeof(b), "%.6f %.6f %.6f %.6f\n", p.t, p.pose.x, p.pose.y, p.pose.phi);
-		s += b;
-	}
-	return s;
-}
-
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
 	const RunSummary& summary, const std::string& configText)
@@ -123,8 +92,8 @@ std::vector<std::string> writeMapFolder(
 	};
 	const auto& grid = builder.grid();
 
-	// The hybrid map: trajectory.txt, topology.graphml/.dot, grid.gridmap.gz,
-	// hybrid.png.
+	// The hybrid map: topology.graphml/.dot, grid.gridmap.gz, hybrid.png,
+	// trajectory.txt.
 	saveHybridMap(dir, hybridMapOf(builder));
 	for (const auto& f : hybridMapFiles()) path(f.c_str());
 	mrpt::maps::CSimpleMap sm;

@@ -1,10 +1,9 @@
-/* gbaram_apps — relations / ground truth / trajectory text files.
+/* gbaram_apps — relations and ground truth text files.
  * See RelationsFile.h for the formats. */
 #include <gbaram_apps/io/RelationsFile.h>
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -68,8 +67,7 @@ void forEachRow(
 }
 
 /** `t x y theta ...` rows into a trajectory, time must not go backwards. */
-mrpt_gbaram::Trajectory loadPoses(
-	const std::string& path, std::size_t maxFields)
+mrpt_gbaram::Trajectory loadPoses(const std::string& path, std::size_t maxFields)
 {
 	mrpt_gbaram::Trajectory traj;
 	forEachRow(
@@ -101,24 +99,6 @@ mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path)
 {
 	// Extra columns allowed and ignored; a large cap keeps forEachRow simple.
 	return loadPoses(path, 64);
-}
-
-mrpt_gbaram::Trajectory loadTrajectoryTxt(const std::string& path)
-{
-	return loadPoses(path, 5);
-}
-
-void writeTrajectoryTxt(std::ostream& out, const mrpt_gbaram::Trajectory& traj)
-{
-	// %.6f of a finite double is at most ~317 chars, so this never truncates.
-	char buf[1400];
-	for (const auto& p : traj)
-	{
-		std::snprintf(
-			buf, sizeof(buf), "%.6f %.6f %.6f %.6f\n", p.t, p.pose.x, p.pose.y,
-			p.pose.phi);
-		out << buf;
-	}
 }
 
 }  // namespace gbaram_apps

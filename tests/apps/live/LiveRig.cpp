@@ -9,7 +9,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -98,22 +97,6 @@ bool waitFor(const std::function<bool()>& pred, std::chrono::milliseconds deadli
 		std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	return pred();
-}
-
-mrpt_gbaram::Trajectory readTrajectory(const std::filesystem::path& file)
-{
-	mrpt_gbaram::Trajectory tr;
-	std::ifstream f(file);
-	std::string line;
-	while (std::getline(f, line))
-	{
-		if (line.empty() || line[0] == '#') continue;
-		std::istringstream l(line);
-		mrpt_gbaram::TimedPose2D p;
-		l >> p.t >> p.pose.x >> p.pose.y >> p.pose.phi;
-		if (l) tr.push_back(p);
-	}
-	return tr;
 }
 
 std::string binary(const std::string& rel) { return std::string(GBARAM_BINARY_DIR) + "/" + rel; }

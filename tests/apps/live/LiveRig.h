@@ -49,9 +49,6 @@ std::string liveIni(uint16_t port, const std::string& extra = {});
 /** Waits until pred() or the deadline; returns pred(). */
 bool waitFor(const std::function<bool()>& pred, std::chrono::milliseconds deadline);
 
-/** Reads trajectory.txt of a map folder (t x y phi per line). */
-mrpt_gbaram::Trajectory readTrajectory(const std::filesystem::path& file);
-
 /** Path of a built program (GBARAM_BINARY_DIR/<rel>). */
 std::string binary(const std::string& rel);
 

@@ -5,6 +5,7 @@
  * Ground truth is the simulated path; small beam counts and a fast scan
  * rate keep the runs short. */
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/TrajectoryFile.h>
 #include <gbaram_apps/live/LinkWatchdog.h>
 #include <gbaram_apps/live/LiveSlamApp.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
@@ -209,7 +210,7 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	EXPECT_GE(live.checkpoints, 2u);
 
 	// trajectory.txt carries the driver's own stamps (PC time).
-	const auto est = gbaram_test::readTrajectory(out / "trajectory.txt");
+	const auto est = gbaram_apps::loadTrajectoryTxt((out / "trajectory.txt").string());
 	ASSERT_EQ(est.size(), log.scans.size());
 	for (std::size_t i = 1; i < est.size(); i++) EXPECT_GT(est[i].t, est[i - 1].t);
 	EXPECT_NEAR(est.front().t, mrpt::Clock::toDouble(mrpt::Clock::now()), 120.0) << "driver (PC) time";
@@ -341,7 +342,7 @@ TEST_P(LiveFault, ReportedAndMappingContinues)
 	}
 	// The map goes on: scans from before and after the fault, and the last
 	// pose where the robot really is (the SSGA re-localized on the grid).
-	const auto est = gbaram_test::readTrajectory(out / "trajectory.txt");
+	const auto est = gbaram_apps::loadTrajectoryTxt((out / "trajectory.txt").string());
 	std::size_t before = 0, after = 0;
 	for (const auto& p : est)
 	{

@@ -4,7 +4,7 @@
  * scans are loaded once by the parent and shared copy-on-write.
  *
  * The child writes into its run folder:
- *   trajectory.txt   `t x y theta` per scan (RelationsFile.h format)
+ *   trajectory.txt   `t x y theta` per scan (TrajectoryFile.h)
  *   run.ini          [RUN] scans, wall_s, data_s, scan_median_ms,
  *                    scan_p95_ms, nodes, edges (gbaram)
  *   grid.gridmap.gz  this plugin's grid (gbaram only)

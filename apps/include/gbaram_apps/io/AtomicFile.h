@@ -6,6 +6,11 @@
 #include <functional>
 #include <string>
 
+namespace mrpt::serialization
+{
+class CSerializable;
+}
+
 namespace gbaram_apps
 {
 /** Calls `write(tmpPath)` to produce the file, then renames tmpPath to
@@ -17,5 +22,9 @@ void writeAtomically(
 
 /** Writes `text` to `path` atomically. */
 void writeTextAtomically(const std::string& path, const std::string& text);
+
+/** Writes `obj` with MRPT serialization to a gzip file at `path`,
+ * atomically (as grid.gridmap.gz and map.simplemap are written). */
+void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj);
 
 }  // namespace gbaram_apps

@@ -6,10 +6,14 @@
  *   grid.gridmap.gz   COccupancyGridMap2D, MRPT serialization, gzip
  *   topology.graphml  TopologicalMap::writeGraphML (lossless)
  *   topology.dot      TopologicalMap::writeDot (for Graphviz; not read back)
- *   trajectory.txt    `t x y theta place` per scan (%.6f, place %ld, -1 =
+ *   trajectory.txt    `t x y theta place` per scan (TrajectoryFile.h; -1 =
  *                     no place yet); lines after the last entry of
  *                     scan_places have 4 columns
  *   hybrid.png        grid + places (red circles) + links (black lines)
+ * The order of the writes keeps the folder loadable after a kill at any
+ * moment, as long as places are never removed (a live run rewrites the
+ * folder while it maps): topology.graphml before trajectory.txt, whose
+ * fifth column names places.
  * loadHybridMap reads grid.gridmap.gz, topology.graphml and trajectory.txt;
  * the rest of a gbaram-slam folder (summary.json, config.ini, ...) is not
  * part of the hybrid map. */
@@ -53,9 +57,10 @@ const std::vector<std::string>& hybridMapFiles();
 void saveHybridMap(const std::string& dir, const HybridMap& map);
 
 /** Reads grid.gridmap.gz, topology.graphml and trajectory.txt from `dir`.
- * trajectory.txt: blank and '#' lines skipped; 4 or 5 fields a line; the
- * 5-field lines must come first (they make scan_places); the fifth field is
- * an integer in [-1, number of places); timestamps non-decreasing. Throws
+ * trajectory.txt (readTrajectoryFile with the number of places): blank and
+ * '#' lines skipped; 4 or 5 fields a line; the 5-field lines must come
+ * first (they make scan_places); the fifth field is an integer in
+ * [-1, number of places); timestamps non-decreasing. Throws
  * std::runtime_error with a one-line message "<file>: <what>" or
  * "<file>:<line>: <what>" (missing folder or file, bad data). */
 HybridMap loadHybridMap(const std::string& dir);

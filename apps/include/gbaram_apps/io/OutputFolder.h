@@ -4,7 +4,6 @@
  * summary.json and config.ini. Every file is written atomically. */
 #pragma once
 
-#include <mrpt/serialization/CSerializable.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <cstdint>
@@ -32,21 +31,12 @@ struct RunSummary
 };
 
 /** Writes the whole folder (created if needed): the hybrid map
- * (saveHybridMap: trajectory.txt, topology.graphml, topology.dot,
- * grid.gridmap.gz, hybrid.png), then map.simplemap, grid.png,
+ * (saveHybridMap: topology.graphml, topology.dot, grid.gridmap.gz,
+ * hybrid.png, trajectory.txt), then map.simplemap, grid.png,
  * trajectory.png, config.ini and summary.json. `configText` is the INI
  * actually used. Returns the paths written. */
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
 	const RunSummary& summary, const std::string& configText);
-
-/** The trajectory file: one line per scan, `timestamp x y theta
- * [place]`, the fifth column when `places` is given (-1: no place yet). */
-std::string trajectoryText(
-	const mrpt_gbaram::Trajectory& traj, const std::vector<long>* places = nullptr);
-
-/** Writes `obj` with MRPT serialization to a gzip file at `path`,
- * atomically (as grid.gridmap.gz and map.simplemap are written). */
-void writeGzAtomically(const std::string& path, const mrpt::serialization::CSerializable& obj);
 
 }  // namespace gbaram_apps

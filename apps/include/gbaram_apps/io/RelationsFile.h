@@ -1,5 +1,6 @@
-/* gbaram_apps — text files of the evaluation: Kümmerle relations, MRPT
- * simulated ground-truth paths, and our own trajectory.txt.
+/* gbaram_apps — text files of the evaluation: Kümmerle relations and MRPT
+ * simulated ground-truth paths; our own trajectory.txt, the third file an
+ * evaluation reads, is TrajectoryFile.h (included here).
  *
  * All loaders skip blank lines and lines whose first non-blank character is
  * '#', and throw std::runtime_error with a one-line message
@@ -8,10 +9,10 @@
  * "<file>: cannot open file" if the file cannot be read. */
 #pragma once
 
+#include <gbaram_apps/io/TrajectoryFile.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
 
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -29,12 +30,5 @@ std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path);
  * simul.rawlog.GT.txt and range_030_bearing_015.rawlog.GT.txt of MRPT 2.5:
  * both have exactly these 4 columns, no header. */
 mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path);
-
-/** Our trajectory.txt: `timestamp x y theta [place_id]` (4 or 5 fields; the
- * optional place_id is ignored). Timestamps must be non-decreasing. */
-mrpt_gbaram::Trajectory loadTrajectoryTxt(const std::string& path);
-
-/** Writes `t x y theta` as "%.6f %.6f %.6f %.6f\n" per pose, no header. */
-void writeTrajectoryTxt(std::ostream& out, const mrpt_gbaram::Trajectory& traj);
 
 }  // namespace gbaram_apps

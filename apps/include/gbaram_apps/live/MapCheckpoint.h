@@ -1,10 +1,8 @@
 /* gbaram_apps — the periodic rewrite of the hybrid map folder during a live
  * run, in a background thread so that SLAM does not wait for the disk.
  *
- * Each file is replaced atomically (AtomicFile), in an order that keeps the
- * folder loadable (loadHybridMap) after a kill at any moment: places are
- * never removed, so topology.graphml is written before trajectory.txt
- * (whose fifth column names places); the grid and hybrid.png in between. */
+ * saveHybridMap replaces each file atomically, in an order that keeps the
+ * folder loadable (loadHybridMap) after a kill at any moment (HybridMap.h). */
 #pragma once
 
 #include <gbaram_apps/io/HybridMap.h>
@@ -18,9 +16,6 @@
 
 namespace gbaram_apps
 {
-/** Writes the hybrid map files of `map` into `dir` in the safe order above. */
-void saveHybridMapInOrder(const std::string& dir, const HybridMap& map);
-
 class MapCheckpoint
 {
    public:
