@@ -24,11 +24,14 @@ endfunction()
 
 foreach(t
     metric/test_grid_update.cpp metric/test_fitness.cpp metric/test_ssga.cpp
-    metric/test_ssga_matcher.cpp
-    topology/test_aram.cpp topology/test_topology.cpp topology/test_places_sim.cpp
+    metric/test_scan_matcher.cpp metric/test_ssga_matcher.cpp
+    topology/test_aram_learning.cpp topology/test_aram_competition.cpp
+    topology/test_aram_options.cpp topology/test_topological_map.cpp
+    topology/test_topology_io.cpp topology/test_places_sim.cpp
     eval/test_evaluation.cpp eval/test_relations.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
+    apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)

@@ -1,4 +1,6 @@
 /* Relations / ground-truth / trajectory.txt files (gbaram_apps). */
+#include <ErrorOf.h>
+#include <TempDir.h>
 #include <gbaram_apps/io/RelationsFile.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
@@ -10,52 +12,23 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>  // getpid: unique temp dirs when tests run in parallel
-
 namespace fs = std::filesystem;
 using namespace gbaram_apps;
 
 namespace
 {
+using gbaram_test::errorOf;
+
 /** A fresh directory per test, removed afterwards. */
 class RelationsFileTest : public ::testing::Test
 {
    protected:
-	void SetUp() override
+	std::string write(const std::string& name, const std::string& text) const
 	{
-		const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-		dir_ = fs::temp_directory_path() /
-			   (std::string("gbaram_test_relations_") + info->name() + "_" +
-				std::to_string(::getpid()));
-		fs::remove_all(dir_);
-		fs::create_directories(dir_);
-	}
-	void TearDown() override { fs::remove_all(dir_); }
-
-	std::string write(const std::string& name, const std::string& text)
-	{
-		const auto p = (dir_ / name).string();
-		std::ofstream(p) << text;
-		return p;
+		return tmp_.write(name, text);
 	}
 
-	/** Message of the runtime_error thrown by f (fails the test if none). */
-	template <class F>
-	static std::string errorOf(F&& f)
-	{
-		try
-		{
-			f();
-		}
-		catch (const std::runtime_error& e)
-		{
-			return e.what();
-		}
-		ADD_FAILURE() << "no std::runtime_error thrown";
-		return {};
-	}
-
-	fs::path dir_;
+	gbaram_test::TempDir tmp_{"relations"};
 };
 
 const std::string kIntel =
@@ -115,7 +88,7 @@ TEST_F(RelationsFileTest, BadLinesReportFileAndLine)
 
 TEST_F(RelationsFileTest, MissingFileThrows)
 {
-	const auto p = (dir_ / "does_not_exist.relations").string();
+	const auto p = tmp_.path("does_not_exist.relations");
 	const auto msg = errorOf([&] { loadRelations(p); });
 	EXPECT_NE(msg.find(p), std::string::npos) << msg;
 	EXPECT_THROW(loadGroundTruthPath(p), std::runtime_error);

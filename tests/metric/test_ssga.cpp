@@ -1,15 +1,9 @@
-/* Tests of the steady-state genetic algorithm (eq. 5) and of the scan
- * matcher built on it (eq. 6), on analytic fitnesses and a simulated room. */
+/* Tests of the steady-state genetic algorithm (eq. 5) on analytic
+ * fitnesses: convergence, determinism, the adaptive mutation scale, and its
+ * options. The scan matcher built on it: test_scan_matcher.cpp. */
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/core/bits_math.h>
-#include <mrpt/maps/COccupancyGridMap2D.h>
-#include <mrpt/math/wrap2pi.h>
-#include "metric/MatchField.h"
-#include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/SSGA.h>
-#include <mrpt_gbaram/metric/ScanBeams.h>
-#include <mrpt_gbaram/metric/ScanMatcher.h>
 
 #include <array>
 #include <cmath>
@@ -18,10 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "SimWorld.h"
-
-using mrpt::maps::COccupancyGridMap2D;
-using mrpt::math::TPose2D;
 using namespace mrpt_gbaram;
 using Gene = std::array<double, 3>;
 
@@ -47,56 +37,6 @@ TSSGAOptions bowlOptions()
 	o.stall_generations = 0;
 	return o;
 }
-
-// --------------------------------------------------------- a test room ----
-
-/** An 6 x 5 m room with an alcove, an L-shaped box, a pillar and a box on
- * the south wall: nothing symmetric, so a scan has one best pose. */
-COccupancyGridMap2D makeRoom(float resolution = 0.05f)
-{
-	COccupancyGridMap2D g(-1.0f, 7.5f, -1.0f, 6.0f, resolution);
-	auto fill = [&](double x0, double y0, double x1, double y1, float v) {
-		for (int cy = 0; cy < static_cast<int>(g.getSizeY()); cy++)
-			for (int cx = 0; cx < static_cast<int>(g.getSizeX()); cx++)
-			{
-				const double x = g.idx2x(cx), y = g.idx2y(cy);
-				if (x >= x0 && x <= x1 && y >= y0 && y <= y1) g.setCell(cx, cy, v);
-			}
-	};
-	fill(-0.3, -0.3, 6.8, 5.3, 0.0f);  // solid block
-	fill(0.0, 0.0, 6.0, 5.0, 1.0f);	// the room
-	fill(6.0, 2.0, 6.5, 2.8, 1.0f);	// an alcove in the east wall
-	fill(1.0, 3.5, 1.6, 4.2, 0.0f);	// L-shaped box
-	fill(1.0, 3.5, 2.2, 3.8, 0.0f);
-	fill(4.4, 1.1, 4.6, 1.3, 0.0f);	// pillar
-	fill(2.5, 0.0, 3.0, 0.4, 0.0f);	// box on the south wall
-	return g;
-}
-
-mrpt::obs::CObservation2DRangeScan::Ptr simulateOne(
-	const COccupancyGridMap2D& world, const TPose2D& truth, uint32_t seed = 1)
-{
-	mrpt_gbaram::Trajectory t(1);
-	t[0].t = 0;
-	t[0].pose = truth;
-	gbaram_test::ScanSimOptions so;
-	so.beams = 541;
-	so.aperture = mrpt::DEG2RAD(270.0);
-	so.maxRange = 12.0;
-	so.rangeNoiseStd = 0.01;
-	so.seed = seed;
-	so.threads = 1;
-	return gbaram_test::simulateScans(world, t, so).at(0);
-}
-
-const TPose2D kTruth(2.6, 2.3, 0.35);
-const TPose2D kOffset(0.15, -0.10, mrpt::DEG2RAD(4.0));
-
-TPose2D offsetPose(const TPose2D& p, const TPose2D& d)
-{
-	return {p.x + d.x, p.y + d.y, mrpt::math::wrapToPi(p.phi + d.phi)};
-}
-double angDiff(double a, double b) { return std::abs(mrpt::math::wrapToPi(a - b)); }
 }  // namespace
 
 // ---------------------------------------------------- (a) convergence ----
@@ -371,138 +311,4 @@ TEST(SSGAOptions, PaperPreset)
 	EXPECT_EQ(p.population, 1000u);
 	EXPECT_EQ(p.max_offspring, 500u);
 	EXPECT_NO_THROW(p.validate());
-}
-
-// -------------------------------------- (c) scan matching in a room ----
-
-TEST(ScanMatcher, RecoversPoseInSimulatedRoom)
-{
-	// A 2 cm world: the simulated beams end on the near face of a wall cell
-	// while the match field peaks at the cell centre, a bias of up to half
-	// a cell; at 2 cm it stays well inside the 2 cm tolerance.
-	const auto world = makeRoom(0.02f);
-	const auto scan = simulateOne(world, kTruth);
-	const ScanBeams beams = makeScanBeams(*scan);
-	ASSERT_GT(beams.size(), 400u);
-
-	GridMapper map;
-	map.setGrid(world);
-	ASSERT_GT(map.field().stampedCount(), 100u);
-
-	const ScanMatcher matcher{TSSGAOptions(), TMatcherOptions()};
-	std::mt19937_64 rng(1);
-	const TPose2D predicted = offsetPose(kTruth, kOffset);
-	const MatchResult r = matcher.match(map, beams, predicted, rng);
-	EXPECT_NEAR(r.pose.x, kTruth.x, 0.02);
-	EXPECT_NEAR(r.pose.y, kTruth.y, 0.02);
-	EXPECT_LT(angDiff(r.pose.phi, kTruth.phi), mrpt::DEG2RAD(0.5));
-	EXPECT_GT(r.score, 0.8);
-	EXPECT_NEAR(r.score, r.fitness / beams.size(), 1e-12);
-	EXPECT_GT(r.evaluations, 0u);
-	// The prediction itself scores worse than the result.
-	EXPECT_LT(map.fitness(beams, predicted), 0.9 * r.fitness);
-}
-
-TEST(ScanMatcher, RecoversPoseWithPaperFitnessAndWithoutRefinement)
-{
-	const auto world = makeRoom();
-	const auto scan = simulateOne(world, kTruth);
-	const ScanBeams beams = makeScanBeams(*scan);
-
-	TGridOptions go;
-	go.fitness = FitnessMode::Paper;
-	GridMapper map(go);
-	map.setGrid(world);
-
-	TSSGAOptions ga;
-	ga.population = 1000;
-	ga.offspring_per_generation = 10;
-	ga.max_offspring = 3000;
-	ga.stall_generations = 0;
-	TMatcherOptions mo;
-	mo.refine = false;
-	const ScanMatcher matcher(ga, mo);
-	std::mt19937_64 rng(1);
-	const MatchResult r = matcher.match(map, beams, offsetPose(kTruth, kOffset), rng);
-	EXPECT_FALSE(r.refined);
-	// Eq. 6 literally: one-cell-wide landscape, so within a cell.
-	EXPECT_NEAR(r.pose.x, kTruth.x, 0.05);
-	EXPECT_NEAR(r.pose.y, kTruth.y, 0.05);
-	EXPECT_LT(angDiff(r.pose.phi, kTruth.phi), mrpt::DEG2RAD(1.0));
-	EXPECT_GT(r.score, 0.5);
-}
-
-// ------------------------------------ (d) agreement with brute force ----
-
-namespace
-{
-struct Brute
-{
-	double best = -1e18;
-	TPose2D arg;
-};
-/** Fitness over the window prediction + (+-0.3 m step 0.02, +-6 deg step
- * 0.5 deg). */
-Brute bruteForce(const GridMapper& map, const ScanBeams& b, const TPose2D& pred)
-{
-	Brute r;
-	for (int ia = -12; ia <= 12; ia++)
-		for (int iy = -15; iy <= 15; iy++)
-			for (int ix = -15; ix <= 15; ix++)
-			{
-				const TPose2D p(
-					pred.x + 0.02 * ix, pred.y + 0.02 * iy,
-					pred.phi + mrpt::DEG2RAD(0.5 * ia));
-				const double f = map.fitness(b, p);
-				if (f > r.best)
-				{
-					r.best = f;
-					r.arg = p;
-				}
-			}
-	return r;
-}
-
-void checkAgainstBruteForce(FitnessMode mode)
-{
-	const auto world = makeRoom();
-	const auto scan = simulateOne(world, kTruth, 3);
-	const ScanBeams beams = makeScanBeams(*scan);
-	TGridOptions go;
-	go.fitness = mode;
-	GridMapper map(go);
-	map.setGrid(world);
-	const TPose2D pred = offsetPose(kTruth, kOffset);
-
-	const Brute bf = bruteForce(map, beams, pred);
-	// The brute-force maximum is near the truth (sanity of the setup).
-	ASSERT_NEAR(bf.arg.x, kTruth.x, 0.05);
-	ASSERT_NEAR(bf.arg.y, kTruth.y, 0.05);
-
-	TSSGAOptions ga;
-	ga.population = 1000;
-	ga.offspring_per_generation = 10;
-	ga.max_offspring = 3000;
-	ga.stall_generations = 0;
-	TMatcherOptions mo;
-	mo.refine = false;
-	mo.recovery_score = 0;
-	const ScanMatcher matcher(ga, mo);
-	std::mt19937_64 rng(9);
-	const MatchResult r = matcher.match(map, beams, pred, rng);
-	EXPECT_GE(r.fitness, 0.985 * bf.best) << "brute force " << bf.best;
-	EXPECT_LE(std::abs(r.pose.x - bf.arg.x), 0.02 + 1e-9);
-	EXPECT_LE(std::abs(r.pose.y - bf.arg.y), 0.02 + 1e-9);
-	EXPECT_LE(angDiff(r.pose.phi, bf.arg.phi), mrpt::DEG2RAD(0.5) + 1e-9);
-}
-}  // namespace
-
-TEST(ScanMatcher, AgreesWithBruteForceFieldFitness)
-{
-	checkAgainstBruteForce(FitnessMode::Field);
-}
-
-TEST(ScanMatcher, AgreesWithBruteForcePaperFitness)
-{
-	checkAgainstBruteForce(FitnessMode::Paper);
 }

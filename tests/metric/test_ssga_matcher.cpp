@@ -29,47 +29,11 @@ using mrpt::poses::CPosePDFGaussian;
 using mrpt::slam::CMetricMapsAlignmentAlgorithm;
 using mrpt::slam::TMetricMapAlignmentResult;
 using mrpt_gbaram::CSSGAMatcher;
+using gbaram_test::makeRoomWorld;
+using gbaram_test::simulateScanAt;
 
 namespace
 {
-/** An 6 x 5 m room with an alcove, an L-shaped box, a pillar and a box on
- * the south wall: nothing symmetric. */
-COccupancyGridMap2D makeRoom(float resolution)
-{
-	COccupancyGridMap2D g(-1.0f, 7.5f, -1.0f, 6.0f, resolution);
-	auto fill = [&](double x0, double y0, double x1, double y1, float v) {
-		for (int cy = 0; cy < static_cast<int>(g.getSizeY()); cy++)
-			for (int cx = 0; cx < static_cast<int>(g.getSizeX()); cx++)
-			{
-				const double x = g.idx2x(cx), y = g.idx2y(cy);
-				if (x >= x0 && x <= x1 && y >= y0 && y <= y1) g.setCell(cx, cy, v);
-			}
-	};
-	fill(-0.3, -0.3, 6.8, 5.3, 0.0f);
-	fill(0.0, 0.0, 6.0, 5.0, 1.0f);
-	fill(6.0, 2.0, 6.5, 2.8, 1.0f);
-	fill(1.0, 3.5, 1.6, 4.2, 0.0f);
-	fill(1.0, 3.5, 2.2, 3.8, 0.0f);
-	fill(4.4, 1.1, 4.6, 1.3, 0.0f);
-	fill(2.5, 0.0, 3.0, 0.4, 0.0f);
-	return g;
-}
-
-mrpt::obs::CObservation2DRangeScan::Ptr simulateOne(
-	const COccupancyGridMap2D& world, const TPose2D& truth, uint32_t seed)
-{
-	mrpt_gbaram::Trajectory t(1);
-	t[0].pose = truth;
-	gbaram_test::ScanSimOptions so;
-	so.beams = 541;
-	so.aperture = mrpt::DEG2RAD(270.0);
-	so.maxRange = 12.0;
-	so.rangeNoiseStd = 0.01;
-	so.seed = seed;
-	so.threads = 1;
-	return gbaram_test::simulateScans(world, t, so).at(0);
-}
-
 /** The scan's points in the robot frame. */
 CSimplePointsMap pointsOf(const mrpt::obs::CObservation2DRangeScan& scan)
 {
@@ -106,8 +70,8 @@ CPosePDFGaussian asGaussian(const mrpt::poses::CPosePDF::Ptr& p)
  * the match field peaks at cell centres, a bias of up to half a cell. */
 struct Scene
 {
-	COccupancyGridMap2D world = makeRoom(0.02f);
-	mrpt::obs::CObservation2DRangeScan::Ptr scan = simulateOne(world, kTruth, 1);
+	COccupancyGridMap2D world = makeRoomWorld(0.02f);
+	mrpt::obs::CObservation2DRangeScan::Ptr scan = simulateScanAt(world, kTruth, 1);
 	CSimplePointsMap points = pointsOf(*scan);
 };
 }  // namespace
@@ -192,16 +156,16 @@ TEST(CSSGAMatcher, MultiMetricMapHoldingTheGrid)
 
 TEST(CSSGAMatcher, PointsMapAsReference)
 {
-	const auto world = makeRoom(0.02f);
+	const auto world = makeRoomWorld(0.02f);
 	// The reference: a scan taken at A, its points in the world frame.
 	const TPose2D A(3.2, 2.0, -0.4);
-	const auto scanA = simulateOne(world, A, 5);
+	const auto scanA = simulateScanAt(world, A, 5);
 	CSimplePointsMap ref;
 	ref.insertObservation(*scanA, CPose3D(mrpt::poses::CPose2D(A)));
 	ASSERT_GT(ref.size(), 300u);
 	// The scan to align, taken at B, in the robot frame.
 	const TPose2D B(2.6, 2.5, 0.3);
-	const auto scanB = simulateOne(world, B, 6);
+	const auto scanB = simulateScanAt(world, B, 6);
 	const CSimplePointsMap pts = pointsOf(*scanB);
 
 	CSSGAMatcher matcher;

@@ -347,4 +347,42 @@ std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> simulateScans(
 	return scans;
 }
 
+mrpt::maps::COccupancyGridMap2D makeRoomWorld(float resolution)
+{
+	mrpt::maps::COccupancyGridMap2D g(-1.0f, 7.5f, -1.0f, 6.0f, resolution);
+	auto fill = [&](double x0, double y0, double x1, double y1, float v) {
+		for (int cy = 0; cy < static_cast<int>(g.getSizeY()); cy++)
+			for (int cx = 0; cx < static_cast<int>(g.getSizeX()); cx++)
+			{
+				const double x = g.idx2x(cx), y = g.idx2y(cy);
+				if (x >= x0 && x <= x1 && y >= y0 && y <= y1) g.setCell(cx, cy, v);
+			}
+	};
+	fill(-0.3, -0.3, 6.8, 5.3, 0.0f);  // solid block
+	fill(0.0, 0.0, 6.0, 5.0, 1.0f);  // the room
+	fill(6.0, 2.0, 6.5, 2.8, 1.0f);  // an alcove in the east wall
+	fill(1.0, 3.5, 1.6, 4.2, 0.0f);  // L-shaped box
+	fill(1.0, 3.5, 2.2, 3.8, 0.0f);
+	fill(4.4, 1.1, 4.6, 1.3, 0.0f);  // pillar
+	fill(2.5, 0.0, 3.0, 0.4, 0.0f);  // box on the south wall
+	return g;
+}
+
+mrpt::obs::CObservation2DRangeScan::Ptr simulateScanAt(
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt::math::TPose2D& pose,
+	uint32_t seed)
+{
+	mrpt_gbaram::Trajectory t(1);
+	t[0].t = 0;
+	t[0].pose = pose;
+	ScanSimOptions so;
+	so.beams = 541;
+	so.aperture = mrpt::DEG2RAD(270.0);
+	so.maxRange = 12.0;
+	so.rangeNoiseStd = 0.01;
+	so.seed = seed;
+	so.threads = 1;
+	return simulateScans(world, t, so).at(0);
+}
+
 }  // namespace gbaram_test

@@ -1,5 +1,6 @@
 /* gbaram_test — a simulated office floor, a ground-truth path through it and
- * the laser scans a robot driving that path would record. MRPT only.
+ * the laser scans a robot driving that path would record; and a small room
+ * for single-scan matching. MRPT only.
  *
  * Layout (metres, map frame; see SimWorld.cpp for every room and pillar):
  *  - a rectangular corridor loop: outer walls x=0..24, y=0..16, inner block
@@ -77,5 +78,16 @@ std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> simulateScans(
 	const mrpt::maps::COccupancyGridMap2D& world,
 	const mrpt_gbaram::Trajectory& gt,
 	const ScanSimOptions& opts = ScanSimOptions());
+
+/** A 6 x 5 m room (x = 0..6, y = 0..5) with an alcove, an L-shaped box, a
+ * pillar and a box on the south wall: nothing symmetric, so a scan has one
+ * best pose. Walls are occupied (0), the room free (1), the rest unknown. */
+mrpt::maps::COccupancyGridMap2D makeRoomWorld(float resolution = 0.05f);
+
+/** One scan of `world` taken at `pose` (time 0): 541 beams over 270 deg,
+ * 12 m max range, 1 cm range noise drawn with `seed`, one thread. */
+mrpt::obs::CObservation2DRangeScan::Ptr simulateScanAt(
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt::math::TPose2D& pose,
+	uint32_t seed = 1);
 
 }  // namespace gbaram_test

@@ -1,7 +1,7 @@
 // The topological layer in the SLAM pipeline, on a corridor loop simulated
 // in the test and driven three times (range noise, no odometry): issue #3's
 // regression. Places learnt on lap 1 must be recognized on laps 2 and 3.
-#include <SimWorld.h>
+#include <SimRun.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/TrajectoryError.h>
@@ -22,18 +22,11 @@ struct LapsRun
 
 LapsRun runThreeLaps()
 {
-	const auto world = gbaram_test::makeCorridorLoopWorld();
-	gbaram_test::TrajectoryOptions to;
-	to.loops = 3;
-	const auto gt = gbaram_test::makeLoopTrajectory(to);
-	gbaram_test::ScanSimOptions so;
-	so.beams = 361;	 // 270 deg; fewer beams than a UTM-30LX to keep the test fast
-	so.rangeNoiseStd = 0.015;
-	const auto scans = gbaram_test::simulateScans(world, gt, so);
-
-	CMetricMapBuilderGBARAM b{TGBARAMParams()};
-	const mrpt::poses::CPosePDFGaussian x0(mrpt::poses::CPose2D(gt.front().pose));
-	b.initialize(mrpt::maps::CSimpleMap(), &x0);
+	const auto sim = gbaram_test::simulateLaps(3);
+	const auto& gt = sim.gt;
+	const auto& scans = sim.scans;
+	const auto builder = gbaram_test::builderAtStart(gt);
+	CMetricMapBuilderGBARAM& b = *builder;
 	const std::size_t lap = gt.size() / 3;
 	LapsRun r;
 	for (std::size_t i = 0; i < scans.size(); i++)

@@ -2,6 +2,7 @@
  * logs. Expected values come from the text of the lines, never from the
  * reader. */
 
+#include <TempDir.h>
 #include <gbaram_apps/io/CarmenLogReader.h>
 #include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
@@ -13,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using gbaram_apps::CarmenLogReader;
@@ -22,38 +22,16 @@ using gbaram_apps::ScanRecord;
 
 namespace
 {
-/** A fresh folder under the system temp dir, removed at the end. */
-struct TempDir
+using gbaram_test::TempDir;
+
+/** Writes `text` gzip-compressed to tmp.dir / name and returns that path. */
+std::string writeGz(const TempDir& tmp, const std::string& name, const std::string& text)
 {
-	fs::path dir;
-	TempDir()
-	{
-		const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-		dir = fs::temp_directory_path() /
-			  ("gbaram_carmen_" + std::string(info->name()) + "_" +
-			   std::to_string(::getpid()));
-		fs::remove_all(dir);
-		fs::create_directories(dir);
-	}
-	~TempDir()
-	{
-		std::error_code ec;
-		fs::remove_all(dir, ec);
-	}
-	std::string write(const std::string& name, const std::string& text) const
-	{
-		const std::string p = (dir / name).string();
-		std::ofstream(p, std::ios::binary) << text;
-		return p;
-	}
-	std::string writeGz(const std::string& name, const std::string& text) const
-	{
-		const std::string p = (dir / name).string();
-		mrpt::io::CFileGZOutputStream f(p);
-		f.Write(text.data(), text.size());
-		return p;
-	}
-};
+	const std::string p = tmp.path(name);
+	mrpt::io::CFileGZOutputStream f(p);
+	f.Write(text.data(), text.size());
+	return p;
+}
 
 std::string intelPath()
 {
@@ -72,7 +50,7 @@ const char* kRobotLaserLine =
 
 TEST(CarmenReader, RobotLaser1Fields)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	const std::string file =
 		tmp.write("a.clf", std::string("# comment\n") + kRobotLaserLine);
 	CarmenLogReader r(file);
@@ -121,7 +99,7 @@ TEST(CarmenReader, RobotLaser1Fields)
 
 TEST(CarmenReader, RobotLaser1SymmetricHasNoYawOffset)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	// Intel's header: -1.570796 3.141593 0.017551, here with 3 beams spread
 	// the same way: start -0.017551, res 0.017551.
 	const std::string file = tmp.write(
@@ -138,7 +116,7 @@ TEST(CarmenReader, RobotLaser1SymmetricHasNoYawOffset)
 
 TEST(CarmenReader, RobotLaser1ClockwiseResolution)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	// Negative resolution: beams go clockwise from +0.5.
 	const std::string file = tmp.write(
 		"c.clf",
@@ -156,7 +134,7 @@ TEST(CarmenReader, RobotLaser1ClockwiseResolution)
 
 TEST(CarmenReader, RobotLaser1WithRemissions)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	const std::string file = tmp.write(
 		"d.clf",
 		"ROBOTLASER1 0 -0.5 1.0 0.5 20 0.01 1 3 1 2 3 3 0.1 0.2 0.3 "
@@ -171,7 +149,7 @@ TEST(CarmenReader, RobotLaser1WithRemissions)
 
 TEST(CarmenReader, FLaserFields)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	// 3 readings over 180 degrees: -90, 0, +90. The last is >= 80 m.
 	const std::string file = tmp.write(
 		"e.clf",
@@ -210,7 +188,7 @@ TEST(CarmenReader, FLaserFields)
 
 TEST(CarmenReader, OdomAndSkippedMessages)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	const std::string file = tmp.write(
 		"f.clf",
 		"PARAM robot_width 0.5 nohost 0\n"
@@ -247,7 +225,7 @@ TEST(CarmenReader, OdomAndSkippedMessages)
 
 TEST(CarmenReader, LabelSelectsOneLaserMessage)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	const std::string text =
 		"FLASER 2 1 2 0 0 0 0 0 0 11.0 h 11.0\n"
 		"ROBOTLASER1 0 -0.5 1.0 1.0 20 0.01 0 2 1 2 0 "
@@ -286,13 +264,13 @@ TEST(CarmenReader, LabelSelectsOneLaserMessage)
 
 TEST(CarmenReader, GzAndPlainGiveTheSameScans)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	std::string text;
 	for (int k = 0; k < 50; ++k)
 		text += "ODOM 0 0 0 0 0 0 " + std::to_string(k) + ".5 h 0\n" +
 				std::string(kRobotLaserLine);
 	const std::string plain = tmp.write("h.clf", text);
-	const std::string gz = tmp.writeGz("h.clf.gz", text);
+	const std::string gz = writeGz(tmp, "h.clf.gz", text);
 	ASSERT_LT(fs::file_size(gz), fs::file_size(plain));	 // really compressed
 	auto a = gbaram_apps::openScanSource(plain);
 	auto b = gbaram_apps::openScanSource(gz);
@@ -315,7 +293,7 @@ TEST(CarmenReader, GzAndPlainGiveTheSameScans)
 
 TEST(CarmenReader, InvalidRangesAreMarkedAndCounted)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	// max range 10: nan, inf, -1, 0, 10 (= max), 12 are invalid; 5 is valid.
 	const std::string file = tmp.write(
 		"i.clf",
@@ -342,7 +320,7 @@ TEST(CarmenReader, InvalidRangesAreMarkedAndCounted)
 
 TEST(CarmenReader, TruncatedLastLine)
 {
-	TempDir tmp;
+	TempDir tmp("carmen");
 	std::string text;
 	for (int k = 0; k < 3; ++k) text += kRobotLaserLine;
 	// Cut the third line in its ranges, with no newline.
@@ -364,7 +342,7 @@ TEST(CarmenReader, TruncatedGzFile)
 {
 	const std::string intel = intelPath();
 	if (!fs::exists(intel)) GTEST_SKIP() << "missing " << intel;
-	TempDir tmp;
+	TempDir tmp("carmen");
 	// The first 40000 compressed bytes of Intel: a stream cut mid-line.
 	std::string head(40000, '\0');
 	{

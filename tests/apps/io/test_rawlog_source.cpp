@@ -2,6 +2,7 @@
  * (action/sensory-frame format) and small observation-format rawlogs
  * written here. */
 
+#include <TempDir.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
 #include <gbaram_apps/io/ScanSource.h>
 #include <gtest/gtest.h>
@@ -17,7 +18,6 @@
 #include <fstream>
 #include <limits>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using gbaram_apps::RawlogScanSource;
@@ -26,34 +26,12 @@ using mrpt::obs::CObservation2DRangeScan;
 
 namespace
 {
-const std::string kSena =
-	"/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
+const std::string kSena = gbaram_test::senaRawlog();
 const std::string kSimul =
 	"/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/"
 	"simul.rawlog";
 
-struct TempDir
-{
-	fs::path dir;
-	TempDir()
-	{
-		const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-		dir = fs::temp_directory_path() /
-			  ("gbaram_rawlog_" + std::string(info->name()) + "_" +
-			   std::to_string(::getpid()));
-		fs::remove_all(dir);
-		fs::create_directories(dir);
-	}
-	~TempDir()
-	{
-		std::error_code ec;
-		fs::remove_all(dir, ec);
-	}
-	std::string path(const std::string& name) const
-	{
-		return (dir / name).string();
-	}
-};
+using gbaram_test::TempDir;
 
 mrpt::obs::CObservationOdometry::Ptr odom(double x, double y, double phi)
 {
@@ -108,7 +86,7 @@ void writeObservationRawlog(STREAM& f)
 
 TEST(RawlogSource, ObservationFormat)
 {
-	TempDir tmp;
+	TempDir tmp("rawlog");
 	const std::string file = tmp.path("obs.rawlog");
 	{
 		mrpt::io::CFileOutputStream f(file);
@@ -152,7 +130,7 @@ TEST(RawlogSource, ObservationFormat)
 
 TEST(RawlogSource, LabelSelectsTheLaserAndGzWorks)
 {
-	TempDir tmp;
+	TempDir tmp("rawlog");
 	const std::string file = tmp.path("obs.rawlog.gz");
 	{
 		mrpt::io::CFileGZOutputStream f(file);
@@ -170,7 +148,7 @@ TEST(RawlogSource, LabelSelectsTheLaserAndGzWorks)
 
 TEST(RawlogSource, TruncatedObservationRawlog)
 {
-	TempDir tmp;
+	TempDir tmp("rawlog");
 	const std::string full = tmp.path("full.rawlog");
 	{
 		mrpt::io::CFileOutputStream f(full);
@@ -251,7 +229,7 @@ TEST(RawlogSource, SenaActionSensoryFrames)
 TEST(RawlogSource, TruncatedSena)
 {
 	if (!fs::exists(kSena)) GTEST_SKIP() << "missing " << kSena;
-	TempDir tmp;
+	TempDir tmp("rawlog");
 	const std::string cut = tmp.path("sena_cut.rawlog");
 	{
 		std::ifstream in(kSena, std::ios::binary);
