@@ -45,6 +45,7 @@ gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
   src/bench/BenchSuite.cpp
   src/bench/BenchRun.cpp
   src/bench/BenchProcess.cpp
+  src/bench/BenchPlan.cpp
   src/bench/BenchReport.cpp
   src/bench/BenchPlots.cpp
   src/bench/BenchApp.cpp

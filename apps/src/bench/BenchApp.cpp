@@ -1,6 +1,7 @@
 #include <gbaram_apps/run/ArgParse.h>
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/bench/BenchApp.h>
+#include <gbaram_apps/bench/BenchPlan.h>
 #include <gbaram_apps/bench/BenchPlots.h>
 #include <gbaram_apps/bench/BenchProcess.h>
 #include <gbaram_apps/io/HybridMap.h>
@@ -52,14 +53,6 @@ std::string machineDescription()
 	return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " +
 		std::to_string(static_cast<long>(std::lround(memKb / 1048576.0))) + " GiB";
 }
-
-/** A run of one log: which method/config, and where its files go. */
-struct PlannedRun
-{
-	BenchMethodConfig config;
-	bool odometry = false;
-	std::string dir, label;
-};
 
 /** Scores a finished run against the log's relations / ground truth. */
 BenchRow scoreRun(
@@ -127,6 +120,70 @@ mrpt::maps::COccupancyGridMap2D pictureGrid(
 		static_cast<float>(a), static_cast<float>(b), static_cast<float>(c),
 		static_cast<float>(d), 0.5f, false);
 	return *grid;
+}
+
+/** What a log's runs are scored against. */
+struct LogReference
+{
+	std::vector<mrpt_gbaram::Relation> rels;
+	mrpt_gbaram::Trajectory gt;
+};
+
+/** The progress line of a finished run. */
+void printFinished(
+	const BenchLog& log, std::size_t done, std::size_t total, const PlannedRun& run,
+	const BenchRow& row, bool haveRelations)
+{
+	char err[96];
+	if (row.ate_rmse_m && !haveRelations)
+		std::snprintf(err, sizeof(err), "ATE rmse %.4f m", *row.ate_rmse_m);
+	else
+		std::snprintf(
+			err, sizeof(err), "trans %.4f m  rot %.3f deg", row.trans_mean_m,
+			row.rot_mean_deg);
+	std::printf(
+		"[%s %zu/%zu] %-34s %s  wall %.1f s  (%.0fx real time, %.2f ms/scan "
+		"median)%s%s\n",
+		log.name.c_str(), done, total, run.label.c_str(), err, row.wall_s,
+		row.realtime_factor, row.scan_median_ms,
+		row.status == "ok" ? "" : "  ", row.status == "ok" ? "" : row.status.c_str());
+	std::fflush(stdout);
+}
+
+/** DIR/<log>-trajectories.png and, with relations, DIR/<log>-error.png of
+ * the runs that finished ok. */
+void writeLogPictures(
+	const std::string& outDir, const BenchLog& log, const std::vector<PlannedRun>& plan,
+	const std::vector<std::optional<BenchChildResult>>& results,
+	const std::vector<mrpt_gbaram::RelationReport>& reports, bool haveRelations)
+{
+	std::vector<LabelledTrajectory> trajs;
+	std::vector<ErrorSeries> errors;
+	std::optional<mrpt::maps::COccupancyGridMap2D> grid;
+	for (std::size_t i = 0; i < plan.size(); i++)
+	{
+		if (!results[i] || results[i]->status != "ok") continue;
+		const auto& res = *results[i];
+		if (!grid && fs::exists(plan[i].dir + "/grid.gridmap.gz"))
+			grid = loadGridFile(plan[i].dir + "/grid.gridmap.gz");
+		trajs.push_back({plan[i].label, res.trajectory});
+		if (haveRelations)
+		{
+			const auto& rep = reports[i];
+			ErrorSeries s{plan[i].label, {}};
+			for (std::size_t k = 0; k < rep.per_relation_trans.size(); k++)
+				s.t_err.push_back({rep.per_relation_t2[k], rep.per_relation_trans[k]});
+			std::sort(s.t_err.begin(), s.t_err.end());
+			errors.push_back(std::move(s));
+		}
+	}
+	if (trajs.empty()) return;
+	const auto pg = pictureGrid(grid, trajs);
+	saveImageAtomically(
+		outDir + "/" + log.name + "-trajectories.png",
+		trajectoriesImage(pg, trajs, log.name + ": trajectories over gbaram's grid"));
+	if (!errors.empty())
+		saveImageAtomically(outDir + "/" + log.name + "-error.png", errorPlotImage(errors, log.name));
 }
 }  // namespace
 
@@ -226,26 +283,15 @@ void BenchApp::writeTables() const
 
 void BenchApp::runLog(const BenchLog& log)
 {
-	std::vector<mrpt_gbaram::Relation> rels;
-	mrpt_gbaram::Trajectory gt;
-	if (!log.relations.empty()) rels = loadRelations(log.relations);
-	if (!log.ground_truth.empty()) gt = loadGroundTruthPath(log.ground_truth);
+	LogReference ref;
+	if (!log.relations.empty()) ref.rels = loadRelations(log.relations);
+	if (!log.ground_truth.empty()) ref.gt = loadGroundTruthPath(log.ground_truth);
 
 	std::printf("== %s: reading %s\n", log.name.c_str(), log.file.c_str());
 	std::fflush(stdout);
 	const auto scans =
 		loadScans(log.file, log.sensor_label, args_.quick ? suite_.quick_max_scans : 0);
-
-	std::vector<PlannedRun> plan;
-	for (const auto& c : suite_.configs)
-		for (bool odo : suite_.odometry)
-		{
-			PlannedRun p{c, odo, {}, {}};
-			p.label = c.method + " " + c.name + " odo " + (odo ? "on" : "off");
-			p.dir = args_.out_dir + "/runs/" + log.name + "_" + c.method + "_" + c.name +
-				"_odo-" + (odo ? "on" : "off");
-			plan.push_back(p);
-		}
+	const auto plan = planRuns(suite_, args_.out_dir, log);
 	std::printf(
 		"== %s: %zu scans, %zu runs, %u at a time\n", log.name.c_str(), scans.size(),
 		plan.size(), suite_.jobs);
@@ -253,94 +299,17 @@ void BenchApp::runLog(const BenchLog& log)
 
 	std::vector<std::optional<BenchChildResult>> results(plan.size());
 	std::vector<mrpt_gbaram::RelationReport> reports(plan.size());
-	std::vector<std::pair<std::size_t, BenchChild>> active;
-	std::size_t next = 0, done = 0;
-	double lastBeat = steadySeconds();
-	while (done < plan.size())
-	{
-		if (StopSignals::requested())
-		{
-			for (auto& [i, ch] : active) killBenchChild(ch);
-			return;
-		}
-		while (next < plan.size() && active.size() < suite_.jobs)
-		{
-			BenchRunSpec spec{plan[next].config.method, plan[next].config.file,
-							  plan[next].odometry, suite_.seed};
-			active.emplace_back(next, startBenchChild(scans, spec, plan[next].dir));
-			next++;
-		}
-		for (auto it = active.begin(); it != active.end();)
-		{
-			auto res = pollBenchChild(it->second, suite_.run_timeout_s);
-			if (!res)
-			{
-				++it;
-				continue;
-			}
-			const std::size_t i = it->first;
-			results[i] = std::move(*res);
-			rows_.push_back(scoreRun(log, plan[i], *results[i], rels, gt, &reports[i]));
-			const auto& row = rows_.back();
-			failed_ = failed_ || row.status != "ok";
-			done++;
-			char err[96];
-			if (row.ate_rmse_m && rels.empty())
-				std::snprintf(err, sizeof(err), "ATE rmse %.4f m", *row.ate_rmse_m);
-			else
-				std::snprintf(
-					err, sizeof(err), "trans %.4f m  rot %.3f deg", row.trans_mean_m,
-					row.rot_mean_deg);
-			std::printf(
-				"[%s %zu/%zu] %-34s %s  wall %.1f s  (%.0fx real time, %.2f ms/scan "
-				"median)%s%s\n",
-				log.name.c_str(), done, plan.size(), plan[i].label.c_str(), err, row.wall_s,
-				row.realtime_factor, row.scan_median_ms,
-				row.status == "ok" ? "" : "  ", row.status == "ok" ? "" : row.status.c_str());
-			std::fflush(stdout);
+	std::size_t done = 0;
+	const bool finished = runPlanned(
+		scans, plan, suite_, log.name, [&](std::size_t i, BenchChildResult&& res) {
+			results[i] = std::move(res);
+			rows_.push_back(scoreRun(log, plan[i], *results[i], ref.rels, ref.gt, &reports[i]));
+			failed_ = failed_ || rows_.back().status != "ok";
+			printFinished(log, ++done, plan.size(), plan[i], rows_.back(), !ref.rels.empty());
 			writeTables();
-			it = active.erase(it);
-		}
-		if (steadySeconds() - lastBeat > 30)
-		{
-			lastBeat = steadySeconds();
-			for (const auto& [i, ch] : active)
-				std::fprintf(
-					stderr, "   ... %s %s running for %.0f s\n", log.name.c_str(),
-					plan[i].label.c_str(), lastBeat - ch.started_s);
-		}
-		std::this_thread::sleep_for(std::chrono::milliseconds(20));
-	}
-
-	// The pictures of this log.
-	std::vector<LabelledTrajectory> trajs;
-	std::vector<ErrorSeries> errors;
-	std::optional<mrpt::maps::COccupancyGridMap2D> grid;
-	for (std::size_t i = 0; i < plan.size(); i++)
-	{
-		if (!results[i] || results[i]->status != "ok") continue;
-		const auto& res = *results[i];
-		if (!grid && fs::exists(plan[i].dir + "/grid.gridmap.gz"))
-			grid = loadGridFile(plan[i].dir + "/grid.gridmap.gz");
-		trajs.push_back({plan[i].label, res.trajectory});
-		if (!rels.empty())
-		{
-			const auto& rep = reports[i];
-			ErrorSeries s{plan[i].label, {}};
-			for (std::size_t k = 0; k < rep.per_relation_trans.size(); k++)
-				s.t_err.push_back({rep.per_relation_t2[k], rep.per_relation_trans[k]});
-			std::sort(s.t_err.begin(), s.t_err.end());
-			errors.push_back(std::move(s));
-		}
-	}
-	if (trajs.empty()) return;
-	const auto pg = pictureGrid(grid, trajs);
-	saveImageAtomically(
-		args_.out_dir + "/" + log.name + "-trajectories.png",
-		trajectoriesImage(pg, trajs, log.name + ": trajectories over gbaram's grid"));
-	if (!errors.empty())
-		saveImageAtomically(
-			args_.out_dir + "/" + log.name + "-error.png", errorPlotImage(errors, log.name));
+		});
+	if (finished)
+		writeLogPictures(args_.out_dir, log, plan, results, reports, !ref.rels.empty());
 }
 
 int BenchApp::run()
