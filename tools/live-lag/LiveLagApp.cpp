@@ -3,6 +3,7 @@
 #include <gbaram_apps/run/ArgParse.h>
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/live/LiveSlamApp.h>
+#include <gbaram_apps/run/Percentile.h>
 #include <gbaram_scip/ScanFeed.h>
 #include <gbaram_scip/ScipEmulator.h>
 
@@ -121,7 +122,7 @@ int LiveLagApp::run()
 	// Scans sent in the last moments before the stop are in flight, not lost.
 	const std::size_t dropped = live.scans_dropped + (st.scans_sent > live.scans_received + 2
 															 ? st.scans_sent - live.scans_received - 2 : 0);
-	const double med = gbaram_apps::quantile(lag, 0.5), p95 = gbaram_apps::quantile(lag, 0.95),
+	const double med = gbaram_apps::percentile(lag, 0.5), p95 = gbaram_apps::percentile(lag, 0.95),
 				 mx = lag.empty() ? 0 : *std::max_element(lag.begin(), lag.end());
 	char json[600];
 	std::snprintf(json, sizeof json,
@@ -130,7 +131,7 @@ int LiveLagApp::run()
 		"  \"e2e_lag_ms\": {\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f},\n"
 		"  \"driver_to_pose_ms\": {\"median\": %.3f, \"p95\": %.3f},\n  \"hardware_threads\": %u\n}\n",
 		o.device.steps(), rate_, seconds_, st.scans_sent, live.scans_received, live.scans_processed, dropped, med, p95,
-		mx, gbaram_apps::quantile(live.lag_ms, 0.5), gbaram_apps::quantile(live.lag_ms, 0.95),
+		mx, gbaram_apps::percentile(live.lag_ms, 0.5), gbaram_apps::percentile(live.lag_ms, 0.95),
 		std::thread::hardware_concurrency());
 	gbaram_apps::writeTextAtomically((fs::path(out_) / "lag.json").string(), json);
 	std::printf(
@@ -138,7 +139,7 @@ int LiveLagApp::run()
 		"  end-to-end lag (socket write -> pose): median %.2f ms, p95 %.2f ms, max %.2f ms\n"
 		"  driver hand-over -> pose: median %.2f ms, p95 %.2f ms\n",
 		o.device.steps(), rate_, seconds_, st.scans_sent, live.scans_received, live.scans_processed, dropped, med,
-		p95, mx, gbaram_apps::quantile(live.lag_ms, 0.5), gbaram_apps::quantile(live.lag_ms, 0.95));
+		p95, mx, gbaram_apps::percentile(live.lag_ms, 0.5), gbaram_apps::percentile(live.lag_ms, 0.95));
 	return 0;
 }
 

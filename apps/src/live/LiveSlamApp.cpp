@@ -7,6 +7,7 @@
 #include <gbaram_apps/live/LiveView.h>
 #include <gbaram_apps/live/MapCheckpoint.h>
 #include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/run/Percentile.h>
 #include <gbaram_apps/run/SlamApp.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/version.h>
@@ -112,6 +113,51 @@ std::string LiveSlamApp::configText() const
 	return used.getContent();
 }
 
+/** What one run() works with: the sensor with its queue and recorder, the
+ * periodic writers and the clocks of the loop. Members in the order they
+ * must be built (and torn down in reverse: the checkpoint thread before
+ * the sensor). */
+struct LiveSlamApp::Session
+{
+	Session(const LiveSlamApp& app, const LidarSensorOptions& so)
+		: queue(std::make_shared<ScanQueue>(app.opts_.backlog_policy, app.opts_.queue_max)),
+		  rec(std::make_shared<RawlogRecorder>(
+			  (fs::path(app.out_dir_) / "session.rawlog").string(), app.opts_.rawlog_sync_period_s)),
+		  sensor(app.ini_, app.args_.config_file, so, queue, rec),
+		  checkpoint(app.out_dir_),
+		  watchdog(app.opts_.no_scan_timeout_s),
+		  lastStatus(app.start_),
+		  lastSave(app.start_),
+		  lastView(app.start_)
+	{
+	}
+
+	std::shared_ptr<ScanQueue> queue;
+	std::shared_ptr<RawlogRecorder> rec;
+	LidarSensor sensor;
+	std::unique_ptr<LiveView> view;
+	MapCheckpoint checkpoint;
+	LinkWatchdog watchdog;
+	steady::time_point lastStatus, lastSave, lastView;
+	std::size_t statusScans = 0;  //!< scans processed at the last status line
+	const bool tty = ::isatty(STDERR_FILENO);
+	bool stoppedBySignal = false;
+	double tFirst = 0, tLast = 0;  //!< stamps of the first and last scan
+	std::vector<double> scanMs;	 //!< SLAM time per scan
+};
+
+namespace
+{
+LidarSensorOptions sensorOptions(const TLiveOptions& o)
+{
+	LidarSensorOptions so;
+	so.no_scan_timeout_s = o.no_scan_timeout_s;
+	so.backoff_min_s = o.reconnect_backoff_min_s;
+	so.backoff_max_s = o.reconnect_backoff_max_s;
+	return so;
+}
+}  // namespace
+
 int LiveSlamApp::run()
 {
 	start_ = steady::now();
@@ -123,17 +169,9 @@ int LiveSlamApp::run()
 	{
 		throw std::runtime_error("cannot create output folder '" + out_dir_ + "': " + e.what());
 	}
-	const std::string cfg = args_.config_file;
-	auto queue = std::make_shared<ScanQueue>(opts_.backlog_policy, opts_.queue_max);
-	auto rec = std::make_shared<RawlogRecorder>((fs::path(out_dir_) / "session.rawlog").string(),
-		opts_.rawlog_sync_period_s);
-	LidarSensorOptions so;
-	so.no_scan_timeout_s = opts_.no_scan_timeout_s;
-	so.backoff_min_s = opts_.reconnect_backoff_min_s;
-	so.backoff_max_s = opts_.reconnect_backoff_max_s;
-	LidarSensor sensor(ini_, cfg, so, queue, rec);
+	Session ss(*this, sensorOptions(opts_));
 	live_ = LiveStats();
-	live_.driver = sensor.describe();
+	live_.driver = ss.sensor.describe();
 	live_.backlog_policy = backlogPolicyName(opts_.backlog_policy);
 	live_.queue_max = opts_.queue_max;
 	if (!args_.quiet)
@@ -143,144 +181,157 @@ int LiveSlamApp::run()
 		opts_.dumpToTextStream(o);
 		MRPT_LOG_INFO(o.str());
 	}
-	MRPT_LOG_INFO_STREAM("Sensor: " << sensor.describe() << "; backlog policy "
+	MRPT_LOG_INFO_STREAM("Sensor: " << ss.sensor.describe() << "; backlog policy "
 									<< live_.backlog_policy << "; output " << out_dir_);
 
-	std::unique_ptr<LiveView> view;
-	MapCheckpoint checkpoint(out_dir_);
-
 	std::optional<StopSignals> stopSignals(std::in_place);
-	const auto start = start_;
-	auto event = [&](const std::string& m, bool warn) {
-		char b[32];
-		std::snprintf(b, sizeof b, "t=%.2f s: ", secondsSince(start));
-		live_.events.push_back(b + m);
-		if (warn) MRPT_LOG_WARN(m);
-		else MRPT_LOG_INFO(m);
-	};
-
-	double tFirst = 0, tLast = 0;
-	std::vector<double> scanMs;
-	auto process = [&](const LiveScan& s) {
-		const auto t0 = steady::now();
-		builder_->processScan(*s.scan, std::nullopt);
-		const auto t1 = steady::now();
-		scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-		live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
-		live_.seq.push_back(s.seq);
-		live_.pose_at_s.push_back(std::chrono::duration<double>(t1.time_since_epoch()).count());
-		live_.stamp_lag_ms.push_back(
-			1000.0 * (mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
-		const double t = mrpt::Clock::toDouble(s.scan->timestamp);
-		if (processed_ == 0) tFirst = t;
-		tLast = t;
-		processed_++;
-	};
-
-	const bool tty = ::isatty(STDERR_FILENO);
-	auto lastStatus = start, lastSave = start, lastView = start;
-	std::size_t statusScans = 0;
-	LinkWatchdog watchdog(opts_.no_scan_timeout_s);
-	bool stoppedBySignal = false;
 	try
 	{
-		sensor.start();	 // first: opening a window may take a while
-		if (args_.view)
-		{
-			std::string why;
-			view = LiveView::open(why);
-			if (!view) MRPT_LOG_WARN("--view: " + why + "; view off");
-		}
-		for (;;)
-		{
-			if (StopSignals::requested()) stoppedBySignal = true;
-			if (StopSignals::requested() || stop_requested_) break;
-			if (args_.duration_s && secondsSince(start) >= *args_.duration_s) break;
-			if (auto s = queue->pop(std::chrono::milliseconds(20))) process(*s);
-			received_ = sensor.stats().scans;
-			for (const auto& m : sensor.takeMessages()) event(m, true);
-			if (const auto err = sensor.recordingError(); !err.empty())
-				throw std::runtime_error("session.rawlog: " + err);
-
-			// Link watchdog: reported within no_scan_timeout_s (< 2 s).
-			const auto now = steady::now();
-			const double quiet = std::chrono::duration<double>(now - sensor.lastScanTime()).count();
-			if (const auto m = watchdog.update(now, sensor.lastScanTime(), sensor.describe()))
-				event(*m, !watchdog.up());
-			if (opts_.save_period_s > 0 && secondsSince(lastSave) >= opts_.save_period_s && processed_ > 0)
-			{
-				lastSave = now;
-				live_.scans_processed = processed_;
-				checkpoint.startWrite(hybridMapOf(*builder_), "live.json", live_.toJson());
-			}
-			if (const auto e = checkpoint.takeError(); !e.empty()) event("periodic map save failed: " + e, true);
-			if (view && secondsSince(lastView) >= opts_.view_period_s)
-			{
-				lastView = now;
-				if (!view->show(hybridMapOf(*builder_)))
-				{
-					view.reset();
-					MRPT_LOG_WARN("--view: window closed; view off");
-				}
-			}
-			if (!args_.quiet && opts_.status_period_s > 0 && secondsSince(lastStatus) >= opts_.status_period_s)
-			{
-				const double dt = secondsSince(lastStatus);
-				const std::size_t n = processed_ - statusScans;
-				statusScans = processed_;
-				lastStatus = now;
-				const std::size_t k = std::min<std::size_t>(live_.lag_ms.size(), 200);
-				std::vector<double> recent(live_.lag_ms.end() - static_cast<long>(k), live_.lag_ms.end());
-				const std::string line = statusLine(n / dt, quantile(recent, 0.5), quantile(recent, 0.95),
-					queue->size(), builder_->places().topology().numPlaces(), quiet, watchdog.up());
-				std::fprintf(stderr, tty ? "\r%s\033[K" : "%s\n", line.c_str());
-			}
-		}
-		if (tty && !args_.quiet) std::fprintf(stderr, "\n");
-		MRPT_LOG_INFO("Stopping: sensor off, processing the queued scans, writing the map");
-		live_.sensor_stopped_cleanly =
-			sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
-		if (!live_.sensor_stopped_cleanly)
-			event("the driver did not return within stop_timeout_s; leaving it", true);
-		for (const auto& m : sensor.takeMessages()) event(m, true);
-		while (auto s = queue->pop(std::chrono::milliseconds(0))) process(*s);
+		mapUntilStopped(ss);
 	}
 	catch (...)
 	{
 		stopSignals.reset();
-		sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
+		ss.sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
 		throw;
 	}
 	stopSignals.reset();
-	checkpoint.wait();
-	rec->sync();
-
-	const auto st = sensor.stats();
-	received_ = st.scans;
-	live_.scans_received = st.scans;
-	live_.scans_processed = processed_;
-	live_.scans_dropped = queue->dropped();
-	live_.max_backlog = queue->maxDepth();
-	live_.driver_starts = st.driver_starts;
-	live_.driver_start_failures = st.start_failures;
-	live_.driver_messages = st.driver_messages;
-	live_.checkpoints = checkpoint.written();
-	live_.rawlog_entries = rec->count();
-	live_.wall_s = secondsSince(start);
-	live_.outages = watchdog.outages();
-	live_.downtime_s = watchdog.downtimeSeconds();
-	live_.stopped_by_signal = stoppedBySignal;
+	ss.checkpoint.wait();
+	ss.rec->sync();
+	finishLiveStats(ss);
 	writeTextAtomically((fs::path(out_dir_) / "live.json").string(), live_.toJson());
 	if (processed_ == 0)
 	{
-		MRPT_LOG_ERROR("no scan received from " + sensor.describe() + "; no map written (see live.json)");
+		MRPT_LOG_ERROR("no scan received from " + ss.sensor.describe() + "; no map written (see live.json)");
 		return 1;
 	}
+	writeResults(ss);
+	return 0;
+}
 
+void LiveSlamApp::event(const std::string& m, bool warn)
+{
+	char b[32];
+	std::snprintf(b, sizeof b, "t=%.2f s: ", secondsSince(start_));
+	live_.events.push_back(b + m);
+	if (warn) MRPT_LOG_WARN(m);
+	else MRPT_LOG_INFO(m);
+}
+
+void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
+{
+	const auto t0 = steady::now();
+	builder_->processScan(*s.scan, std::nullopt);
+	const auto t1 = steady::now();
+	ss.scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+	live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
+	live_.seq.push_back(s.seq);
+	live_.pose_at_s.push_back(std::chrono::duration<double>(t1.time_since_epoch()).count());
+	live_.stamp_lag_ms.push_back(
+		1000.0 * (mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
+	const double t = mrpt::Clock::toDouble(s.scan->timestamp);
+	if (processed_ == 0) ss.tFirst = t;
+	ss.tLast = t;
+	processed_++;
+}
+
+void LiveSlamApp::mapUntilStopped(Session& ss)
+{
+	ss.sensor.start();	// first: opening a window may take a while
+	if (args_.view)
+	{
+		std::string why;
+		ss.view = LiveView::open(why);
+		if (!ss.view) MRPT_LOG_WARN("--view: " + why + "; view off");
+	}
+	for (;;)
+	{
+		if (StopSignals::requested()) ss.stoppedBySignal = true;
+		if (StopSignals::requested() || stop_requested_) break;
+		if (args_.duration_s && secondsSince(start_) >= *args_.duration_s) break;
+		if (auto s = ss.queue->pop(std::chrono::milliseconds(20))) processScan(ss, *s);
+		received_ = ss.sensor.stats().scans;
+		for (const auto& m : ss.sensor.takeMessages()) event(m, true);
+		if (const auto err = ss.sensor.recordingError(); !err.empty())
+			throw std::runtime_error("session.rawlog: " + err);
+		periodicWork(ss);
+	}
+	if (ss.tty && !args_.quiet) std::fprintf(stderr, "\n");
+	MRPT_LOG_INFO("Stopping: sensor off, processing the queued scans, writing the map");
+	live_.sensor_stopped_cleanly =
+		ss.sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
+	if (!live_.sensor_stopped_cleanly)
+		event("the driver did not return within stop_timeout_s; leaving it", true);
+	for (const auto& m : ss.sensor.takeMessages()) event(m, true);
+	while (auto s = ss.queue->pop(std::chrono::milliseconds(0))) processScan(ss, *s);
+}
+
+void LiveSlamApp::periodicWork(Session& ss)
+{
+	// Link watchdog: reported within no_scan_timeout_s (< 2 s).
+	const auto now = steady::now();
+	const double quiet = std::chrono::duration<double>(now - ss.sensor.lastScanTime()).count();
+	if (const auto m = ss.watchdog.update(now, ss.sensor.lastScanTime(), ss.sensor.describe()))
+		event(*m, !ss.watchdog.up());
+	if (opts_.save_period_s > 0 && secondsSince(ss.lastSave) >= opts_.save_period_s && processed_ > 0)
+	{
+		ss.lastSave = now;
+		live_.scans_processed = processed_;
+		ss.checkpoint.startWrite(hybridMapOf(*builder_), "live.json", live_.toJson());
+	}
+	if (const auto e = ss.checkpoint.takeError(); !e.empty()) event("periodic map save failed: " + e, true);
+	if (ss.view && secondsSince(ss.lastView) >= opts_.view_period_s)
+	{
+		ss.lastView = now;
+		if (!ss.view->show(hybridMapOf(*builder_)))
+		{
+			ss.view.reset();
+			MRPT_LOG_WARN("--view: window closed; view off");
+		}
+	}
+	if (!args_.quiet && opts_.status_period_s > 0 && secondsSince(ss.lastStatus) >= opts_.status_period_s)
+		showStatus(ss, now, quiet);
+}
+
+void LiveSlamApp::showStatus(Session& ss, steady::time_point now, double quietS)
+{
+	const double dt = secondsSince(ss.lastStatus);
+	const std::size_t n = processed_ - ss.statusScans;
+	ss.statusScans = processed_;
+	ss.lastStatus = now;
+	const std::size_t k = std::min<std::size_t>(live_.lag_ms.size(), 200);
+	std::vector<double> recent(live_.lag_ms.end() - static_cast<long>(k), live_.lag_ms.end());
+	const std::string line = statusLine(n / dt, percentile(recent, 0.5), percentile(recent, 0.95),
+		ss.queue->size(), builder_->places().topology().numPlaces(), quietS, ss.watchdog.up());
+	std::fprintf(stderr, ss.tty ? "\r%s\033[K" : "%s\n", line.c_str());
+}
+
+void LiveSlamApp::finishLiveStats(const Session& ss)
+{
+	const auto st = ss.sensor.stats();
+	received_ = st.scans;
+	live_.scans_received = st.scans;
+	live_.scans_processed = processed_;
+	live_.scans_dropped = ss.queue->dropped();
+	live_.max_backlog = ss.queue->maxDepth();
+	live_.driver_starts = st.driver_starts;
+	live_.driver_start_failures = st.start_failures;
+	live_.driver_messages = st.driver_messages;
+	live_.checkpoints = ss.checkpoint.written();
+	live_.rawlog_entries = ss.rec->count();
+	live_.wall_s = secondsSince(start_);
+	live_.outages = ss.watchdog.outages();
+	live_.downtime_s = ss.watchdog.downtimeSeconds();
+	live_.stopped_by_signal = ss.stoppedBySignal;
+}
+
+void LiveSlamApp::writeResults(const Session& ss)
+{
+	const LidarSensor& sensor = ss.sensor;
 	auto& s = summary_;
 	s.version = MRPT_GBARAM_VERSION;
 	s.input = sensor.describe();
-	s.config_file = cfg;
+	s.config_file = args_.config_file;
 	s.scans = processed_;
 	s.scans_matched = builder_->trajectory().size() - builder_->scansSkipped();
 	s.scans_skipped = builder_->scansSkipped();
@@ -288,14 +339,14 @@ int LiveSlamApp::run()
 	s.keyframes = builder_->keyframes().size();
 	s.nodes = builder_->places().topology().numPlaces();
 	s.edges = builder_->places().topology().numEdges();
-	s.data_duration_s = tLast - tFirst;
+	s.data_duration_s = ss.tLast - ss.tFirst;
 	s.wall_s = live_.wall_s;
 	s.realtime_factor = s.wall_s > 0 ? s.data_duration_s / s.wall_s : 0;
-	s.scan_ms_median = quantile(scanMs, 0.5);
-	s.scan_ms_p95 = quantile(scanMs, 0.95);
+	s.scan_ms_median = percentile(ss.scanMs, 0.5);
+	s.scan_ms_p95 = percentile(ss.scanMs, 0.95);
 	s.seed = params_.builder.seed;
 	s.odometry = false;
-	s.interrupted = stoppedBySignal;
+	s.interrupted = ss.stoppedBySignal;
 	s.beams = builder_->beamCounts();
 	writeMapFolder(out_dir_, *builder_, s, configText());
 
@@ -306,12 +357,11 @@ int LiveSlamApp::run()
 		"  backlog policy %s: %zu dropped, max backlog %zu; link outages %zu (%.1f s down)\n"
 		"  topological map: %zu places, %zu links; final pose x=%.3f y=%.3f theta=%.2f deg\n"
 		"  map folder: %s (session.rawlog: %zu entries)\n",
-		MRPT_GBARAM_VERSION, s.scans, s.input.c_str(), s.wall_s, quantile(live_.lag_ms, 0.5),
-		quantile(live_.lag_ms, 0.95), s.scan_ms_median, live_.backlog_policy.c_str(),
+		MRPT_GBARAM_VERSION, s.scans, s.input.c_str(), s.wall_s, percentile(live_.lag_ms, 0.5),
+		percentile(live_.lag_ms, 0.95), s.scan_ms_median, live_.backlog_policy.c_str(),
 		live_.scans_dropped, live_.max_backlog, live_.outages, live_.downtime_s, s.nodes, s.edges, p.x,
 		p.y, mrpt::RAD2DEG(p.phi), out_dir_.c_str(), live_.rawlog_entries);
 	std::fflush(stdout);
-	return 0;
 }
 
 }  // namespace gbaram_apps

@@ -1,4 +1,5 @@
 #include <gbaram_apps/live/LiveStats.h>
+#include <gbaram_apps/run/Percentile.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -6,14 +7,6 @@
 
 namespace gbaram_apps
 {
-double quantile(std::vector<double> v, double q)
-{
-	if (v.empty()) return 0;
-	const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
-	std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-	return v[k];
-}
-
 namespace
 {
 std::string str(const std::string& s)
@@ -53,10 +46,10 @@ std::string LiveStats::toJson() const
 	  << "  \"scans_processed\": " << scans_processed << ",\n"
 	  << "  \"scans_dropped\": " << scans_dropped << ",\n"
 	  << "  \"max_backlog\": " << max_backlog << ",\n"
-	  << "  \"lag_ms\": {\"median\": " << num(quantile(lag_ms, 0.5)) << ", \"p95\": "
-	  << num(quantile(lag_ms, 0.95)) << ", \"max\": " << num(mx) << "},\n"
-	  << "  \"stamp_lag_ms\": {\"median\": " << num(quantile(stamp_lag_ms, 0.5)) << ", \"p95\": "
-	  << num(quantile(stamp_lag_ms, 0.95)) << "},\n"
+	  << "  \"lag_ms\": {\"median\": " << num(percentile(lag_ms, 0.5)) << ", \"p95\": "
+	  << num(percentile(lag_ms, 0.95)) << ", \"max\": " << num(mx) << "},\n"
+	  << "  \"stamp_lag_ms\": {\"median\": " << num(percentile(stamp_lag_ms, 0.5)) << ", \"p95\": "
+	  << num(percentile(stamp_lag_ms, 0.95)) << "},\n"
 	  << "  \"outages\": " << outages << ",\n"
 	  << "  \"downtime_s\": " << num(downtime_s) << ",\n"
 	  << "  \"driver_starts\": " << driver_starts << ",\n"

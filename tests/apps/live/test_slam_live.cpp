@@ -10,6 +10,7 @@
 #include <gbaram_apps/live/LiveSlamApp.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
 #include <gbaram_apps/live/ScanQueue.h>
+#include <gbaram_apps/run/Percentile.h>
 #include <gbaram_apps/run/SlamApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
@@ -256,7 +257,7 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	}
 	std::printf("[ live     ] ATE rmse: live %.4f m, offline same scans+stamps %.4f m; offline nominal stamps, "
 				"seeds 1-4:%s m (%zu scans, lag median %.2f ms)\n",
-		ateLive.rmse_m, ateOff.rmse_m, spread.c_str(), est.size(), gbaram_apps::quantile(live.lag_ms, 0.5));
+		ateLive.rmse_m, ateOff.rmse_m, spread.c_str(), est.size(), gbaram_apps::percentile(live.lag_ms, 0.5));
 	EXPECT_LT(ateOff.rmse_m, 0.30) << "the offline run itself must be good";
 	EXPECT_LE(ateLive.rmse_m, 1.10 * ateOff.rmse_m) << "within 10% of offline";
 	const auto& a = r.app->builder().trajectory();

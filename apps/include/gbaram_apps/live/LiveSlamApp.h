@@ -8,6 +8,7 @@
 #include <gbaram_apps/live/LiveAppArgs.h>
 #include <gbaram_apps/live/LiveOptions.h>
 #include <gbaram_apps/live/LiveStats.h>
+#include <gbaram_apps/live/ScanQueue.h>
 #include <gbaram_apps/io/OutputFolder.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/system/COutputLogger.h>
@@ -54,6 +55,21 @@ class LiveSlamApp : public mrpt::system::COutputLogger
    private:
 	void loadConfig();
 	std::string configText() const;
+
+	// ---- run(), in steps ----
+	struct Session;	 //!< the sensor, queue, recorder and loop state of a run
+	/** Maps until a stop is asked for, then stops the sensor and maps the
+	 * queued scans. */
+	void mapUntilStopped(Session& ss);
+	void processScan(Session& ss, const LiveScan& scan);
+	/** Once a loop: link watchdog, periodic map save, view, status line. */
+	void periodicWork(Session& ss);
+	void showStatus(Session& ss, std::chrono::steady_clock::time_point now, double quietS);
+	/** A link event: into live.json (with the time since start) and the log. */
+	void event(const std::string& message, bool warn);
+	void finishLiveStats(const Session& ss);
+	/** summary.json, the map folder and the final summary on stdout. */
+	void writeResults(const Session& ss);
 
 	LiveAppArgs args_;
 	mrpt::config::CConfigFileMemory ini_;

@@ -34,9 +34,6 @@ struct LiveStats
 	std::string toJson() const;
 };
 
-/** q-quantile (0..1) by nearest rank; 0 for an empty vector. */
-double quantile(std::vector<double> v, double q);
-
 /** The status line: "live 39.9 scans/s | lag 8.1 ms (p95 12.0) | queue 0 |
  * places 7 | last scan 0.02 s ago | link up". */
 std::string statusLine(
