@@ -3,9 +3,13 @@
 #   io    readers (CARMEN, rawlog, relations), writers, atomic files, hybrid map files
 #   run   what every app shares (INI, signals, progress) and the offline app
 #   plan  gbaram-plan
+#   eval  gbaram-eval
 #   bench gbaram-bench's suite mode (ICP-SLAM peer, reports, plots)
 #   live  gbaram-slam-live (sensor thread, recorder, checkpoints, viewer)
 set(GBARAM_APPS_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Command lines on CLI11, JSON files on nlohmann-json (both header-only).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 function(gbaram_app_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -14,7 +18,7 @@ function(gbaram_app_library name)
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
 endfunction()
 
-gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img SOURCES
+gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::nlohmann_json SOURCES
   src/io/ScanSource.cpp
   src/io/CarmenLogReader.cpp
   src/io/carmen/LineReader.cpp
@@ -28,18 +32,25 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img SOURCES
   src/io/AtomicFile.cpp
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp
+  src/io/JsonText.cpp
+  src/io/RunSummary.cpp
 )
-gbaram_app_library(gbaram_run DEPS gbaram_io SOURCES
-  src/run/ArgParse.cpp
+gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
+  src/run/AppBase.cpp
+  src/run/CliOptions.cpp
   src/run/GbaramConfig.cpp
   src/run/StopSignals.cpp
   src/run/Progress.cpp
   src/run/Percentile.cpp
+  src/run/RunReport.cpp
   src/run/SlamApp.cpp
 )
 target_compile_definitions(gbaram_run PUBLIC GBARAM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gbaram_app_library(gbaram_plan DEPS gbaram_run SOURCES
   src/plan/PlanApp.cpp
+)
+gbaram_app_library(gbaram_eval DEPS gbaram_run SOURCES
+  src/eval/EvalApp.cpp
 )
 gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
   src/bench/BenchSuite.cpp
@@ -49,18 +60,19 @@ gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
   src/bench/BenchReport.cpp
   src/bench/BenchPlots.cpp
   src/bench/BenchApp.cpp
+  src/bench/BenchArgs.cpp
 )
 
 # Everything but the live app, for the tests and tools.
 add_library(gbaram_apps INTERFACE)
-target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_bench)
+target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_eval gbaram_bench)
 
 add_executable(gbaram-slam gbaram-slam/main.cpp)
 target_link_libraries(gbaram-slam PRIVATE gbaram_run gbaram_warnings)
 install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gbaram-eval gbaram-eval/main.cpp)
-target_link_libraries(gbaram-eval PRIVATE gbaram_run gbaram_warnings)
+target_link_libraries(gbaram-eval PRIVATE gbaram_eval gbaram_warnings)
 install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gbaram-plan gbaram-plan/main.cpp)

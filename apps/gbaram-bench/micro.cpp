@@ -157,7 +157,7 @@ BENCHMARK(BM_ARAMStep)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark
 int runMicrobenchmarks(int argc, char** argv)
 {
 	benchmark::Initialize(&argc, argv);
-	if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+	if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;  // a usage error
 	benchmark::RunSpecifiedBenchmarks();
 	benchmark::Shutdown();
 	return 0;

@@ -1,7 +1,8 @@
 #include "LiveLagApp.h"
 
-#include <gbaram_apps/run/ArgParse.h>
 #include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/io/JsonText.h>
+#include <gbaram_apps/run/CliOptions.h>
 #include <gbaram_apps/live/LiveSlamApp.h>
 #include <gbaram_apps/run/Percentile.h>
 #include <gbaram_scip/ScanFeed.h>
@@ -22,6 +23,23 @@ namespace fs = std::filesystem;
 
 namespace
 {
+gbaram_apps::AppHelp lagHelp()
+{
+	gbaram_apps::AppHelp h;
+	h.synopsis = "gbaram-live-lag [--seconds S] [--rate HZ] [--beams N] [--config INI] [--out DIR]";
+	h.description =
+		"End-to-end lag of gbaram-slam-live against the SCIP 2.0 emulator (built-in room)\n"
+		"through MRPT's CHokuyoURG, in one process.";
+	h.footer = R"(Defaults: 60 s, 40 Hz, 1081 beams (a UTM-30LX), SLAM defaults. The lag of a
+scan is the time from its leaving the emulator's socket to its pose being
+known. Prints median/p95/max lag and drops; writes DIR/lag.json (beams,
+rate_hz, seconds, scans_sent, scans_received, scans_processed,
+scans_dropped, e2e_lag_ms, driver_to_pose_ms, hardware_threads), DIR/lag.ini
+and the map in DIR/map.
+Exit code: 0 done, 1 runtime error, 2 bad command line.)";
+	return h;
+}
+
 /** The emulated laser: a UTM-30LX, or a device of `beams` steps. */
 gbaram_scip::EmulatorOptions emulatorOptions(unsigned beams, double rateHz)
 {
@@ -53,49 +71,23 @@ std::string writeLagIni(const std::string& out, const std::string& config, uint1
 }
 }  // namespace
 
-bool LiveLagApp::initialize(int argc, const char* const* argv)
+LiveLagApp::LiveLagApp() : AppBase("gbaram-live-lag", lagHelp()) {}
+
+void LiveLagApp::addOptions(CLI::App& cli)
 {
-	for (int i = 1; i < argc; i++)
-	{
-		const std::string s = argv[i];
-		auto num = [&]() {
-			if (i + 1 >= argc) throw std::runtime_error("gbaram-live-lag: " + s + " needs a value");
-			try
-			{
-				return gbaram_apps::parsePositiveArg(argv[++i], s, "a number");
-			}
-			catch (const std::invalid_argument& e)
-			{
-				throw std::runtime_error(std::string("gbaram-live-lag: ") + e.what());
-			}
-		};
-		if (s == "-h" || s == "--help")
-		{
-			std::puts(
-				"Usage: gbaram-live-lag [--seconds S] [--rate HZ] [--beams N] [--config INI] [--out DIR]\n"
-				"End-to-end lag of gbaram-slam-live against the SCIP 2.0 emulator (built-in room)\n"
-				"through MRPT's CHokuyoURG, in one process. Defaults: 60 s, 40 Hz, 1081 beams\n"
-				"(a UTM-30LX), SLAM defaults; --config adds an INI's SLAM/[LIVE] sections.\n"
-				"Prints median/p95/max lag and drops; writes DIR/lag.json and the map.");
-			return false;
-		}
-		else if (s == "--seconds") seconds_ = num();
-		else if (s == "--rate") rate_ = num();
-		else if (s == "--beams") beams_ = static_cast<unsigned>(num());
-		else if (s == "--out")
-		{
-			if (i + 1 >= argc) throw std::runtime_error("gbaram-live-lag: --out needs a value");
-			out_ = argv[++i];
-		}
-		else if (s == "--config")
-		{
-			if (i + 1 >= argc) throw std::runtime_error("gbaram-live-lag: --config needs a value");
-			config_ = argv[++i];
-		}
-		else throw std::runtime_error("gbaram-live-lag: unknown option '" + s + "' (see --help)");
-	}
-	if (beams_ < 10 || beams_ > 9999) throw std::runtime_error("gbaram-live-lag: --beams must be in 10..9999");
-	return true;
+	using namespace gbaram_apps;
+	addPositiveOption(cli, "--seconds", seconds_, "S", "seconds", "how long to run (default 60)");
+	addPositiveOption(cli, "--rate", rate_, "HZ", "a rate", "scans per second (default 40)");
+	addParsedOption(cli, "--beams", beams_, "N", "steps of the laser, 10..9999 (default 1081)",
+		[](const std::string& v) {
+			const uint64_t n = parseUnsignedArg(v, "--beams");
+			if (n < 10 || n > 9999)
+				throw std::invalid_argument("--beams: expected an integer 10..9999, got '" + v + "'");
+			return static_cast<unsigned>(n);
+		});
+	addTextOption(cli, "--config", config_, "INI",
+		"adds this INI's SLAM and [LIVE] sections (default: SLAM defaults)");
+	addTextOption(cli, "--out", out_, "DIR", "output folder (default live-lag-out)");
 }
 
 int LiveLagApp::run()
@@ -124,16 +116,21 @@ int LiveLagApp::run()
 															 ? st.scans_sent - live.scans_received - 2 : 0);
 	const double med = gbaram_apps::percentile(lag, 0.5), p95 = gbaram_apps::percentile(lag, 0.95),
 				 mx = lag.empty() ? 0 : *std::max_element(lag.begin(), lag.end());
-	char json[600];
-	std::snprintf(json, sizeof json,
-		"{\n  \"beams\": %u,\n  \"rate_hz\": %.1f,\n  \"seconds\": %.1f,\n  \"scans_sent\": %zu,\n"
-		"  \"scans_received\": %zu,\n  \"scans_processed\": %zu,\n  \"scans_dropped\": %zu,\n"
-		"  \"e2e_lag_ms\": {\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f},\n"
-		"  \"driver_to_pose_ms\": {\"median\": %.3f, \"p95\": %.3f},\n  \"hardware_threads\": %u\n}\n",
-		o.device.steps(), rate_, seconds_, st.scans_sent, live.scans_received, live.scans_processed, dropped, med, p95,
-		mx, gbaram_apps::percentile(live.lag_ms, 0.5), gbaram_apps::percentile(live.lag_ms, 0.95),
-		std::thread::hardware_concurrency());
-	gbaram_apps::writeTextAtomically((fs::path(out_) / "lag.json").string(), json);
+	using gbaram_apps::roundedFixed;
+	gbaram_apps::Json j;
+	j["beams"] = o.device.steps();
+	j["rate_hz"] = roundedFixed(rate_, 1);
+	j["seconds"] = roundedFixed(seconds_, 1);
+	j["scans_sent"] = st.scans_sent;
+	j["scans_received"] = live.scans_received;
+	j["scans_processed"] = live.scans_processed;
+	j["scans_dropped"] = dropped;
+	j["e2e_lag_ms"] = {{"median", roundedFixed(med, 3)}, {"p95", roundedFixed(p95, 3)},
+		{"max", roundedFixed(mx, 3)}};
+	j["driver_to_pose_ms"] = {{"median", roundedFixed(gbaram_apps::percentile(live.lag_ms, 0.5), 3)},
+		{"p95", roundedFixed(gbaram_apps::percentile(live.lag_ms, 0.95), 3)}};
+	j["hardware_threads"] = std::thread::hardware_concurrency();
+	gbaram_apps::writeTextAtomically((fs::path(out_) / "lag.json").string(), gbaram_apps::jsonText(j));
 	std::printf(
 		"gbaram-live-lag: %u beams at %.0f Hz for %.0f s: sent %zu, received %zu, processed %zu, dropped %zu\n"
 		"  end-to-end lag (socket write -> pose): median %.2f ms, p95 %.2f ms, max %.2f ms\n"

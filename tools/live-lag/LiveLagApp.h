@@ -7,19 +7,23 @@
  * SSGA). A measurement, not a test. */
 #pragma once
 
+#include <gbaram_apps/run/AppBase.h>
+
 #include <string>
 
 namespace gbaram_live_lag
 {
-class LiveLagApp
+class LiveLagApp : public gbaram_apps::AppBase
 {
    public:
-	/** Returns false after --help; throws std::runtime_error on bad usage. */
-	bool initialize(int argc, const char* const* argv);
+	LiveLagApp();
 	/** Runs the measurement, prints the figures, writes OUT/lag.json. */
-	int run();
+	int run() override;
 
    private:
+	void addOptions(CLI::App& cli) override;
+	void configure() override {}
+
 	double seconds_ = 60, rate_ = 40;
 	unsigned beams_ = 1081;
 	std::string out_ = "live-lag-out", config_;

@@ -1,4 +1,3 @@
-#include <gbaram_apps/run/ArgParse.h>
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/bench/BenchApp.h>
 #include <gbaram_apps/bench/BenchPlan.h>
@@ -187,92 +186,21 @@ void writeLogPictures(
 }
 }  // namespace
 
-BenchArgs parseBenchArgs(int argc, const char* const* argv)
-{
-	BenchArgs a;
-	for (int i = 0; i < argc; i++) a.argv.push_back(argv[i]);
-	for (int i = 1; i < argc; i++)
-	{
-		const std::string s = argv[i];
-		auto value = [&](const std::string& opt) -> std::string {
-			if (i + 1 >= argc) throw std::invalid_argument(opt + ": missing value");
-			return argv[++i];
-		};
-		if (s == "--help" || s == "-h") a.help = true;
-		else if (s == "--quick") a.quick = true;
-		else if (s == "--out") a.out_dir = value(s);
-		else if (s == "--jobs")
-		{
-			const std::string v = value(s);
-			const uint64_t n = parseUnsignedArg(v, s);
-			if (n < 1 || n > 64)
-				throw std::invalid_argument("--jobs: expected an integer 1..64, got '" + v + "'");
-			a.jobs = static_cast<unsigned>(n);
-		}
-		else if (!s.empty() && s[0] == '-')
-			throw std::invalid_argument("unknown option '" + s + "' (see --help)");
-		else if (a.suite.empty()) a.suite = s;
-		else throw std::invalid_argument("more than one SUITE.ini given: '" + s + "'");
-	}
-	if (!a.help && a.suite.empty()) throw std::invalid_argument("no SUITE.ini given (see --help)");
-	if (a.out_dir.empty()) throw std::invalid_argument("--out: empty folder name");
-	return a;
-}
+BenchApp::BenchApp() : AppBase("gbaram-bench", benchHelp()) {}
 
-bool isSuiteMode(int argc, const char* const* argv)
-{
-	for (int i = 1; i < argc; i++)
-	{
-		const std::string s = argv[i];
-		if (s == "--out" || s == "--quick" || s == "--jobs" || s.empty() || s[0] != '-')
-			return true;
-	}
-	return false;
-}
+void BenchApp::addOptions(CLI::App& cli) { addBenchOptions(cli, args_); }
 
-std::string benchUsage()
+void BenchApp::configure()
 {
-	return "Usage:\n"
-		   "  gbaram-bench [--out DIR] [--quick] [--jobs N] SUITE.ini\n"
-		   "      Runs this plugin and MRPT's ICP-SLAM on the suite's logs (see\n"
-		   "      config/bench-radish.ini), scores them with the Kuemmerle relation\n"
-		   "      metric and writes DIR/results.csv, DIR/results.md and, per log,\n"
-		   "      DIR/<log>-trajectories.png and DIR/<log>-error.png.\n"
-		   "      --out DIR   output folder (default bench_out)\n"
-		   "      --quick     only the first quick_max_scans scans of each log\n"
-		   "      --jobs N    runs at a time (default: [BENCH] jobs)\n"
-		   "  gbaram-bench [--benchmark_filter=REGEX] [other --benchmark_* options]\n"
-		   "      Google Benchmark microbenchmarks: fitness, one SSGA scan (180, 361,\n"
-		   "      1081 beams), a grid update, one ARAM step (10 .. 10000 places).\n";
-}
-
-BenchApp::BenchApp() : mrpt::system::COutputLogger("gbaram-bench") {}
-
-bool BenchApp::initialize(int argc, const char* const* argv)
-{
-	try
-	{
-		args_ = parseBenchArgs(argc, argv);
-	}
-	catch (const std::invalid_argument& e)
-	{
-		throw std::runtime_error(e.what());
-	}
-	if (args_.help)
-	{
-		std::cout << benchUsage();
-		return false;
-	}
 	suite_ = loadBenchSuite(args_.suite);
 	if (args_.jobs) suite_.jobs = *args_.jobs;
 	ctx_.date = mrpt::system::dateTimeLocalToString(mrpt::Clock::now()).substr(0, 19);
 	ctx_.machine = machineDescription();
-	for (const auto& a : args_.argv) ctx_.command += (ctx_.command.empty() ? "" : " ") + a;
+	for (const auto& a : commandLine()) ctx_.command += (ctx_.command.empty() ? "" : " ") + a;
 	ctx_.suite = suite_.file;
 	ctx_.jobs = suite_.jobs;
 	ctx_.quick = args_.quick;
 	ctx_.headline = suite_.headline;
-	return true;
 }
 
 void BenchApp::writeTables() const

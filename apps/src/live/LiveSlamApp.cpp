@@ -8,7 +8,7 @@
 #include <gbaram_apps/live/MapCheckpoint.h>
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/run/Percentile.h>
-#include <gbaram_apps/run/SlamApp.h>
+#include <gbaram_apps/run/RunReport.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/version.h>
 
@@ -39,51 +39,25 @@ double secondsSince(steady::time_point t)
 	return std::chrono::duration<double>(steady::now() - t).count();
 }
 
-const std::set<std::string> kLiveKeys = {"save_period_s", "backlog_policy", "queue_max",
-	"no_scan_timeout_s", "reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
-	"rawlog_sync_period_s", "stop_timeout_s", "view_period_s"};
+const KnownKeys kLiveKeys = {{"LIVE",
+	{"save_period_s", "backlog_policy", "queue_max", "no_scan_timeout_s",
+		"reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
+		"rawlog_sync_period_s", "stop_timeout_s", "view_period_s"}}};
 }  // namespace
 
-LiveSlamApp::LiveSlamApp() : mrpt::system::COutputLogger("gbaram-slam-live") {}
+LiveSlamApp::LiveSlamApp() : AppBase("gbaram-slam-live", liveHelp()) {}
 LiveSlamApp::~LiveSlamApp() = default;
 
-bool LiveSlamApp::initialize(int argc, const char* const* argv)
+void LiveSlamApp::addOptions(CLI::App& cli)
 {
-	try
-	{
-		args_ = parseLiveArgs(argc, argv);
-	}
-	catch (const std::invalid_argument& e)
-	{
-		throw std::runtime_error(std::string("gbaram-slam-live: ") + e.what());
-	}
-	if (args_.help)
-	{
-		std::cout << liveUsage();
-		return false;
-	}
-	if (args_.version)
-	{
-		std::cout << "gbaram-slam-live " << MRPT_GBARAM_VERSION << "\n";
-		return false;
-	}
-	if (args_.quiet) setMinLoggingLevel(mrpt::system::LVL_WARN);
-	loadConfig();
-	return true;
+	addLiveOptions(cli, args_);
+	addLogOptions(cli, args_.quiet, nullptr, "no status line, no option dump (warnings only)");
 }
 
-void LiveSlamApp::loadConfig()
+void LiveSlamApp::configure()
 {
 	const std::string& cfg = args_.config_file;
-	readIniFile(cfg, ini_);
-	for (const auto& w : warnUnknownKeys(ini_, cfg)) MRPT_LOG_WARN(w);
-	std::vector<std::string> keys;
-	ini_.getAllKeys("LIVE", keys);
-	for (const auto& k : keys)
-		if (!kLiveKeys.count(k)) MRPT_LOG_WARN(cfg + ": [LIVE] unknown key '" + k + "' (ignored)");
-	params_ = loadGbaramParams(ini_, cfg);  // as gbaram-slam reads it
-	if (args_.seed) params_.builder.seed = *args_.seed;
-	validateGbaramParams(params_, cfg);
+	params_ = readConfig(cfg, args_.overrides, kLiveKeys);	// as gbaram-slam reads it
 	try
 	{
 		opts_.loadFromConfigFile(ini_, "LIVE");
@@ -95,10 +69,8 @@ void LiveSlamApp::loadConfig()
 	// The sensor section, checked by the driver itself (no connection yet).
 	LidarSensor check(ini_, cfg, LidarSensorOptions{}, std::make_shared<ScanQueue>(BacklogPolicy::ProcessAll, 1), nullptr);
 
-	out_dir_ = args_.out_dir;
-	if (out_dir_.empty()) out_dir_ = ini_.read_string("MappingApplication", "logOutput_dir", "gbaram_live_out");
-	builder_ = std::make_unique<mrpt_gbaram::CMetricMapBuilderGBARAM>(params_);
-	builder_->setMinLoggingLevel(getMinLoggingLevel());
+	out_dir_ = outputDir(args_.out_dir, "gbaram_live_out");
+	builder_ = makeBuilder(params_);
 }
 
 std::string LiveSlamApp::configText() const
@@ -327,27 +299,12 @@ void LiveSlamApp::finishLiveStats(const Session& ss)
 
 void LiveSlamApp::writeResults(const Session& ss)
 {
-	const LidarSensor& sensor = ss.sensor;
 	auto& s = summary_;
-	s.version = MRPT_GBARAM_VERSION;
-	s.input = sensor.describe();
+	s = summarizeRun(*builder_, ss.scanMs, ss.tLast - ss.tFirst, live_.wall_s);
+	s.input = ss.sensor.describe();
 	s.config_file = args_.config_file;
-	s.scans = processed_;
-	s.scans_matched = builder_->trajectory().size() - builder_->scansSkipped();
-	s.scans_skipped = builder_->scansSkipped();
-	s.recoveries = builder_->recoveries();
-	s.keyframes = builder_->keyframes().size();
-	s.nodes = builder_->places().topology().numPlaces();
-	s.edges = builder_->places().topology().numEdges();
-	s.data_duration_s = ss.tLast - ss.tFirst;
-	s.wall_s = live_.wall_s;
-	s.realtime_factor = s.wall_s > 0 ? s.data_duration_s / s.wall_s : 0;
-	s.scan_ms_median = percentile(ss.scanMs, 0.5);
-	s.scan_ms_p95 = percentile(ss.scanMs, 0.95);
-	s.seed = params_.builder.seed;
 	s.odometry = false;
 	s.interrupted = ss.stoppedBySignal;
-	s.beams = builder_->beamCounts();
 	writeMapFolder(out_dir_, *builder_, s, configText());
 
 	const auto& p = builder_->currentPose();

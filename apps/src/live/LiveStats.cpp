@@ -1,69 +1,45 @@
+#include <gbaram_apps/io/JsonText.h>
 #include <gbaram_apps/live/LiveStats.h>
 #include <gbaram_apps/run/Percentile.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <sstream>
 
 namespace gbaram_apps
 {
 namespace
 {
-std::string str(const std::string& s)
-{
-	std::string o = "\"";
-	for (const char c : s)
-	{
-		if (c == '"' || c == '\\') o += '\\';
-		if (static_cast<unsigned char>(c) < 0x20)
-		{
-			char b[8];
-			std::snprintf(b, sizeof b, "\\u%04x", c);
-			o += b;
-			continue;
-		}
-		o += c;
-	}
-	return o + "\"";
-}
-std::string num(double v)
-{
-	char b[32];
-	std::snprintf(b, sizeof b, "%.3f", v);
-	return b;
-}
+/** A lag or a duration to the microsecond [ms] / millisecond [s]. */
+double ms3(double v) { return roundedFixed(v, 3); }
 }  // namespace
 
 std::string LiveStats::toJson() const
 {
-	std::ostringstream o;
 	const double mx = lag_ms.empty() ? 0 : *std::max_element(lag_ms.begin(), lag_ms.end());
-	o << "{\n"
-	  << "  \"driver\": " << str(driver) << ",\n"
-	  << "  \"backlog_policy\": " << str(backlog_policy) << ",\n"
-	  << "  \"queue_max\": " << queue_max << ",\n"
-	  << "  \"scans_received\": " << scans_received << ",\n"
-	  << "  \"scans_processed\": " << scans_processed << ",\n"
-	  << "  \"scans_dropped\": " << scans_dropped << ",\n"
-	  << "  \"max_backlog\": " << max_backlog << ",\n"
-	  << "  \"lag_ms\": {\"median\": " << num(percentile(lag_ms, 0.5)) << ", \"p95\": "
-	  << num(percentile(lag_ms, 0.95)) << ", \"max\": " << num(mx) << "},\n"
-	  << "  \"stamp_lag_ms\": {\"median\": " << num(percentile(stamp_lag_ms, 0.5)) << ", \"p95\": "
-	  << num(percentile(stamp_lag_ms, 0.95)) << "},\n"
-	  << "  \"outages\": " << outages << ",\n"
-	  << "  \"downtime_s\": " << num(downtime_s) << ",\n"
-	  << "  \"driver_starts\": " << driver_starts << ",\n"
-	  << "  \"driver_start_failures\": " << driver_start_failures << ",\n"
-	  << "  \"driver_messages\": " << driver_messages << ",\n"
-	  << "  \"checkpoints\": " << checkpoints << ",\n"
-	  << "  \"rawlog_entries\": " << rawlog_entries << ",\n"
-	  << "  \"wall_s\": " << num(wall_s) << ",\n"
-	  << "  \"stopped_by_signal\": " << (stopped_by_signal ? "true" : "false") << ",\n"
-	  << "  \"sensor_stopped_cleanly\": " << (sensor_stopped_cleanly ? "true" : "false") << ",\n"
-	  << "  \"events\": [";
-	for (std::size_t i = 0; i < events.size(); i++) o << (i ? ",\n    " : "\n    ") << str(events[i]);
-	o << (events.empty() ? "]\n" : "\n  ]\n") << "}\n";
-	return o.str();
+	Json j;
+	j["driver"] = driver;
+	j["backlog_policy"] = backlog_policy;
+	j["queue_max"] = queue_max;
+	j["scans_received"] = scans_received;
+	j["scans_processed"] = scans_processed;
+	j["scans_dropped"] = scans_dropped;
+	j["max_backlog"] = max_backlog;
+	j["lag_ms"] = {{"median", ms3(percentile(lag_ms, 0.5))},
+				   {"p95", ms3(percentile(lag_ms, 0.95))}, {"max", ms3(mx)}};
+	j["stamp_lag_ms"] = {{"median", ms3(percentile(stamp_lag_ms, 0.5))},
+						 {"p95", ms3(percentile(stamp_lag_ms, 0.95))}};
+	j["outages"] = outages;
+	j["downtime_s"] = ms3(downtime_s);
+	j["driver_starts"] = driver_starts;
+	j["driver_start_failures"] = driver_start_failures;
+	j["driver_messages"] = driver_messages;
+	j["checkpoints"] = checkpoints;
+	j["rawlog_entries"] = rawlog_entries;
+	j["wall_s"] = ms3(wall_s);
+	j["stopped_by_signal"] = stopped_by_signal;
+	j["sensor_stopped_cleanly"] = sensor_stopped_cleanly;
+	j["events"] = events;
+	return jsonText(j);
 }
 
 std::string statusLine(

@@ -1,5 +1,6 @@
 /* gbaram_apps — gbaram-plan. See PlanApp.h. */
 #include <gbaram_apps/plan/PlanApp.h>
+#include <gbaram_apps/run/CliOptions.h>
 #include <mrpt_gbaram/eval/MapImage.h>
 
 #include <algorithm>
@@ -61,86 +62,64 @@ mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt)
 			parseNumber(text.substr(comma + 1), opt, text)};
 }
 
-std::string planUsage()
+namespace
 {
-	return R"(Usage: gbaram-plan MAPDIR --from X,Y --to X,Y [--out FILE.png]
-       gbaram-plan MAPDIR --from-place ID --to-place ID [--out FILE.png]
+AppHelp planHelp()
+{
+	AppHelp h;
+	h.synopsis =
+		"gbaram-plan MAPDIR --from X,Y --to X,Y [--out FILE.png]\n"
+		"gbaram-plan MAPDIR --from-place ID --to-place ID [--out FILE.png]";
+	h.description =
+		"Shortest route between two places of a hybrid map (A* on the topological\n"
+		"map, Euclidean heuristic).";
+	h.footer = R"(MAPDIR is a folder written by gbaram-slam: it needs grid.gridmap.gz,
+topology.graphml and trajectory.txt. Prints the snapped places and their
+distances, the place sequence and the route length (sum of the link
+lengths), and writes the picture of the route.
+Exit code: 0 route found; 1 bad input (missing folder or file); 2 bad
+command line (unknown option, malformed X,Y or id); 3 no route (goal
+unreachable, no such place id).)";
+	return h;
+}
+}  // namespace
 
-Shortest route between two places of a hybrid map (A* on the topological
-map, Euclidean heuristic). MAPDIR is a folder written by gbaram-slam: it
-needs grid.gridmap.gz, topology.graphml and trajectory.txt.
-
-  --from X,Y         start point [m, map frame]: snapped to the nearest place
-  --to X,Y           goal point [m]: snapped to the nearest place
-  --from-place ID    start place id (as in topology.graphml, "n<ID>")
-  --to-place ID      goal place id
-  --out FILE.png     picture of the route (default MAPDIR/route.png): the
-                     grid, places and links as in hybrid.png, the route in
-                     thick blue, the start place green, the goal magenta
-  -h, --help         this text
-
-Prints the snapped places and their distances, the place sequence and the
-route length (sum of the link lengths).
-Exit status: 0 route found; 1 bad input (usage, missing folder or file,
-malformed X,Y); 2 no route (goal unreachable, no such place id).
-)";
+PlanApp::PlanApp(std::ostream& out, std::ostream& err)
+	: AppBase("gbaram-plan", planHelp(), out), err_(err)
+{
 }
 
-PlanAppArgs parsePlanArgs(int argc, const char* const* argv)
+void PlanApp::addOptions(CLI::App& cli)
 {
-	PlanAppArgs a;
-	std::vector<std::string> positional;
-	for (int i = 1; i < argc; i++)
-	{
-		std::string opt = argv[i], val;
-		bool hasInline = false;
-		if (opt.rfind("--", 0) == 0)
-		{
-			const auto eq = opt.find('=');
-			if (eq != std::string::npos)
-			{
-				val = opt.substr(eq + 1);
-				opt.resize(eq);
-				hasInline = true;
-			}
-		}
-		auto value = [&]() -> std::string {
-			if (hasInline) return val;
-			if (i + 1 >= argc) throw std::invalid_argument(opt + ": missing value");
-			return argv[++i];  // may start with '-' (negative coordinates)
-		};
-		if (opt == "-h" || opt == "--help")
-			a.help = true;
-		else if (opt == "--from")
-			a.from_xy = parsePoint(value(), opt);
-		else if (opt == "--to")
-			a.to_xy = parsePoint(value(), opt);
-		else if (opt == "--from-place")
-			a.from_place = parseId(value(), opt);
-		else if (opt == "--to-place")
-			a.to_place = parseId(value(), opt);
-		else if (opt == "--out")
-		{
-			a.out_file = value();
-			if (a.out_file.empty()) throw std::invalid_argument("--out: empty file name");
-		}
-		else if (!opt.empty() && opt[0] == '-' && opt != "-")
-			throw std::invalid_argument("unknown option '" + opt + "' (see --help)");
-		else
-			positional.push_back(opt);
-	}
-	if (a.help) return a;
-	if (positional.size() != 1)
-		throw std::invalid_argument(
-			positional.empty() ? "missing MAPDIR (see --help)"
-							   : "one MAPDIR expected, got " + std::to_string(positional.size()) +
-					" ('" + positional[1] + "'...)");
-	a.map_dir = positional[0];
-	if (a.from_xy && a.from_place) throw std::invalid_argument("give --from or --from-place, not both");
-	if (a.to_xy && a.to_place) throw std::invalid_argument("give --to or --to-place, not both");
-	if (!a.from_xy && !a.from_place) throw std::invalid_argument("missing start: --from X,Y or --from-place ID");
-	if (!a.to_xy && !a.to_place) throw std::invalid_argument("missing goal: --to X,Y or --to-place ID");
-	return a;
+	auto& a = args_;
+	cli.add_option("MAPDIR", a.map_dir, "a gbaram-slam map folder")->required()->type_name("");
+	auto point = [](const std::string& opt) {
+		return [opt](const std::string& v) { return parsePoint(v, opt); };
+	};
+	auto id = [](const std::string& opt) {
+		return [opt](const std::string& v) { return parseId(v, opt); };
+	};
+	addParsedOption(cli, "--from", a.from_xy, "X,Y",
+		"start point [m, map frame]: snapped to the nearest place", point("--from"));
+	addParsedOption(cli, "--to", a.to_xy, "X,Y",
+		"goal point [m]: snapped to the nearest place", point("--to"));
+	addParsedOption(cli, "--from-place", a.from_place, "ID",
+		"start place id (as in topology.graphml, \"n<ID>\")", id("--from-place"));
+	addParsedOption(cli, "--to-place", a.to_place, "ID", "goal place id", id("--to-place"));
+	addTextOption(cli, "--out", a.out_file, "FILE.png",
+		"picture of the route (default MAPDIR/route.png): the grid, places\n"
+		"and links as in hybrid.png, the route in thick blue, the start\n"
+		"place green, the goal magenta");
+}
+
+void PlanApp::configure()
+{
+	const auto& a = args_;
+	if (a.from_xy && a.from_place) throw UsageError("give --from or --from-place, not both");
+	if (a.to_xy && a.to_place) throw UsageError("give --to or --to-place, not both");
+	if (!a.from_xy && !a.from_place) throw UsageError("missing start: --from X,Y or --from-place ID");
+	if (!a.to_xy && !a.to_place) throw UsageError("missing goal: --to X,Y or --to-place ID");
+	map_ = loadHybridMap(a.map_dir);
 }
 
 mrpt::img::CImage routeImage(
@@ -176,27 +155,6 @@ mrpt::img::CImage routeImage(
 			img.drawCircle(m.px(p.x), m.py(p.y), rr, color, 2 * w);
 	}
 	return img;
-}
-
-PlanApp::PlanApp(std::ostream& out, std::ostream& err) : out_(out), err_(err) {}
-
-bool PlanApp::initialize(int argc, const char* const* argv)
-{
-	try
-	{
-		args_ = parsePlanArgs(argc, argv);
-	}
-	catch (const std::invalid_argument& e)
-	{
-		throw std::runtime_error(e.what());
-	}
-	if (args_.help)
-	{
-		out_ << planUsage();
-		return false;
-	}
-	map_ = loadHybridMap(args_.map_dir);
-	return true;
 }
 
 bool PlanApp::resolve(
@@ -236,8 +194,8 @@ int PlanApp::run()
 	if (!resolve(args_.from_xy, args_.from_place, from_) ||
 		!resolve(args_.to_xy, args_.to_place, to_))
 	{
-		err_ << "gbaram-plan: " << message_ << "\n";
-		return 2;
+		err_ << name() << ": " << message_ << "\n";
+		return kExitNoRoute;
 	}
 	const auto& topo = map_.topology;
 	auto describe = [&](const char* label, const RouteEnd& e) {
@@ -257,8 +215,8 @@ int PlanApp::run()
 	if (!route_.found)
 	{
 		message_ = route_.message;
-		err_ << "gbaram-plan: " << message_ << "\n";
-		return 2;
+		err_ << name() << ": " << message_ << "\n";
+		return kExitNoRoute;
 	}
 	out_ << "route:";
 	for (const auto id : route_.places) out_ << " " << id;

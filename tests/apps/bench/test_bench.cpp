@@ -202,26 +202,52 @@ TEST(BenchReport, HeadlinePicksTheBestIcpConfigAndDividesWallByClassicWithOdomet
 
 TEST(BenchApp, UsageErrors)
 {
-	auto parseError = [](std::vector<const char*> a) -> std::string {
+	// A bad command line is a UsageError (exit 2), before the suite is read.
+	auto usageError = [](std::vector<const char*> a) -> std::string {
+		BenchApp app;
 		try
 		{
-			parseBenchArgs(static_cast<int>(a.size()), a.data());
+			app.initialize(static_cast<int>(a.size()), a.data());
 		}
-		catch (const std::invalid_argument& e)
+		catch (const UsageError& e)
 		{
 			return e.what();
 		}
-		return "(no error)";
+		return "(no usage error)";
 	};
-	EXPECT_NE(parseError({"gbaram-bench", "--out"}).find("--out: missing value"), std::string::npos);
-	EXPECT_NE(parseError({"gbaram-bench", "--jobs", "x", "s.ini"}).find("--jobs"), std::string::npos);
-	EXPECT_NE(parseError({"gbaram-bench", "--frobnicate", "s.ini"}).find("unknown option"),
-			  std::string::npos);
-	EXPECT_NE(parseError({"gbaram-bench", "--quick"}).find("no SUITE.ini"), std::string::npos);
+	EXPECT_EQ(usageError({"gbaram-bench", "--out"}), "--out: missing value");
+	EXPECT_EQ(usageError({"gbaram-bench", "--jobs", "x", "s.ini"}),
+		"--jobs: expected a non-negative integer, got 'x'");
+	EXPECT_EQ(usageError({"gbaram-bench", "--jobs=65", "s.ini"}),
+		"--jobs: expected an integer 1..64, got '65'");
+	EXPECT_EQ(usageError({"gbaram-bench", "--frobnicate", "s.ini"}),
+		"unknown option --frobnicate (see --help)");
+	EXPECT_EQ(usageError({"gbaram-bench", "--quick"}), "missing SUITE.ini (see --help)");
+	EXPECT_EQ(usageError({"gbaram-bench", "a.ini", "b.ini"}), "unexpected argument 'b.ini' (see --help)");
+	// A missing suite file is bad input (exit 1), not a usage error.
+	BenchApp app;
+	const char* missing[] = {"gbaram-bench", "--out=o", "/nonexistent/s.ini"};
+	try
+	{
+		app.initialize(3, missing);
+		ADD_FAILURE() << "no error for a missing suite";
+	}
+	catch (const UsageError& e)
+	{
+		ADD_FAILURE() << "a missing suite is not a usage error: " << e.what();
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("/nonexistent/s.ini"), std::string::npos) << e.what();
+	}
+
 	const char* micro[] = {"gbaram-bench", "--benchmark_filter=ARAM"};
 	EXPECT_FALSE(isSuiteMode(2, micro));
+	EXPECT_FALSE(isSuiteMode(1, micro));
 	const char* suite[] = {"gbaram-bench", "--quick", "s.ini"};
 	EXPECT_TRUE(isSuiteMode(3, suite));
+	const char* help[] = {"gbaram-bench", "--help"};
+	EXPECT_TRUE(isSuiteMode(2, help));	// the suite mode's --help covers both modes
 }
 
 TEST(BenchApp, SimulatedLogBothMethodsBothOdometryModes)

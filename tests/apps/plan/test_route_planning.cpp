@@ -266,7 +266,7 @@ TEST(PlanApp, ByPlaceIdsWithOut)
 	EXPECT_EQ(same->app->route().length, 0.0);
 }
 
-TEST(PlanApp, UnreachableAndBadIdsExitWithCode2)
+TEST(PlanApp, UnreachableAndBadIdsExitWithNoRoute)
 {
 	const auto& run = loopRun();
 	HybridMap m = run.map;
@@ -278,10 +278,10 @@ TEST(PlanApp, UnreachableAndBadIdsExitWithCode2)
 	const std::string d = tmp.path("map");
 	saveHybridMap(d, m);
 
-	auto expectCode2 = [&](const std::vector<std::string>& args, const std::string& part) {
+	auto expectNoRoute = [&](const std::vector<std::string>& args, const std::string& part) {
 		const auto p = plan(args);
 		ASSERT_TRUE(p->initialized);
-		EXPECT_EQ(p->rc, 2);
+		EXPECT_EQ(p->rc, kExitNoRoute);
 		const std::string e = p->err.str();
 		EXPECT_NE(e.find(part), std::string::npos) << e;
 		EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
@@ -291,10 +291,10 @@ TEST(PlanApp, UnreachableAndBadIdsExitWithCode2)
 		EXPECT_TRUE(p->app->routeImageFile().empty());
 		EXPECT_FALSE(fs::exists(fs::path(d) / "route.png"));
 	};
-	expectCode2({d, "--from-place", "0", "--to-place", std::to_string(isl)}, "not connected");
-	expectCode2({d, "--from", "12,1", "--to", "12.1,8.2"}, "not connected");
-	expectCode2({d, "--from-place", "0", "--to-place", "99999"}, "no place 99999");
-	expectCode2({d, "--from-place", "-4", "--to-place", "1"}, "no place -4");
+	expectNoRoute({d, "--from-place", "0", "--to-place", std::to_string(isl)}, "not connected");
+	expectNoRoute({d, "--from", "12,1", "--to", "12.1,8.2"}, "not connected");
+	expectNoRoute({d, "--from-place", "0", "--to-place", "99999"}, "no place 99999");
+	expectNoRoute({d, "--from-place", "-4", "--to-place", "1"}, "no place -4");
 }
 
 TEST(PlanApp, BadInputThrows)
@@ -302,8 +302,10 @@ TEST(PlanApp, BadInputThrows)
 	TempDir tmp("plan");
 	const std::string d = tmp.path("m");
 	saveHybridMap(d, smallHybridMap());
+	// A bad command line is a UsageError (exit 2); a missing map folder is
+	// bad input (std::runtime_error, exit 1).
 	auto msgOf = [&](const std::vector<std::string>& args) {
-		return errorOf([&] { plan(args); });
+		return errorOf<UsageError>([&] { plan(args); });
 	};
 	for (const std::string bad : {"3;4", "3", "abc,1", "1,2,3", "1,", ",1", "1,inf", ""})
 	{
@@ -318,8 +320,10 @@ TEST(PlanApp, BadInputThrows)
 	EXPECT_NE(msgOf({"--from", "1,1", "--to", "1,1"}).find("MAPDIR"), std::string::npos);
 	EXPECT_NE(msgOf({d, "--from", "1,1", "--to", "1,1", "--bogus"}).find("--bogus"), std::string::npos);
 	EXPECT_NE(msgOf({d, "--from", "1,1", "--to"}).find("missing value"), std::string::npos);
+	EXPECT_EQ(msgOf({d, "--from=1,1", "--to=1,1", "--out="}), "--out: missing value");
 	const std::string missing = tmp.path("nowhere");
-	EXPECT_NE(msgOf({missing, "--from", "1,1", "--to", "1,1"}).find(missing), std::string::npos);
+	EXPECT_NE(errorOf([&] { plan({missing, "--from", "1,1", "--to", "1,1"}); }).find(missing),
+		std::string::npos);
 
 	// the small map by coordinates: 0 -> 1 -> 2, negative coordinates parse
 	const auto p = plan({d, "--from", "-0.5,-0.2", "--to", "3.1,0.1"});
@@ -354,16 +358,15 @@ TEST(PlanApp, BinaryExitCodes)
 	EXPECT_NE(out.find("route: 0 1 2"), std::string::npos) << out;
 	EXPECT_TRUE(fs::is_regular_file(d + "/route.png"));
 
-	EXPECT_EQ(runBin("'" + d + "' --from-place 0 --to-place 3", out, err), 2);
+	EXPECT_EQ(runBin("'" + d + "' --from-place=0 --to-place=3", out, err), 3);
 	EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 	EXPECT_NE(err.find("not connected"), std::string::npos) << err;
 
-	EXPECT_EQ(runBin("'" + d + "' --from-place 0 --to-place 9", out, err), 2);
+	EXPECT_EQ(runBin("'" + d + "' --from-place 0 --to-place 9", out, err), 3);
 	EXPECT_NE(err.find("no place 9"), std::string::npos) << err;
 
-	EXPECT_EQ(runBin("'" + d + "' --from 1x2 --to 0,0", out, err), 1);
-	EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-	EXPECT_NE(err.find("--from"), std::string::npos) << err;
+	EXPECT_EQ(runBin("'" + d + "' --from 1x2 --to 0,0", out, err), 2);
+	EXPECT_EQ(err, "gbaram-plan: error: --from: expected X,Y (two numbers in metres), got '1x2'\n");
 
 	EXPECT_EQ(runBin("'" + tmp.path("none") + "' --from 1,2 --to 0,0", out, err), 1);
 	EXPECT_NE(err.find(tmp.path("none")), std::string::npos) << err;

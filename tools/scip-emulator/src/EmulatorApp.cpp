@@ -1,37 +1,16 @@
+#include <gbaram_apps/run/CliOptions.h>
+#include <gbaram_apps/run/StopSignals.h>
 #include <gbaram_scip/EmulatorApp.h>
 #include <gbaram_scip/ScanFeed.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
 
 namespace gbaram_scip
 {
-namespace
-{
-std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop = true; }
-
-double number(const std::string& v, const std::string& what)
-{
-	std::size_t used = 0;
-	double d = 0;
-	try
-	{
-		d = std::stod(v, &used);
-	}
-	catch (const std::exception&)
-	{
-		used = 0;
-	}
-	if (used != v.size() || v.empty() || d < 0)
-		throw std::invalid_argument(what + ": expected a non-negative number, got '" + v + "'");
-	return d;
-}
-}  // namespace
+using gbaram_apps::parseNonNegativeArg;
 
 ScheduledFault parseScheduledFault(const std::string& s)
 {
@@ -39,90 +18,98 @@ ScheduledFault parseScheduledFault(const std::string& s)
 	if (a == std::string::npos || b == std::string::npos)
 		throw std::invalid_argument("--fault: expected T:kind:value, got '" + s + "'");
 	ScheduledFault f;
-	f.at_s = number(s.substr(0, a), "--fault time");
+	f.at_s = parseNonNegativeArg(s.substr(0, a), "--fault time");
 	f.fault = parseFault(s.substr(a + 1, b - a - 1));
-	f.value = number(s.substr(b + 1), "--fault value");
+	f.value = parseNonNegativeArg(s.substr(b + 1), "--fault value");
 	return f;
 }
 
-std::string EmulatorApp::usage()
+namespace
 {
-	return R"(Usage: scip-emulator [options]
-
-A Hokuyo laser speaking SCIP 2.0 over TCP on 127.0.0.1 (never on other
-addresses), for MRPT's CHokuyoURG (IP_DIR = 127.0.0.1, PORT_DIR = the port).
-
-  --port N          TCP port (default 10940; 0: any free port, printed)
-  --rawlog FILE     serve the 2D scans of FILE (.rawlog, .clf, .clf.gz);
-                    default: the built-in simulated room, as a UTM-30LX
-                    (1081 steps, 270 deg, 40 Hz)
-  --laps N          built-in room: laps round the room (default 3)
-  --speed V         built-in room: robot speed [m/s] (default 0.5)
-  --rate HZ         scans per second (default: the device's, 40)
-  --loop            start again at the end (default: stop sending)
-  --keep-running    scans keep running while the link is down (default:
-                    they pause, as a robot that stops without its laser)
-  --fault T:KIND:V  at T s inject KIND: disconnect:SECONDS, stall:SECONDS,
-                    garbage:BYTES, checksum:SCANS, short:SCANS (repeatable)
-  --duration S      stop after S seconds (default: until Ctrl-C / the end)
-  -h, --help        this text
-)";
+gbaram_apps::AppHelp emulatorHelp()
+{
+	gbaram_apps::AppHelp h;
+	h.synopsis = "scip-emulator [options]";
+	h.description =
+		"A Hokuyo laser speaking SCIP 2.0 over TCP on 127.0.0.1 (never on other\n"
+		"addresses), for MRPT's CHokuyoURG (IP_DIR = 127.0.0.1, PORT_DIR = the port).";
+	h.footer = R"(Faults (--fault T:KIND:V, repeatable): disconnect:SECONDS (connections
+are refused), stall:SECONDS, garbage:BYTES, checksum:SCANS, short:SCANS.
+Exit code: 0 done (also when stopped by Ctrl-C or SIGTERM), 1 bad input,
+2 bad command line.)";
+	return h;
 }
 
-bool EmulatorApp::initialize(int argc, const char* const* argv)
+/** parseUnsignedArg, at most `max`. */
+uint64_t unsignedAtMost(const std::string& v, const std::string& opt, uint64_t max)
 {
-	opts_.port = 10940;
-	std::string rawlog;
-	unsigned laps = 3;
-	double speed = 0.5;
-	try
+	const uint64_t n = gbaram_apps::parseUnsignedArg(v, opt);
+	if (n > max)
+		throw std::invalid_argument(
+			opt + ": expected an integer 0.." + std::to_string(max) + ", got '" + v + "'");
+	return n;
+}
+}  // namespace
+
+EmulatorApp::EmulatorApp() : AppBase("scip-emulator", emulatorHelp()) { opts_.port = 10940; }
+
+void EmulatorApp::addOptions(CLI::App& cli)
+{
+	using namespace gbaram_apps;
+	addParsedOption(cli, "--port", opts_.port, "N",
+		"TCP port (default 10940; 0: any free port, printed)", [](const std::string& v) {
+			return static_cast<uint16_t>(unsignedAtMost(v, "--port", 65535));
+		});
+	addTextOption(cli, "--rawlog", rawlog_, "FILE",
+		"serve the 2D scans of FILE (.rawlog, .clf, .clf.gz); default: the\n"
+		"built-in simulated room, as a UTM-30LX (1081 steps, 270 deg, 40 Hz)");
+	addParsedOption(cli, "--laps", laps_, "N",
+		"built-in room: laps round the room (default 3)", [](const std::string& v) {
+			return static_cast<unsigned>(unsignedAtMost(v, "--laps", 1000000));
+		});
+	addPositiveOption(cli, "--speed", speed_, "V", "a speed",
+		"built-in room: robot speed [m/s] (default 0.5)");
+	addParsedOption(cli, "--rate", opts_.rate_hz, "HZ",
+		"scans per second (default: the device's, 40)",
+		[](const std::string& v) { return parseNonNegativeArg(v, "--rate"); });
+	cli.add_flag("--loop", opts_.loop, "start again at the end (default: stop sending)");
+	cli.add_flag_callback("--keep-running", [this] { opts_.pause_while_down = false; },
+		"scans keep running while the link is down (default: they pause,\n"
+		"as a robot that stops without its laser)");
+	cli.add_option("--fault", fault_texts_, "at T s inject KIND (see below); repeatable")
+		->type_name("T:KIND:V")
+		->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+		->allow_extra_args(false);
+	addParsedOption(cli, "--duration", duration_s_, "S",
+		"stop after S seconds (default: until Ctrl-C / the end)",
+		[](const std::string& v) { return parseNonNegativeArg(v, "--duration"); });
+}
+
+void EmulatorApp::configure()
+{
+	for (const auto& f : fault_texts_)
 	{
-		for (int i = 1; i < argc; i++)
+		try
 		{
-			const std::string s = argv[i];
-			auto value = [&]() -> std::string {
-				if (i + 1 >= argc) throw std::invalid_argument(s + " needs a value");
-				return argv[++i];
-			};
-			if (s == "-h" || s == "--help")
-			{
-				std::fputs(usage().c_str(), stdout);
-				return false;
-			}
-			else if (s == "--port")
-			{
-				const double p = number(value(), s);
-				if (p > 65535) throw std::invalid_argument("--port: must be <= 65535");
-				opts_.port = static_cast<uint16_t>(p);
-			}
-			else if (s == "--rawlog") rawlog = value();
-			else if (s == "--laps") laps = static_cast<unsigned>(number(value(), s));
-			else if (s == "--speed") speed = number(value(), s);
-			else if (s == "--rate") opts_.rate_hz = number(value(), s);
-			else if (s == "--loop") opts_.loop = true;
-			else if (s == "--keep-running") opts_.pause_while_down = false;
-			else if (s == "--fault") faults_.push_back(parseScheduledFault(value()));
-			else if (s == "--duration") duration_s_ = number(value(), s);
-			else throw std::invalid_argument("unknown option '" + s + "' (see --help)");
+			faults_.push_back(parseScheduledFault(f));
 		}
-		if (speed <= 0) throw std::invalid_argument("--speed: must be > 0");
+		catch (const std::invalid_argument& e)
+		{
+			const std::string what = e.what();
+			throw gbaram_apps::UsageError(what.rfind("--fault", 0) == 0 ? what : "--fault: " + what);
+		}
 	}
-	catch (const std::invalid_argument& e)
+	if (!rawlog_.empty())
 	{
-		throw std::runtime_error(std::string("scip-emulator: ") + e.what());
-	}
-	if (!rawlog.empty())
-	{
-		scans_ = scansFromLog(rawlog, opts_.device);
-		source_ = rawlog;
+		scans_ = scansFromLog(rawlog_, opts_.device);
+		source_ = rawlog_;
 	}
 	else
 	{
 		const double hz = opts_.rate_hz > 0 ? opts_.rate_hz : opts_.device.scan_rpm / 60.0;
-		scans_ = simulateScans(builtinRoom(), builtinRoomPath(speed, hz, laps), opts_.device, 0.01, 1);
-		source_ = "built-in room, " + std::to_string(laps) + " laps";
+		scans_ = simulateScans(builtinRoom(), builtinRoomPath(speed_, hz, laps_), opts_.device, 0.01, 1);
+		source_ = "built-in room, " + std::to_string(laps_) + " laps";
 	}
-	return true;
 }
 
 int EmulatorApp::run()
@@ -132,12 +119,10 @@ int EmulatorApp::run()
 	std::printf("scip-emulator: %s on 127.0.0.1:%u, %zu scans of %u steps\n", source_.c_str(),
 		emu.port(), scans_.size(), opts_.device.steps());
 	std::fflush(stdout);
-	g_stop = false;
-	std::signal(SIGINT, onSignal);
-	std::signal(SIGTERM, onSignal);
+	gbaram_apps::StopSignals stopSignals;
 	const auto t0 = std::chrono::steady_clock::now();
 	std::size_t nextFault = 0;
-	while (!g_stop)
+	while (!stopRequested())
 	{
 		std::this_thread::sleep_for(std::chrono::milliseconds(20));
 		const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,9 +12,9 @@
  *                                  (trajectory.txt, run.ini, grid.gridmap.gz) */
 #pragma once
 
+#include <gbaram_apps/bench/BenchArgs.h>
 #include <gbaram_apps/bench/BenchReport.h>
 #include <gbaram_apps/bench/BenchSuite.h>
-#include <mrpt/system/COutputLogger.h>
 
 #include <optional>
 #include <string>
@@ -22,42 +22,24 @@
 
 namespace gbaram_apps
 {
-struct BenchArgs
-{
-	std::string suite, out_dir = "bench_out";
-	bool quick = false, help = false;
-	std::optional<unsigned> jobs;
-	std::vector<std::string> argv;	//!< the command line, for results.md
-};
-
-/** Parses the suite-mode arguments; throws std::invalid_argument with a
- * one-line message on bad usage. */
-BenchArgs parseBenchArgs(int argc, const char* const* argv);
-
-/** The --help text (suite mode and microbenchmark mode). */
-std::string benchUsage();
-
-/** True when the arguments ask for the suite mode: a non-option argument
- * (the suite), or --out / --quick / --jobs. Otherwise gbaram-bench runs
- * its Google Benchmark microbenchmarks. */
-bool isSuiteMode(int argc, const char* const* argv);
-
-class BenchApp : public mrpt::system::COutputLogger
+/** initialize() (AppBase) parses the arguments and loads the suite:
+ * UsageError on a bad command line, std::runtime_error (one line, naming
+ * the file, section and key) on a bad suite. */
+class BenchApp : public AppBase
 {
    public:
 	BenchApp();
-	/** Parses and loads the suite (throws std::runtime_error, one line, on
-	 * bad input). Returns false when there is nothing to run (--help). */
-	bool initialize(int argc, const char* const* argv);
 	/** Runs the suite; returns the exit code: 0 when every run finished,
 	 * 1 when a run failed (its row says why), 130 on SIGINT/SIGTERM (the
 	 * tables then hold the runs finished so far). */
-	int run();
+	int run() override;
 
 	const std::vector<BenchRow>& rows() const { return rows_; }
 	const BenchSuite& suite() const { return suite_; }
 
    private:
+	void addOptions(CLI::App& cli) override;
+	void configure() override;
 	void runLog(const BenchLog& log);
 	void writeTables() const;
 

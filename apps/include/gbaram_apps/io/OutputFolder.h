@@ -4,6 +4,7 @@
  * summary.json and config.ini. Every file is written atomically. */
 #pragma once
 
+#include <gbaram_apps/io/RunSummary.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <cstdint>
@@ -12,24 +13,6 @@
 
 namespace gbaram_apps
 {
-/** The figures of one run, as written to summary.json. */
-struct RunSummary
-{
-	std::string version, input, config_file;
-	std::size_t scans = 0;	//!< laser scans read from the input
-	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
-	std::size_t keyframes = 0;
-	std::size_t nodes = 0, edges = 0;  //!< places and links of the topological map
-	double data_duration_s = 0, wall_s = 0, realtime_factor = 0;
-	double scan_ms_median = 0, scan_ms_p95 = 0;
-	uint64_t seed = 0;
-	bool odometry = false, truncated = false, interrupted = false;
-	mrpt_gbaram::BeamCounts beams;
-	std::vector<std::string> warnings;
-
-	std::string toJson() const;
-};
-
 /** Writes the whole folder (created if needed): the hybrid map
  * (saveHybridMap: topology.graphml, topology.dot, grid.gridmap.gz,
  * hybrid.png, trajectory.txt), then map.simplemap, grid.png,

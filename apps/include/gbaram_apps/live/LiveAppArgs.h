@@ -1,7 +1,8 @@
-/* gbaram_apps — the command line of gbaram-slam-live. */
+/* gbaram_apps — the command line of gbaram-slam-live (CLI11). */
 #pragma once
 
-#include <cstdint>
+#include <gbaram_apps/run/AppBase.h>
+
 #include <optional>
 #include <string>
 
@@ -10,13 +11,16 @@ namespace gbaram_apps
 struct LiveAppArgs
 {
 	std::string config_file, out_dir;
-	std::optional<uint64_t> seed;
+	ConfigOverrides overrides;	//!< --seed
 	std::optional<double> duration_s;
-	bool view = false, quiet = false, help = false, version = false;
+	bool view = false, quiet = false;
 };
 
-/** Throws std::invalid_argument with a one-line message on bad usage. */
-LiveAppArgs parseLiveArgs(int argc, const char* const* argv);
-std::string liveUsage();
+/** The --help text besides the options. */
+AppHelp liveHelp();
+
+/** CONFIG.ini, --out, --seed, --view, --duration (not --quiet: the app
+ * base adds it). */
+void addLiveOptions(CLI::App& cli, LiveAppArgs& a);
 
 }  // namespace gbaram_apps

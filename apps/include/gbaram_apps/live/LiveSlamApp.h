@@ -10,8 +10,7 @@
 #include <gbaram_apps/live/LiveStats.h>
 #include <gbaram_apps/live/ScanQueue.h>
 #include <gbaram_apps/io/OutputFolder.h>
-#include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/system/COutputLogger.h>
+#include <gbaram_apps/run/AppBase.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <atomic>
@@ -22,23 +21,22 @@
 
 namespace gbaram_apps
 {
-class LiveSlamApp : public mrpt::system::COutputLogger
+/** initialize() (AppBase) parses the arguments, loads and checks the INI
+ * (also the [LIDAR_SENSOR] section through the driver's own loadConfig)
+ * without connecting. It throws std::runtime_error (one line, naming
+ * file/section/key) on bad input, UsageError on a bad command line. */
+class LiveSlamApp : public AppBase
 {
    public:
 	LiveSlamApp();
 	~LiveSlamApp() override;
 
-	/** Parses arguments, loads and checks the INI (also the [LIDAR_SENSOR]
-	 * section through the driver's own loadConfig) without connecting.
-	 * Throws std::runtime_error (one line, naming file/section/key). Returns
-	 * false after --help / --version. */
-	bool initialize(int argc, const char* const* argv);
 	/** Maps until SIGINT/SIGTERM, requestStop() or --duration; then stops
 	 * the sensor, processes the queued scans, writes the final map folder.
 	 * Returns 0, or 1 when no scan ever arrived (no map written). */
-	int run();
-	/** Same as SIGINT (thread-safe). */
-	void requestStop() { stop_requested_ = true; }
+	int run() override;
+	/** When the driver was stuck at the end, main exits with _Exit. */
+	bool mustExitAtOnce() const override { return !sensorStoppedCleanly(); }
 
 	// ---- results and progress, for tests and callers ----
 	const mrpt_gbaram::CMetricMapBuilderGBARAM& builder() const { return *builder_; }
@@ -53,7 +51,8 @@ class LiveSlamApp : public mrpt::system::COutputLogger
 	bool sensorStoppedCleanly() const { return live_.sensor_stopped_cleanly; }
 
    private:
-	void loadConfig();
+	void addOptions(CLI::App& cli) override;
+	void configure() override;
 	std::string configText() const;
 
 	// ---- run(), in steps ----
@@ -72,14 +71,12 @@ class LiveSlamApp : public mrpt::system::COutputLogger
 	void writeResults(const Session& ss);
 
 	LiveAppArgs args_;
-	mrpt::config::CConfigFileMemory ini_;
 	mrpt_gbaram::TGBARAMParams params_;
 	TLiveOptions opts_;
 	std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> builder_;
 	std::string out_dir_;
 	RunSummary summary_;
 	LiveStats live_;
-	std::atomic<bool> stop_requested_{false};
 	std::chrono::steady_clock::time_point start_;
 	std::atomic<std::size_t> processed_{0}, received_{0};
 };

@@ -3,13 +3,15 @@
  * of it out. A class with initialize(argc, argv) and run(), like SlamApp, so
  * a test can drive the whole app and look at its results.
  *
- * Exit codes: 0 route found; 1 bad input (usage, missing folder or file,
- * malformed X,Y or id: initialize() throws, main prints one line); 2 no
- * route (unreachable goal, a place id not in the map, an empty map: run()
- * prints one line). */
+ * Exit codes: 0 route found; 1 bad input (missing folder or file:
+ * initialize() throws std::runtime_error, main prints one line); 2 bad
+ * command line (unknown option, missing or malformed X,Y or id:
+ * UsageError); 3 no route (unreachable goal, a place id not in the map, an
+ * empty map: run() prints one line). */
 #pragma once
 
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/run/AppBase.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt_gbaram/topology/TopologicalMap.h>
@@ -20,28 +22,22 @@
 
 namespace gbaram_apps
 {
+/** gbaram-plan's exit code when there is no route. */
+constexpr int kExitNoRoute = 3;
+
 /** What the command line asked for. Exactly one of from_xy / from_place is
- * set after a successful parse (same for to), unless help. */
+ * set after a successful initialize() (same for to). */
 struct PlanAppArgs
 {
 	std::string map_dir;
 	std::string out_file;  //!< empty: MAPDIR/route.png
 	std::optional<mrpt::math::TPoint2D> from_xy, to_xy;
 	std::optional<long> from_place, to_place;
-	bool help = false;
 };
-
-/** Parses `gbaram-plan` arguments; throws std::invalid_argument with a
- * one-line message on bad usage (unknown option, missing value, missing
- * MAPDIR / start / goal, both --from and --from-place, malformed X,Y or id). */
-PlanAppArgs parsePlanArgs(int argc, const char* const* argv);
 
 /** Parses "X,Y" (two finite numbers, one comma); throws
  * std::invalid_argument naming `opt` otherwise. */
 mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt);
-
-/** The --help text. */
-std::string planUsage();
 
 /** One end of the route. */
 struct RouteEnd
@@ -58,20 +54,19 @@ mrpt::img::CImage routeImage(
 	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
 	const RouteEnd& to);
 
-class PlanApp
+/** initialize() (AppBase) parses the arguments and loads the hybrid map:
+ * UsageError on a bad command line, std::runtime_error (one line) on bad
+ * input; false after --help / --version. */
+class PlanApp : public AppBase
 {
    public:
-	/** Results go to `out`; the exit-2 message to `err`. */
+	/** Results, --help and --version go to `out`; the no-route message to `err`. */
 	explicit PlanApp(std::ostream& out = std::cout, std::ostream& err = std::cerr);
 
-	/** Parses the arguments and loads the hybrid map. Throws
-	 * std::runtime_error (one line) on bad input. Returns false when there
-	 * is nothing to run (--help), after printing the usage. */
-	bool initialize(int argc, const char* const* argv);
 	/** Snaps, plans, prints and writes the picture; returns the exit code
-	 * (0 found, 2 no route). Throws std::runtime_error if the picture
+	 * (0 found, kExitNoRoute). Throws std::runtime_error if the picture
 	 * cannot be written. */
-	int run();
+	int run() override;
 
 	// ---- results, for tests and for callers ----
 	const PlanAppArgs& args() const { return args_; }
@@ -85,13 +80,14 @@ class PlanApp
 	const std::string& message() const { return message_; }
 
    private:
+	void addOptions(CLI::App& cli) override;
+	void configure() override;
 	/** Fills `end` from a point (snapped) or an id; false + message_ when
 	 * the id is not a place or the map is empty. */
 	bool resolve(
 		const std::optional<mrpt::math::TPoint2D>& xy, const std::optional<long>& id,
 		RouteEnd& end);
 
-	std::ostream& out_;
 	std::ostream& err_;
 	PlanAppArgs args_;
 	HybridMap map_;

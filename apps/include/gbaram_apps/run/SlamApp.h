@@ -5,8 +5,7 @@
 #pragma once
 
 #include <gbaram_apps/io/OutputFolder.h>
-#include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/system/COutputLogger.h>
+#include <gbaram_apps/run/AppBase.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <memory>
@@ -16,61 +15,58 @@
 
 namespace gbaram_apps
 {
+class ScanSource;
+
 /** What the command line asked for. */
 struct SlamAppArgs
 {
 	std::string config_file, dataset, out_dir;
-	std::optional<uint64_t> seed;
-	std::optional<bool> odometry;
-	bool quiet = false, verbose = false, help = false, version = false;
-	std::optional<std::size_t> max_scans;
+	ConfigOverrides overrides;	//!< --seed, --odometry
+	bool quiet = false, verbose = false;
+	std::optional<uint64_t> max_scans;
 };
 
-/** Parses `gbaram-slam` arguments; throws std::invalid_argument with a
- * one-line message on bad usage. */
-SlamAppArgs parseSlamArgs(int argc, const char* const* argv);
-
-/** The --help text. */
-std::string slamUsage();
-
-class SlamApp : public mrpt::system::COutputLogger
+class SlamApp : public AppBase
 {
    public:
 	SlamApp();
 
-	/** Parses arguments and loads the INI. Throws std::runtime_error (one
-	 * line, naming the file/key) on bad input. Returns false when there is
-	 * nothing to run (--help, --version), after printing. */
-	bool initialize(int argc, const char* const* argv);
 	/** Runs the whole log and writes the map folder; returns the exit code
-	 * (0 ok, 130 interrupted by SIGINT/SIGTERM — outputs still written). */
-	int run();
+	 * (0 ok, 130 interrupted by SIGINT/SIGTERM — outputs still written).
+	 * Throws std::runtime_error on bad input. */
+	int run() override;
 
 	// ---- results, for tests and for callers ----
 	const mrpt_gbaram::CMetricMapBuilderGBARAM& builder() const { return *builder_; }
 	const RunSummary& summary() const { return summary_; }
 	const std::string& outDir() const { return out_dir_; }
 	const std::vector<std::string>& writtenFiles() const { return written_; }
-	const std::vector<std::string>& configWarnings() const { return config_warnings_; }
 	const SlamAppArgs& args() const { return args_; }
 
    private:
-	void loadConfig();
+	/** The per-scan times and the data's first and last time stamp. */
+	struct ScanTimes
+	{
+		std::vector<double> ms;
+		double first = 0, last = 0;
+	};
+
+	void addOptions(CLI::App& cli) override;
+	void configure() override;
+	/** Feeds the scans to the builder until the end, --max-scans or a stop
+	 * request (SIGINT/SIGTERM caught meanwhile). */
+	ScanTimes processScans(ScanSource& source);
+	/** The INI actually used, every key. */
+	std::string usedConfig() const;
 
 	SlamAppArgs args_;
-	mrpt::config::CConfigFileMemory ini_;
 	mrpt_gbaram::TGBARAMParams params_;
 	std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> builder_;
 	std::string dataset_, out_dir_;
 	std::size_t rawlog_offset_ = 0;
 	std::size_t max_scans_ = 0;
 	RunSummary summary_;
-	std::vector<std::string> written_, config_warnings_;
+	std::vector<std::string> written_;
 };
-
-/** Known keys of [MappingApplication]: used by this app, or icp-slam keys
- * accepted and ignored. Anything else is warned about. */
-std::vector<std::string> warnUnknownKeys(
-	const mrpt::config::CConfigFileBase& ini, const std::string& iniName);
 
 }  // namespace gbaram_apps

@@ -3,6 +3,7 @@
  * laser. Serves a log or the built-in simulated room; faults on a schedule. */
 #pragma once
 
+#include <gbaram_apps/run/AppBase.h>
 #include <gbaram_scip/ScanFeed.h>
 #include <gbaram_scip/ScipEmulator.h>
 
@@ -22,22 +23,28 @@ struct ScheduledFault
 /** "T:kind:value", e.g. "10:disconnect:3". Throws std::invalid_argument. */
 ScheduledFault parseScheduledFault(const std::string& s);
 
-class EmulatorApp
+/** initialize() (AppBase) parses the arguments and loads or simulates the
+ * scans: UsageError on a bad command line, std::runtime_error (one line)
+ * on bad input; false after --help / --version. */
+class EmulatorApp : public gbaram_apps::AppBase
 {
    public:
-	/** Returns false after --help. Throws std::runtime_error (one line) on
-	 * bad arguments or input. */
-	bool initialize(int argc, const char* const* argv);
+	EmulatorApp();
 	/** Serves until SIGINT/SIGTERM, --duration, or the end of the scans
-	 * (no --loop). Returns the exit code. */
-	int run();
-	static std::string usage();
+	 * (no --loop). Returns 0. */
+	int run() override;
 
    private:
+	void addOptions(CLI::App& cli) override;
+	void configure() override;
+
 	EmulatorOptions opts_;
 	ScipScanList scans_;
-	std::string source_;
+	std::string source_, rawlog_;
+	unsigned laps_ = 3;
+	double speed_ = 0.5;
 	double duration_s_ = 0;
+	std::vector<std::string> fault_texts_;	//!< --fault, as given
 	std::vector<ScheduledFault> faults_;
 };
 

@@ -1,0 +1,31 @@
+/* gbaram_apps — the figures of one run, as written to summary.json. */
+#pragma once
+
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gbaram_apps
+{
+struct RunSummary
+{
+	std::string version, input, config_file;
+	std::size_t scans = 0;	//!< laser scans read from the input
+	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
+	std::size_t keyframes = 0;
+	std::size_t nodes = 0, edges = 0;  //!< places and links of the topological map
+	double data_duration_s = 0, wall_s = 0, realtime_factor = 0;
+	double scan_ms_median = 0, scan_ms_p95 = 0;
+	uint64_t seed = 0;
+	bool odometry = false, truncated = false, interrupted = false;
+	mrpt_gbaram::BeamCounts beams;
+	std::vector<std::string> warnings;
+
+	/** summary.json: one `"key": value` per line (nlohmann::json, indent
+	 * 2), keys in a fixed order, the durations to 6 significant digits. */
+	std::string toJson() const;
+};
+
+}  // namespace gbaram_apps

@@ -1,0 +1,78 @@
+#include <gbaram_apps/run/Percentile.h>
+#include <gbaram_apps/run/RunReport.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt_gbaram/version.h>
+
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+namespace gbaram_apps
+{
+namespace
+{
+/** printf into a string of any length. */
+__attribute__((format(printf, 1, 2))) std::string strprintf(const char* fmt, ...)
+{
+	va_list a, b;
+	va_start(a, fmt);
+	va_copy(b, a);
+	const int n = std::vsnprintf(nullptr, 0, fmt, a);
+	va_end(a);
+	std::vector<char> buf(static_cast<std::size_t>(n > 0 ? n : 0) + 1);
+	std::vsnprintf(buf.data(), buf.size(), fmt, b);
+	va_end(b);
+	return buf.data();
+}
+}  // namespace
+
+RunSummary summarizeRun(
+	const mrpt_gbaram::CMetricMapBuilderGBARAM& builder, const std::vector<double>& scanMs,
+	double dataDurationS, double wallS)
+{
+	RunSummary s;
+	s.version = MRPT_GBARAM_VERSION;
+	s.scans = scanMs.size();
+	s.scans_matched = builder.trajectory().size() - builder.scansSkipped();
+	s.scans_skipped = builder.scansSkipped();
+	s.recoveries = builder.recoveries();
+	s.keyframes = builder.keyframes().size();
+	s.nodes = builder.places().topology().numPlaces();
+	s.edges = builder.places().topology().numEdges();
+	s.data_duration_s = dataDurationS;
+	s.wall_s = wallS;
+	s.realtime_factor = wallS > 0 ? dataDurationS / wallS : 0;
+	s.scan_ms_median = percentile(scanMs, 0.5);
+	s.scan_ms_p95 = percentile(scanMs, 0.95);
+	s.seed = builder.params().builder.seed;
+	s.odometry = builder.params().builder.use_odometry;
+	s.beams = builder.beamCounts();
+	return s;
+}
+
+std::string slamSummaryText(
+	const std::string& app, const RunSummary& s, const mrpt::math::TPose2D& p,
+	const std::string& outDir)
+{
+	namespace fs = std::filesystem;
+	return strprintf(
+		"%s %s: %zu scans of %s\n"
+		"  data %.1f s, processed in %.1f s: %.1fx real time; per scan %.2f ms median, "
+		"%.2f ms p95\n"
+		"  matched %zu, skipped %zu (too few beams), wide searches %zu, keyframes %zu\n"
+		"  topological map: %zu places, %zu links\n"
+		"  beams dropped: %zu invalid, %zu NaN/inf, %zu <= 0, %zu max range\n"
+		"  final pose: x=%.3f y=%.3f theta=%.2f deg; odometry %s; seed %llu%s%s\n"
+		"  map folder: %s\n  grid picture: %s\n  hybrid map picture: %s\n",
+		app.c_str(), s.version.c_str(), s.scans, s.input.c_str(), s.data_duration_s, s.wall_s,
+		s.realtime_factor, s.scan_ms_median, s.scan_ms_p95, s.scans_matched, s.scans_skipped,
+		s.recoveries, s.keyframes, s.nodes, s.edges, s.beams.invalid_flag, s.beams.non_finite,
+		s.beams.non_positive, s.beams.max_range, p.x, p.y, mrpt::RAD2DEG(p.phi),
+		s.odometry ? "on" : "off", static_cast<unsigned long long>(s.seed),
+		s.truncated ? "; INPUT TRUNCATED" : "", s.interrupted ? "; INTERRUPTED" : "",
+		outDir.c_str(), (fs::path(outDir) / "grid.png").c_str(),
+		(fs::path(outDir) / "hybrid.png").c_str());
+}
+
+}  // namespace gbaram_apps
