@@ -317,7 +317,8 @@ TEST_P(LiveFault, ReportedAndMappingContinues)
 	LiveRun r;
 	std::chrono::steady_clock::time_point injected;
 	double injectedStamp = 0;
-	runLive(r, emu, {ini, "--out", out.string(), "--seed", "2", "--quiet", "--view"}, [&] {
+	// (the --opt=value form of the options)
+	runLive(r, emu, {ini, "--out=" + out.string(), "--seed=2", "--quiet", "--view"}, [&] {
 		ASSERT_TRUE(gbaram_test::waitFor([&] { return emu.nextIndex() >= 100; }, 20s));
 		injected = std::chrono::steady_clock::now();
 		injectedStamp = mrpt::Clock::toDouble(mrpt::Clock::now());

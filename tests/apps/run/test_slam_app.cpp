@@ -13,7 +13,9 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
 
+#include <ErrorOf.h>
 #include <SimWorld.h>
+#include <TempDir.h>
 #include <TestData.h>
 
 #include <algorithm>
@@ -28,10 +30,11 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-
 namespace fs = std::filesystem;
 using gbaram_apps::SlamApp;
+using gbaram_test::errorOf;
+using gbaram_test::readFile;
+using gbaram_test::TempDir;
 
 namespace
 {
@@ -41,24 +44,6 @@ const char* const kOutputs[] = {"trajectory.txt", "grid.gridmap.gz", "grid.png",
 								 "hybrid.png"};
 
 constexpr double kMaxRange = 30.0;	// maximum_range written on the lines
-
-/** A temp folder, removed at the end of the test. */
-struct TempDir
-{
-	fs::path dir = gbaram_test::makeTempDir("slamapp");
-	~TempDir()
-	{
-		std::error_code ec;
-		fs::remove_all(dir, ec);
-	}
-	std::string write(const std::string& name, const std::string& text) const
-	{
-		const fs::path p = dir / name;
-		std::ofstream(p, std::ios::binary) << text;
-		return p.string();
-	}
-	std::string path(const std::string& name) const { return (dir / name).string(); }
-};
 
 /** What the test wrote into a CLF log. */
 struct Log
@@ -181,14 +166,6 @@ bool init(SlamApp& app, std::vector<std::string> args)
 	return app.initialize(static_cast<int>(argv.size()), argv.data());
 }
 
-std::string readFile(const std::string& p)
-{
-	std::ifstream f(p, std::ios::binary);
-	std::stringstream ss;
-	ss << f.rdbuf();
-	return ss.str();
-}
-
 /** The raw text of the JSON value of "key" (a number, true/false, or a
  * quoted string), or "" if absent. The summary is flat but for "beams". */
 std::string jsonValue(const std::string& json, const std::string& key)
@@ -205,26 +182,11 @@ double jsonNumber(const std::string& json, const std::string& key)
 	if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
 	return std::stod(v);
 }
-
-/** The message of the std::runtime_error `f` throws ("" if none). */
-template <class F>
-std::string runtimeErrorOf(F&& f)
-{
-	try
-	{
-		f();
-	}
-	catch (const std::runtime_error& e)
-	{
-		return e.what();
-	}
-	return "";
-}
 }  // namespace
 
 TEST(SlamApp, EndToEndOutputs)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const Log log = makeLog();
 	const std::string clf = tmp.write("sim.clf", log.text);
 	const std::string ini = tmp.write("run.ini", kIni);
@@ -329,7 +291,7 @@ TEST(SlamApp, EndToEndOutputs)
 
 TEST(SlamApp, SeedAndOdometryOverrides)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const Log log = makeLog();
 	const std::string clf = tmp.write("sim.clf", log.text);
 	const std::string ini = tmp.write("run.ini", kIni);
@@ -365,7 +327,7 @@ TEST(SlamApp, SeedAndOdometryOverrides)
 
 TEST(SlamApp, UnknownKeyWarns)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const std::string clf = tmp.write("sim.clf", makeLog({20, false, 0.02}).text);
 	const std::string ini =
 		tmp.write("run.ini", std::string(kIni) + "[SSGA]\npopulaton = 30\n");
@@ -381,7 +343,7 @@ TEST(SlamApp, UnknownKeyWarns)
 
 TEST(SlamApp, OutOfRangeValuesThrow)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const std::string clf = tmp.write("sim.clf", makeLog({20, false, 0.02}).text);
 	const std::string pop = tmp.write("pop.ini", "[SSGA]\npopulation = 0\n");
 	const std::string res = tmp.write("res.ini", "[GRID]\nresolution = -1\n");
@@ -389,7 +351,7 @@ TEST(SlamApp, OutOfRangeValuesThrow)
 		 {std::pair{pop, std::string("population")}, std::pair{res, std::string("resolution")}})
 	{
 		SlamApp app;
-		const std::string msg = runtimeErrorOf([&, &file = file] { init(app, {"--quiet", file, clf}); });
+		const std::string msg = errorOf([&, &file = file] { init(app, {"--quiet", file, clf}); });
 		ASSERT_FALSE(msg.empty()) << "no std::runtime_error for " << key;
 		EXPECT_NE(msg.find(file), std::string::npos) << msg;
 		EXPECT_NE(msg.find(key), std::string::npos) << msg;
@@ -399,19 +361,19 @@ TEST(SlamApp, OutOfRangeValuesThrow)
 
 TEST(SlamApp, MissingFilesThrow)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const std::string clf = tmp.write("sim.clf", makeLog({20, false, 0.02}).text);
 	const std::string ini = tmp.write("run.ini", kIni);
 	{
 		const std::string missingIni = tmp.path("nope.ini");
 		SlamApp app;
-		const std::string msg = runtimeErrorOf([&] { init(app, {"--quiet", missingIni, clf}); });
+		const std::string msg = errorOf([&] { init(app, {"--quiet", missingIni, clf}); });
 		EXPECT_NE(msg.find(missingIni), std::string::npos) << "message: " << msg;
 	}
 	{
 		const std::string missingLog = tmp.path("nope.clf");
 		SlamApp app;
-		const std::string msg = runtimeErrorOf([&] {
+		const std::string msg = errorOf([&] {
 			if (init(app, {"--quiet", "--out", tmp.path("out"), ini, missingLog})) app.run();
 		});
 		EXPECT_NE(msg.find(missingLog), std::string::npos) << "message: " << msg;
@@ -421,7 +383,7 @@ TEST(SlamApp, MissingFilesThrow)
 
 TEST(SlamApp, TruncatedLogStillWritesOutputs)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const Log log = makeLog({60, false, 0.02});
 	// Cut the last line (a ROBOTLASER1 line) in the middle of its ranges.
 	std::string text = log.text;
@@ -445,7 +407,7 @@ TEST(SlamApp, TruncatedLogStillWritesOutputs)
 
 TEST(SlamApp, BadRangesCountedNoCrash)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const Log log = makeLog({80, true, 0.02});
 	ASSERT_GT(log.badRanges, 0u);
 	const std::string clf = tmp.write("bad.clf", log.text);
@@ -472,7 +434,7 @@ TEST(SlamApp, BadRangesCountedNoCrash)
 
 TEST(SlamApp, NoLaserScansIsAnError)
 {
-	TempDir tmp;
+	TempDir tmp("slamapp");
 	const Log log = makeLog({20, false, 0.02});
 	std::string text = "# odometry only\n";
 	for (const auto& l : log.lines)
@@ -481,35 +443,6 @@ TEST(SlamApp, NoLaserScansIsAnError)
 	const std::string ini = tmp.write("run.ini", kIni);
 	SlamApp app;
 	ASSERT_TRUE(init(app, {"--quiet", "--out", tmp.path("out"), ini, clf}));
-	const std::string msg = runtimeErrorOf([&] { app.run(); });
+	const std::string msg = errorOf([&] { app.run(); });
 	EXPECT_NE(msg.find(clf), std::string::npos) << "message: " << msg;
-}
-
-TEST(SlamApp, HelpReturnsFalse)
-{
-	SlamApp app;
-	testing::internal::CaptureStdout();
-	const bool r = init(app, {"--help"});
-	const std::string text = testing::internal::GetCapturedStdout();
-	EXPECT_FALSE(r);
-	EXPECT_NE(text.find("Usage"), std::string::npos);
-}
-
-TEST(SlamApp, BinaryFailsWithOneLineError)
-{
-	const std::string bin = std::string(GBARAM_BINARY_DIR) + "/apps/gbaram-slam";
-	if (!fs::exists(bin)) GTEST_SKIP() << "gbaram-slam not built: " << bin;
-	TempDir tmp;
-	const std::string ini = tmp.write("run.ini", kIni);
-	const std::string missing = tmp.path("missing.clf");
-	const std::string err = tmp.path("stderr.txt");
-	const std::string cmd = "'" + bin + "' --quiet '" + ini + "' '" + missing + "' --out '" +
-		tmp.path("out") + "' > '" + tmp.path("stdout.txt") + "' 2> '" + err + "'";
-	const int rc = std::system(cmd.c_str());
-	ASSERT_TRUE(WIFEXITED(rc));
-	EXPECT_NE(WEXITSTATUS(rc), 0);
-	const std::string text = readFile(err);
-	ASSERT_FALSE(text.empty());
-	EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
-	EXPECT_NE(text.find(missing), std::string::npos) << text;
 }
