@@ -165,7 +165,7 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 	o << "\n## Every run\n\n" << kHeader;
 	for (const auto& r : rows) o << mdRow(r, find(rows, r.log, "icp-slam", true, icp));
 
-	o << "\n## Published figures (translational error, m; DESIGN.md §6)\n\n"
+	o << "\n## Published figures (translational error, m; docs/DESIGN.md §6)\n\n"
 	  << "| log | scan matching | GMapping | graph mapping | Cartographer |\n"
 		 "|---|---|---|---|---|\n";
 	for (const auto& log : logs)

@@ -3,7 +3,7 @@
  * The paper's map_0(x, y) is 1 occupied, 0.5 partially occupied, 0 unknown,
  * -1 empty. MRPT's COccupancyGridMap2D stores the probability that a cell is
  * FREE (1 free, 0.5 unknown, 0 occupied). A paper value v is stored as
- * cell = (1 - v) / 2 and read back as v = 1 - 2 * cell (DESIGN.md §3), so the
+ * cell = (1 - v) / 2 and read back as v = 1 - 2 * cell (docs/DESIGN.md §3), so the
  * paper grid is an ordinary MRPT grid any MRPT tool opens. */
 #pragma once
 

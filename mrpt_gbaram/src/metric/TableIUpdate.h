@@ -10,7 +10,7 @@
 
 namespace mrpt_gbaram
 {
-/** Table I, as read in DESIGN.md §3. A sample before the endpoint (j < L)
+/** Table I, as read in docs/DESIGN.md §3. A sample before the endpoint (j < L)
  * turns unknown into empty and occupied into partially occupied; the
  * endpoint (j = L) turns unknown into occupied and empty into partially
  * occupied; every other case keeps its value. */

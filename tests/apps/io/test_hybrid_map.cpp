@@ -1,4 +1,4 @@
-// The hybrid map on disk (DESIGN.md §3): save/load round trip of what the
+// The hybrid map on disk (docs/DESIGN.md §3): save/load round trip of what the
 // builder makes on the simulated corridor loop and of a small hand-made map,
 // the map folder of a run, and load errors that name the file and line.
 // Route planning on it: tests/apps/plan/test_route_planning.cpp.

@@ -52,7 +52,7 @@ struct BenchContext
  * the first ICP-SLAM configuration with odometry on, for the same log. */
 std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext& ctx);
 
-/** The published translational errors (DESIGN.md §6) for a log named
+/** The published translational errors (docs/DESIGN.md §6) for a log named
  * intel, aces or fr079: scan matching, GMapping, graph mapping,
  * Cartographer; empty for other logs. */
 std::vector<double> publishedErrors(const std::string& log);

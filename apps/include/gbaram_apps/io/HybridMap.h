@@ -1,4 +1,4 @@
-/* gbaram_apps — the hybrid metric-topological map on disk (DESIGN.md §3
+/* gbaram_apps — the hybrid metric-topological map on disk (docs/DESIGN.md §3
  * "Hybrid map on disk"): the occupancy grid, the topological map, and the
  * trajectory with the place that won each scan.
  *

@@ -1,5 +1,5 @@
 /* mrpt_gbaram — a laser scan prepared for the hot loops: the valid beam
- * endpoints in the robot frame, computed once per scan (DESIGN.md §3, eq. 6:
+ * endpoints in the robot frame, computed once per scan (docs/DESIGN.md §3, eq. 6:
  * "precompute beam endpoints in the sensor frame"). */
 #pragma once
 

@@ -1,5 +1,5 @@
 /* mrpt_gbaram — the topological half of the hybrid map (paper §II.B,
- * Algorithm 2; DESIGN.md §3 "Topological map").
+ * Algorithm 2; docs/DESIGN.md §3 "Topological map").
  *
  * A place is a node learnt by the Bayesian ARAM: its channel Gaussians, its
  * count N, its prior, the pose it stands for and when it was first and last
