@@ -19,7 +19,8 @@ ground_truth, sensor_label; per configuration [GBARAM_<name>] config and
 [ICP_<name>] config. See config/bench-radish.ini.
 Writes into DIR (atomically, the tables after every run): results.csv,
 results.md, <log>-trajectories.png, <log>-error.png, and each run's
-trajectory.txt, run.ini and grid.gridmap.gz in runs/<log>_<method>_<config>_odo-<on|off>/.
+trajectory.txt, run.ini and grid.gridmap.gz in
+runs/<log>_<method>_<config>_odo-<on|off>/.
 Exit code: 0 every run finished, 1 bad suite or a run failed (its row says
 why), 2 bad command line, 130 interrupted (the tables hold the runs done).
 
