@@ -31,14 +31,7 @@ no scan ever arrived, 2 bad command line.)";
 
 void addLiveOptions(CLI::App& cli, LiveAppArgs& a)
 {
-	cli.add_option("CONFIG.ini", a.config_file, "the configuration (INI file, sections below)")
-		->required()
-		->type_name("");
-	addTextOption(
-		cli, "--out", a.out_dir, "DIR",
-		"output folder (default: [MappingApplication] logOutput_dir,\n"
-		"else ./gbaram_live_out)");
-	addUnsignedOption(cli, "--seed", a.overrides.seed, "random seed (overrides [GBARAM] seed)");
+	addConfigOptions(cli, a.config_file, a.out_dir, a.overrides, "gbaram_live_out");
 	cli.add_flag("--view", a.view, "live 2D view of the map (off, with a note, without a\n"
 		"display)");
 	addPositiveOption(

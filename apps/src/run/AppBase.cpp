@@ -114,6 +114,21 @@ std::vector<std::string> warnUnknownKeys(
 	return warnings;
 }
 
+void addConfigOptions(
+	CLI::App& cli, std::string& configFile, std::string& outDir, ConfigOverrides& o,
+	const std::string& outFallback)
+{
+	cli.add_option("CONFIG.ini", configFile, "the configuration (INI file, sections below)")
+		->required()
+		->type_name("");
+	addTextOption(
+		cli, "--out", outDir, "DIR",
+		"output folder (default: [MappingApplication] logOutput_dir,\n"
+		"else ./" + outFallback + ")");
+	addUnsignedOption(
+		cli, "--seed", o.seed, "random seed (overrides [GBARAM] seed): same seed, same map");
+}
+
 AppBase::AppBase(const std::string& name, AppHelp help, std::ostream& out)
 	: mrpt::system::COutputLogger(name), out_(out), name_(name), help_(std::move(help))
 {

@@ -46,21 +46,12 @@ SlamApp::SlamApp() : AppBase("gbaram-slam", slamHelp()) {}
 void SlamApp::addOptions(CLI::App& cli)
 {
 	auto& a = args_;
-	cli.add_option("CONFIG.ini", a.config_file, "the configuration (INI file, sections below)")
-		->required()
-		->type_name("");
+	addConfigOptions(cli, a.config_file, a.out_dir, a.overrides, "gbaram_out");
 	cli.add_option(
 		   "DATASET", a.dataset,
 		   ".rawlog (either MRPT format), .clf or .clf.gz (CARMEN);\n"
 		   "overrides [MappingApplication] rawlog_file")
 		->type_name("");
-	addTextOption(
-		cli, "--out", a.out_dir, "DIR",
-		"output folder (default: [MappingApplication] logOutput_dir,\n"
-		"else ./gbaram_out)");
-	addUnsignedOption(
-		cli, "--seed", a.overrides.seed,
-		"random seed (overrides [GBARAM] seed): same seed, same map");
 	addOnOffOption(
 		cli, "--odometry", a.overrides.odometry,
 		"use the log's odometry as motion prior (default: [GBARAM]\n"

@@ -71,6 +71,13 @@ struct ConfigOverrides
 	std::optional<bool> odometry;
 };
 
+/** What the SLAM apps share on their command line: the CONFIG.ini
+ * argument, --out DIR (default: [MappingApplication] logOutput_dir, else
+ * `outFallback`) and --seed N (into `o.seed`). */
+void addConfigOptions(
+	CLI::App& cli, std::string& configFile, std::string& outDir, ConfigOverrides& o,
+	const std::string& outFallback);
+
 class AppBase : public mrpt::system::COutputLogger
 {
    public:
