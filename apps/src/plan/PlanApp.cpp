@@ -77,9 +77,9 @@ AppHelp planHelp()
 topology.graphml and trajectory.txt. Prints the snapped places and their
 distances, the place sequence and the route length (sum of the link
 lengths), and writes the picture of the route.
-Exit code: 0 route found; 1 bad input (missing folder or file); 2 bad
-command line (unknown option, malformed X,Y or id); 3 no route (goal
-unreachable, no such place id).)";
+Exit code: 0 route found; 1 bad input (missing folder or file) or no
+route (goal unreachable, no such place id); 2 bad command line (unknown
+option, malformed X,Y or id).)";
 	return h;
 }
 }  // namespace

@@ -358,11 +358,11 @@ TEST(PlanApp, BinaryExitCodes)
 	EXPECT_NE(out.find("route: 0 1 2"), std::string::npos) << out;
 	EXPECT_TRUE(fs::is_regular_file(d + "/route.png"));
 
-	EXPECT_EQ(runBin("'" + d + "' --from-place=0 --to-place=3", out, err), 3);
+	EXPECT_EQ(runBin("'" + d + "' --from-place=0 --to-place=3", out, err), 1);
 	EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 	EXPECT_NE(err.find("not connected"), std::string::npos) << err;
 
-	EXPECT_EQ(runBin("'" + d + "' --from-place 0 --to-place 9", out, err), 3);
+	EXPECT_EQ(runBin("'" + d + "' --from-place 0 --to-place 9", out, err), 1);
 	EXPECT_NE(err.find("no place 9"), std::string::npos) << err;
 
 	EXPECT_EQ(runBin("'" + d + "' --from 1x2 --to 0,0", out, err), 2);

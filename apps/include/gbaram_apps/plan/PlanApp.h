@@ -6,7 +6,7 @@
  * Exit codes: 0 route found; 1 bad input (missing folder or file:
  * initialize() throws std::runtime_error, main prints one line); 2 bad
  * command line (unknown option, missing or malformed X,Y or id:
- * UsageError); 3 no route (unreachable goal, a place id not in the map, an
+ * UsageError); 1 also for no route (unreachable goal, a place id not in the map, an
  * empty map: run() prints one line). */
 #pragma once
 
@@ -23,7 +23,7 @@
 namespace gbaram_apps
 {
 /** gbaram-plan's exit code when there is no route. */
-constexpr int kExitNoRoute = 3;
+constexpr int kExitNoRoute = 1;
 
 /** What the command line asked for. Exactly one of from_xy / from_place is
  * set after a successful initialize() (same for to). */

@@ -28,7 +28,7 @@ class App;
 
 namespace gbaram_apps
 {
-/** The exit codes of every app (gbaram-plan adds 3: no route). */
+/** The exit codes of every app (gbaram-plan: no route is 1). */
 enum ExitCode : int
 {
 	kExitOk = 0,  //!< done
