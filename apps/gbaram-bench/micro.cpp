@@ -60,7 +60,10 @@ const Fixture& fixture()
 
 // Beams (scan shape): 180 over 180 deg (Radish SICK), 361, 1081 over 270
 // deg (Hokuyo UTM-30LX).
-double apertureFor(std::size_t beams) { return beams == 1081 ? 4.712389 : 3.141593; }
+double apertureFor(std::size_t beams)
+{
+	return beams == 1081 ? 4.712389 : 3.141593;
+}
 }  // namespace
 
 /** Eq. 6 on the match field: beams scored per second. */

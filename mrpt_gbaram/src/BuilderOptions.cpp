@@ -18,14 +18,12 @@ void TBuilderOptions::loadFromConfigFile(
 	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
 	cv_max_turn_rate = mrpt::DEG2RAD(
 		c.read_double(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
-	insertion_lin_distance =
-		c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
-	insertion_ang_distance = mrpt::DEG2RAD(c.read_double(
-		s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
-	keyframe_lin_distance =
-		c.read_double(s, "keyframe_lin_distance", keyframe_lin_distance);
-	keyframe_ang_distance = mrpt::DEG2RAD(c.read_double(
-		s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
+	insertion_lin_distance = c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
+	insertion_ang_distance = mrpt::DEG2RAD(
+		c.read_double(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
+	keyframe_lin_distance = c.read_double(s, "keyframe_lin_distance", keyframe_lin_distance);
+	keyframe_ang_distance = mrpt::DEG2RAD(
+		c.read_double(s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
 	min_valid_beams = c.read_uint64_t(s, "min_valid_beams", min_valid_beams);
 	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
 	max_insert_score = c.read_double(s, "max_insert_score", max_insert_score);
@@ -39,39 +37,47 @@ void TBuilderOptions::loadFromConfigFile(
 	validate();
 }
 
-void TBuilderOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
-	c.write(s, "use_odometry", use_odometry, np, vp,
-			"Use odometry as motion prior when present (default off)");
-	c.write(s, "cv_damping", cv_damping, np, vp,
-			"Constant-velocity prior: fraction of the last step [0,1]");
-	c.write(s, "cv_max_dt", cv_max_dt, np, vp,
-			"Constant-velocity prior: longest gap extrapolated [s]");
-	c.write(s, "seed_zero_motion", seed_zero_motion, np, vp,
-			"Also seed the SSGA with the last pose (robot stopped)");
-	c.write(s, "cv_max_speed", cv_max_speed, np, vp,
-			"Constant-velocity prior: speed cap [m/s]");
-	c.write(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
-			"Constant-velocity prior: turn rate cap [deg/s]");
-	c.write(s, "insertion_lin_distance", insertion_lin_distance, np, vp,
-			"Insert into the grid after moving this far [m]");
-	c.write(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance),
-			np, vp, "... or turning this much [deg]");
-	c.write(s, "keyframe_lin_distance", keyframe_lin_distance, np, vp,
-			"New CSimpleMap keyframe after moving this far [m]");
-	c.write(s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance),
-			np, vp, "... or turning this much [deg]");
-	c.write(s, "min_valid_beams", min_valid_beams, np, vp,
-			"Scans with fewer valid beams are skipped");
-	c.write(s, "min_insert_score", min_insert_score, np, vp,
-			"Matches scoring below this (fitness/beams) are not inserted");
-	c.write(s, "max_insert_score", max_insert_score, np, vp,
-			"Matches scoring at/above this are not inserted: nothing new (1: off)");
-	c.write(s, "sensor_label", sensor_label, np, vp,
-			"Laser sensor label (empty: first 2D scan seen)");
+	c.write(
+		s, "use_odometry", use_odometry, np, vp,
+		"Use odometry as motion prior when present (default off)");
+	c.write(
+		s, "cv_damping", cv_damping, np, vp,
+		"Constant-velocity prior: fraction of the last step [0,1]");
+	c.write(
+		s, "cv_max_dt", cv_max_dt, np, vp, "Constant-velocity prior: longest gap extrapolated [s]");
+	c.write(
+		s, "seed_zero_motion", seed_zero_motion, np, vp,
+		"Also seed the SSGA with the last pose (robot stopped)");
+	c.write(s, "cv_max_speed", cv_max_speed, np, vp, "Constant-velocity prior: speed cap [m/s]");
+	c.write(
+		s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
+		"Constant-velocity prior: turn rate cap [deg/s]");
+	c.write(
+		s, "insertion_lin_distance", insertion_lin_distance, np, vp,
+		"Insert into the grid after moving this far [m]");
+	c.write(
+		s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance), np, vp,
+		"... or turning this much [deg]");
+	c.write(
+		s, "keyframe_lin_distance", keyframe_lin_distance, np, vp,
+		"New CSimpleMap keyframe after moving this far [m]");
+	c.write(
+		s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance), np, vp,
+		"... or turning this much [deg]");
+	c.write(
+		s, "min_valid_beams", min_valid_beams, np, vp, "Scans with fewer valid beams are skipped");
+	c.write(
+		s, "min_insert_score", min_insert_score, np, vp,
+		"Matches scoring below this (fitness/beams) are not inserted");
+	c.write(
+		s, "max_insert_score", max_insert_score, np, vp,
+		"Matches scoring at/above this are not inserted: nothing new (1: off)");
+	c.write(
+		s, "sensor_label", sensor_label, np, vp, "Laser sensor label (empty: first 2D scan seen)");
 	c.write(s, "seed", seed, np, vp, "Random seed: same seed, same map");
 }
 
@@ -85,11 +91,9 @@ void TBuilderOptions::validate() const
 	if (!(cv_max_speed > 0)) bad("cv_max_speed", "must be > 0");
 	if (!(cv_max_turn_rate > 0)) bad("cv_max_turn_rate_deg", "must be > 0");
 	if (!(insertion_lin_distance >= 0)) bad("insertion_lin_distance", "must be >= 0");
-	if (!(insertion_ang_distance >= 0))
-		bad("insertion_ang_distance_deg", "must be >= 0");
+	if (!(insertion_ang_distance >= 0)) bad("insertion_ang_distance_deg", "must be >= 0");
 	if (!(keyframe_lin_distance >= 0)) bad("keyframe_lin_distance", "must be >= 0");
-	if (!(keyframe_ang_distance >= 0))
-		bad("keyframe_ang_distance_deg", "must be >= 0");
+	if (!(keyframe_ang_distance >= 0)) bad("keyframe_ang_distance_deg", "must be >= 0");
 	if (!(min_insert_score >= 0 && min_insert_score <= 1))
 		bad("min_insert_score", "must be in [0, 1]");
 	if (!(max_insert_score > min_insert_score && max_insert_score <= 1))

@@ -20,10 +20,7 @@
 namespace mrpt_gbaram
 {
 // ---------------------------------------------------------------- builder
-CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM()
-	: CMetricMapBuilderGBARAM(TGBARAMParams())
-{
-}
+CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM() : CMetricMapBuilderGBARAM(TGBARAMParams()) {}
 
 CMetricMapBuilderGBARAM::CMetricMapBuilderGBARAM(const TGBARAMParams& p)
 {
@@ -40,8 +37,8 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	loop_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
 	places_.setOptions(p.topology, p.aram);
 	prior_.configure(
-		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt,
-		p.builder.cv_max_speed, p.builder.cv_max_turn_rate);
+		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt, p.builder.cv_max_speed,
+		p.builder.cv_max_turn_rate);
 	initialize();
 }
 
@@ -177,8 +174,8 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	// robot stops or turns back.
 	if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
 		seeds.push_back(prior_.lastPose());
-	const MatchResult m =
-		matcher_.match(mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
+	const MatchResult m = matcher_.match(
+		mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
 	pose_ = m.pose;
 	cov_ = m.cov;
 	if (m.recovered) recoveries_++;
@@ -196,10 +193,8 @@ bool CMetricMapBuilderGBARAM::insertIfMoved(
 			params_.builder.insertion_lin_distance ||
 		std::abs(mrpt::math::wrapToPi(pose_.phi - last_insert_->phi)) >=
 			params_.builder.insertion_ang_distance;
-	if (!(options.enableMapUpdating && movedEnough &&
-		  score >= params_.builder.min_insert_score &&
-		  (score < params_.builder.max_insert_score ||
-		   params_.builder.max_insert_score >= 1.0)))
+	if (!(options.enableMapUpdating && movedEnough && score >= params_.builder.min_insert_score &&
+		  (score < params_.builder.max_insert_score || params_.builder.max_insert_score >= 1.0)))
 		return false;
 	mapper_.insert(scan, beams, pose_);
 	last_insert_ = pose_;
@@ -226,8 +221,7 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 	if (last_keyframe_ &&
 		std::hypot(pose_.x - last_keyframe_->x, pose_.y - last_keyframe_->y) <
 			b.keyframe_lin_distance &&
-		std::abs(mrpt::math::wrapToPi(pose_.phi - last_keyframe_->phi)) <
-			b.keyframe_ang_distance)
+		std::abs(mrpt::math::wrapToPi(pose_.phi - last_keyframe_->phi)) < b.keyframe_ang_distance)
 		return false;
 	Keyframe kf;
 	kf.t = t;
@@ -240,8 +234,8 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 	const auto r = loop_.addKeyframe(kfs_, rng_);
 	if (r.tried)
 		MRPT_LOG_DEBUG_FMT(
-			"keyframe %zu: loop candidate %zu score %.3f%s", kfs_.size() - 1, r.candidate,
-			r.score, r.closed ? " -> closed" : "");
+			"keyframe %zu: loop candidate %zu score %.3f%s", kfs_.size() - 1, r.candidate, r.score,
+			r.closed ? " -> closed" : "");
 	if (!r.closed) return false;
 	// The optimizer moved the keyframes: the robot moves with the newest.
 	const auto before = pose_;
@@ -252,8 +246,7 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 	if (r.max_correction >= params_.loop.rebuild_min_correction && options.enableMapUpdating)
 	{
 		MRPT_LOG_DEBUG_FMT(
-			"loop closure moved the map by up to %.3f m: re-building the grid",
-			r.max_correction);
+			"loop closure moved the map by up to %.3f m: re-building the grid", r.max_correction);
 		rebuildGrid();
 	}
 	return true;

@@ -58,8 +58,7 @@ mrpt::poses::CPosePDF::Ptr CSSGAMatcher::AlignPDF(
 
 	std::mt19937_64 rng(options.seed);
 	const ScanMatcher matcher(options.ssga, options.matcher);
-	const MatchResult r =
-		matcher.match(ref, beams, initialEstimationPDF.mean.asTPose(), rng);
+	const MatchResult r = matcher.match(ref, beams, initialEstimationPDF.mean.asTPose(), rng);
 
 	auto out = mrpt::poses::CPosePDFGaussian::Create();
 	out->mean = mrpt::poses::CPose2D(r.pose);

@@ -53,7 +53,7 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.matcher.refine = false;
 	p.matcher.recovery_score = 0;
 	p.matcher.seed_rotation_span = 0;
-	p.matcher.ga_max_beams = 0;  // every beam, as the paper's eq. 6
+	p.matcher.ga_max_beams = 0;	 // every beam, as the paper's eq. 6
 	p.matcher.prior_weight_xy = p.matcher.prior_weight_phi = 0;
 	p.matcher.odometry_prior_weight_xy = p.matcher.odometry_prior_weight_phi = 0;
 	p.builder.insertion_lin_distance = 0;

@@ -70,8 +70,7 @@ TGBARAMParams params(uint64_t seed = 1)
 }
 
 /** Runs the builder on scans [0, n) through processScan(). */
-std::unique_ptr<CMetricMapBuilderGBARAM> runScans(
-	const TGBARAMParams& p, std::size_t n = 0)
+std::unique_ptr<CMetricMapBuilderGBARAM> runScans(const TGBARAMParams& p, std::size_t n = 0)
 {
 	const auto& s = sim().scans;
 	if (n == 0 || n > s.size()) n = s.size();
@@ -91,11 +90,10 @@ TPose2D gtInBuilderFrame(std::size_t i)
 ::testing::AssertionResult sameTrajectory(const Trajectory& a, const Trajectory& b)
 {
 	if (a.size() != b.size())
-		return ::testing::AssertionFailure()
-			<< "sizes differ: " << a.size() << " vs " << b.size();
+		return ::testing::AssertionFailure() << "sizes differ: " << a.size() << " vs " << b.size();
 	for (std::size_t i = 0; i < a.size(); i++)
-		if (a[i].t != b[i].t || a[i].pose.x != b[i].pose.x ||
-			a[i].pose.y != b[i].pose.y || a[i].pose.phi != b[i].pose.phi)
+		if (a[i].t != b[i].t || a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y ||
+			a[i].pose.phi != b[i].pose.phi)
 			return ::testing::AssertionFailure()
 				<< "pose " << i << " differs: " << a[i].pose.asString() << " vs "
 				<< b[i].pose.asString();
@@ -141,8 +139,8 @@ TEST(BuilderSim, ProcessScanAccuracy)
 	ASSERT_EQ(tr.size(), sim().gt.size());
 	const auto ate = mrpt_gbaram::absoluteTrajectoryError(tr, sim().gt);
 	std::printf(
-		"[ sim      ] ATE rmse %.4f m, mean %.4f, max %.4f (loop %.1f m); bound %.3f\n",
-		ate.rmse_m, ate.mean_m, ate.max_m, gbaram_test::loopLength(), kAteRmseBoundM);
+		"[ sim      ] ATE rmse %.4f m, mean %.4f, max %.4f (loop %.1f m); bound %.3f\n", ate.rmse_m,
+		ate.mean_m, ate.max_m, gbaram_test::loopLength(), kAteRmseBoundM);
 	EXPECT_EQ(ate.missing, 0u);
 	EXPECT_EQ(ate.matched, tr.size());
 	EXPECT_LT(ate.rmse_m, kAteRmseBoundM);
@@ -160,8 +158,8 @@ TEST(BuilderSim, LoopCloses)
 	const double dxy = std::hypot(fin.x - fgt.x, fin.y - fgt.y);
 	const double dphi = mrpt::RAD2DEG(std::abs(mrpt::math::wrapToPi(fin.phi - fgt.phi)));
 	std::printf(
-		"[ sim      ] loop closure error %.4f m, %.3f deg; bounds %.3f m, %.2f deg\n", dxy,
-		dphi, kLoopCloseBoundM, kLoopCloseBoundDeg);
+		"[ sim      ] loop closure error %.4f m, %.3f deg; bounds %.3f m, %.2f deg\n", dxy, dphi,
+		kLoopCloseBoundM, kLoopCloseBoundDeg);
 	EXPECT_LT(dxy, kLoopCloseBoundM);
 	EXPECT_LT(dphi, kLoopCloseBoundDeg);
 }
@@ -273,8 +271,7 @@ TEST(BuilderSim, KeyframesAlongTheLoop)
 		const auto aligned = mrpt_gbaram::composePose(
 			ate.alignment, mrpt::poses::CPose2D(pdf->getMeanVal()).asTPose());
 		EXPECT_LT(
-			std::hypot(aligned.x - gt[*idx].pose.x, aligned.y - gt[*idx].pose.y),
-			ate.max_m + 1e-3)
+			std::hypot(aligned.x - gt[*idx].pose.x, aligned.y - gt[*idx].pose.y), ate.max_m + 1e-3)
 			<< "keyframe " << i;
 	}
 	EXPECT_GT(lastIdx, gt.size() * 9 / 10) << "keyframes stop before the end of the loop";
@@ -324,7 +321,9 @@ TEST(BuilderSim, GridHasWallsAndFreeCorridor)
 			if (m < 0.5f)
 				wallsSeen++;
 			else
-				std::printf("[ sim      ] wall at world (%.2f, %.2f) not occupied in the map (%.2f)\n", x, y, m);
+				std::printf(
+					"[ sim      ] wall at world (%.2f, %.2f) not occupied in the map (%.2f)\n", x,
+					y, m);
 		}
 	}
 	ASSERT_GT(walls, 30);
@@ -356,7 +355,8 @@ TEST(BuilderSim, OdometryIgnoredUnlessEnabled)
 	{
 		const auto inc = mrpt_gbaram::relativePose(gt[k - 1].pose, gt[k].pose);
 		odo[k] = odo[k - 1] +
-			mrpt::poses::CPose2D(inc.x, inc.y, inc.phi + mrpt::DEG2RAD(2.0) * std::hypot(inc.x, inc.y));
+			mrpt::poses::CPose2D(
+					 inc.x, inc.y, inc.phi + mrpt::DEG2RAD(2.0) * std::hypot(inc.x, inc.y));
 	}
 	auto run = [&](bool useOdo) {
 		auto p = params(1);

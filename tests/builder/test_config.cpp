@@ -63,7 +63,7 @@ TEST(Config, LoopsIniIsTheDefaultsWithLoopClosure)
 	TGBARAMParams expected;
 	expected.loop.enabled = true;
 	EXPECT_EQ(dump(p), dump(expected));	 // nothing else differs
-	EXPECT_FALSE(TGBARAMParams().loop.enabled);	// and it is not the default
+	EXPECT_FALSE(TGBARAMParams().loop.enabled);	 // and it is not the default
 	mrpt::config::CConfigFile f(file);
 	EXPECT_TRUE(gbaram_apps::warnUnknownKeys(f, file).empty());
 }

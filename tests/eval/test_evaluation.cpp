@@ -13,28 +13,28 @@ using namespace mrpt_gbaram;
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double deg(double d) { return d * kPi / 180.0; }
+constexpr double deg(double d)
+{
+	return d * kPi / 180.0;
+}
 
 // A square-ish loop, one pose per second, t = 0..7.
 Trajectory groundTruth()
 {
-	return {{0, {0, 0, 0}},			 {1, {1, 0, 0}},
-			{2, {2, 0, deg(90)}},	 {3, {2, 1, deg(90)}},
-			{4, {2, 2, deg(180)}},	 {5, {1, 2, deg(180)}},
-			{6, {0, 2, deg(-90)}},	 {7, {0, 1, deg(-90)}}};
+	return {{0, {0, 0, 0}},		   {1, {1, 0, 0}},		  {2, {2, 0, deg(90)}},
+			{3, {2, 1, deg(90)}},  {4, {2, 2, deg(180)}}, {5, {1, 2, deg(180)}},
+			{6, {0, 2, deg(-90)}}, {7, {0, 1, deg(-90)}}};
 }
 
 // Relations computed by hand from groundTruth() (pose t2 seen from pose t1).
 std::vector<Relation> handRelations()
 {
-	return {
-		{0, 1, {1, 0, 0}},			// straight ahead
-		{1, 2, {1, 0, deg(90)}},	// then turn left in place
-		{2, 3, {1, 0, 0}},			// heading +y: world +y is local +x
-		{3, 4, {1, 0, deg(90)}},
-		{0, 4, {2, 2, deg(180)}},	// first frame is the world frame
-		{2, 6, {2, 2, deg(180)}},	// (0,2) seen from (2,0) heading +y
-		{7, 0, {1, 0, deg(90)}}};	// (0,0,0) seen from (0,1) heading -y
+	return {{0, 1, {1, 0, 0}},	// straight ahead
+			{1, 2, {1, 0, deg(90)}},  // then turn left in place
+			{2, 3, {1, 0, 0}},	// heading +y: world +y is local +x
+			{3, 4, {1, 0, deg(90)}},  {0, 4, {2, 2, deg(180)}},	 // first frame is the world frame
+			{2, 6, {2, 2, deg(180)}},  // (0,2) seen from (2,0) heading +y
+			{7, 0, {1, 0, deg(90)}}};  // (0,0,0) seen from (0,1) heading -y
 }
 
 Trajectory rigidlyMoved(const Trajectory& tr, const TPose2D& T)
@@ -86,8 +86,10 @@ TEST(RelationMetric, ExtraTranslationOnOnePose)
 	est[2].pose.x += 0.18;	// |(0.18, 0.24)| = 0.3, in the world frame
 	est[2].pose.y += 0.24;
 	const std::vector<Relation> rels = {
-		{0, 1, {1, 0, 0}}, {1, 2, {1, 0, deg(90)}},	 // pose 2 second
-		{2, 3, {1, 0, 0}}, {3, 4, {1, 0, deg(90)}}};  // pose 2 first, untouched
+		{0, 1, {1, 0, 0}},
+		{1, 2, {1, 0, deg(90)}},  // pose 2 second
+		{2, 3, {1, 0, 0}},
+		{3, 4, {1, 0, deg(90)}}};  // pose 2 first, untouched
 	const auto r = evaluateRelations(est, rels);
 	ASSERT_EQ(r.per_relation_trans.size(), 4u);
 	EXPECT_NEAR(r.per_relation_trans[0], 0.0, 1e-12);
@@ -107,8 +109,7 @@ TEST(RelationMetric, RotationErrorOnSecondAndFirstPose)
 {
 	auto est = groundTruth();
 	est[2].pose.phi += deg(-2);
-	const auto r = evaluateRelations(
-		est, {{1, 2, {1, 0, deg(90)}}, {2, 3, {1, 0, 0}}});
+	const auto r = evaluateRelations(est, {{1, 2, {1, 0, deg(90)}}, {2, 3, {1, 0, 0}}});
 	ASSERT_EQ(r.per_relation_rot_deg.size(), 2u);
 	// Second pose rotated: pure 2° rotation error (absolute value).
 	EXPECT_NEAR(r.per_relation_rot_deg[0], 2.0, 1e-10);
@@ -131,10 +132,10 @@ TEST(RelationMetric, NearestTimeLookupAndMissing)
 {
 	const auto gt = groundTruth();
 	const std::vector<Relation> rels = {
-		{1.04, 2.0, {1, 0, deg(90)}},	 // 0.04 s off: matched to t=1
-		{1.0, 1.94, {1, 0, deg(90)}},	 // 0.06 s off: missing
-		{0.0, 10.0, {0, 0, 0}},			 // after the end: missing
-		{-0.06, 1.0, {1, 0, 0}}};		 // before the start: missing
+		{1.04, 2.0, {1, 0, deg(90)}},  // 0.04 s off: matched to t=1
+		{1.0, 1.94, {1, 0, deg(90)}},  // 0.06 s off: missing
+		{0.0, 10.0, {0, 0, 0}},	 // after the end: missing
+		{-0.06, 1.0, {1, 0, 0}}};  // before the start: missing
 	const auto r = evaluateRelations(gt, rels, 0.05);
 	EXPECT_EQ(r.relations, 4u);
 	EXPECT_EQ(r.missing, 3u);
@@ -159,7 +160,7 @@ TEST(RelationMetric, ErrorStatsByHand)
 {
 	const auto s = computeErrorStats({1, 2, 3, 4});
 	EXPECT_DOUBLE_EQ(s.mean, 2.5);
-	EXPECT_NEAR(s.std, std::sqrt(1.25), 1e-15);	// population std
+	EXPECT_NEAR(s.std, std::sqrt(1.25), 1e-15);	 // population std
 	EXPECT_DOUBLE_EQ(s.max, 4.0);
 	EXPECT_EQ(s.count, 4u);
 	const auto e = computeErrorStats({});
@@ -183,9 +184,7 @@ TEST(RelationMetric, UnsortedEstimateThrows)
 	auto est = groundTruth();
 	std::swap(est[3], est[4]);
 	EXPECT_THROW(evaluateRelations(est, handRelations()), std::invalid_argument);
-	EXPECT_THROW(
-		evaluateRelations(groundTruth(), handRelations(), -1.0),
-		std::invalid_argument);
+	EXPECT_THROW(evaluateRelations(groundTruth(), handRelations(), -1.0), std::invalid_argument);
 }
 
 TEST(PoseAlgebra, ComposeAndRelative)
@@ -240,11 +239,13 @@ TEST(TrajectoryError, KnownResidualAfterAlignment)
 	// gt: a diamond of radius 1. est: the same diamond of radius 1.1, moved
 	// by T. By symmetry the best alignment undoes T exactly and leaves a
 	// 0.1 m error on every point. One extra pose has no gt in time.
-	const Trajectory gt = {
-		{0, {1, 0, 0}}, {1, {0, 1, 0}}, {2, {-1, 0, 0}}, {3, {0, -1, 0}}};
+	const Trajectory gt = {{0, {1, 0, 0}}, {1, {0, 1, 0}}, {2, {-1, 0, 0}}, {3, {0, -1, 0}}};
 	Trajectory est = {
-		{0.01, {1.1, 0, 0}}, {1, {0, 1.1, 0}}, {2, {-1.1, 0, 0}},
-		{2.99, {0, -1.1, 0}}, {9, {0, 0, 0}}};
+		{0.01, {1.1, 0, 0}},
+		{1, {0, 1.1, 0}},
+		{2, {-1.1, 0, 0}},
+		{2.99, {0, -1.1, 0}},
+		{9, {0, 0, 0}}};
 	est = rigidlyMoved(est, {1, 2, deg(90)});
 	const auto r = absoluteTrajectoryError(est, gt, 0.05);
 	EXPECT_EQ(r.matched, 4u);
@@ -263,10 +264,8 @@ TEST(TrajectoryError, RmseMeanMaxDiffer)
 	// the origin and the cross-covariance has no rotational part, so the
 	// alignment is the identity and the residuals stay as they are:
 	// rmse = sqrt(0.18 / 4), mean = 0.15, max = 0.3.
-	const Trajectory gt = {
-		{0, {1, 0, 0}}, {1, {-1, 0, 0}}, {2, {0, 1, 0}}, {3, {0, -1, 0}}};
-	const Trajectory est = {
-		{0, {1.3, 0, 0}}, {1, {-1.3, 0, 0}}, {2, {0, 1, 0}}, {3, {0, -1, 0}}};
+	const Trajectory gt = {{0, {1, 0, 0}}, {1, {-1, 0, 0}}, {2, {0, 1, 0}}, {3, {0, -1, 0}}};
+	const Trajectory est = {{0, {1.3, 0, 0}}, {1, {-1.3, 0, 0}}, {2, {0, 1, 0}}, {3, {0, -1, 0}}};
 	const auto r = absoluteTrajectoryError(est, gt);
 	EXPECT_NEAR(r.rmse_m, std::sqrt(0.045), 1e-12);
 	EXPECT_NEAR(r.mean_m, 0.15, 1e-12);

@@ -31,8 +31,7 @@ class RelationsFileTest : public ::testing::Test
 	gbaram_test::TempDir tmp_{"relations"};
 };
 
-const std::string kIntel =
-	std::string(GBARAM_SHARED_DIR) + "/datasets/radish/intel.relations";
+const std::string kIntel = std::string(GBARAM_SHARED_DIR) + "/datasets/radish/intel.relations";
 const std::string kSimulGT =
 	"/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/"
 	"simul.rawlog.GT.txt";
@@ -70,12 +69,9 @@ TEST_F(RelationsFileTest, BadLinesReportFileAndLine)
 		const char* what;
 	};
 	const Case cases[] = {
-		{"1 2 3 4 5 6 7", "too few fields"},
-		{"1 2 3 4 5 6 7 8 9", "too many fields"},
-		{"1 2 3 x 5 6 7 8", "not a number"},
-		{"1 2 3 4.5abc 5 6 7 8", "not a number"},
-		{"1 2 nan 4 5 6 7 8", "not finite"},
-		{"1 2 3 4 5 6 7 inf", "not finite"}};
+		{"1 2 3 4 5 6 7", "too few fields"}, {"1 2 3 4 5 6 7 8 9", "too many fields"},
+		{"1 2 3 x 5 6 7 8", "not a number"}, {"1 2 3 4.5abc 5 6 7 8", "not a number"},
+		{"1 2 nan 4 5 6 7 8", "not finite"}, {"1 2 3 4 5 6 7 inf", "not finite"}};
 	for (const auto& c : cases)
 	{
 		const auto p = write("bad.relations", "# header\n" + good + c.line + "\n" + good);
@@ -108,8 +104,7 @@ TEST_F(RelationsFileTest, TrajectoryTxtRoundTrip)
 
 	// With a comment and the optional place_id column.
 	const auto p = write(
-		"trajectory.txt", "# timestamp x y theta place_id\n" + os.str() +
-							  "976052907 1 2 3 7\n");
+		"trajectory.txt", "# timestamp x y theta place_id\n" + os.str() + "976052907 1 2 3 7\n");
 	const auto back = loadTrajectoryTxt(p);
 	ASSERT_EQ(back.size(), 3u);
 	EXPECT_DOUBLE_EQ(back[0].t, 976052905.167303);
@@ -121,8 +116,8 @@ TEST_F(RelationsFileTest, TrajectoryTxtRoundTrip)
 	const auto msg = errorOf([&] { loadTrajectoryTxt(bad); });
 	EXPECT_EQ(msg.rfind(bad + ":2: ", 0), 0u) << msg;
 	const auto six = write("six.txt", "1 0 0 0 1 2\n");
-	EXPECT_NE(errorOf([&] { loadTrajectoryTxt(six); }).find(six + ":1: too many"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf([&] { loadTrajectoryTxt(six); }).find(six + ":1: too many"), std::string::npos);
 }
 
 TEST_F(RelationsFileTest, GroundTruthPathCrafted)
@@ -134,8 +129,8 @@ TEST_F(RelationsFileTest, GroundTruthPathCrafted)
 	EXPECT_DOUBLE_EQ(gt[1].pose.x, 1.5);
 	EXPECT_DOUBLE_EQ(gt[1].pose.phi, 0.3);
 	const auto bad = write("gt_bad.txt", "0.5 1 2\n");
-	EXPECT_NE(errorOf([&] { loadGroundTruthPath(bad); }).find(bad + ":1: too few"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf([&] { loadGroundTruthPath(bad); }).find(bad + ":1: too few"), std::string::npos);
 }
 
 TEST(RelationsFileData, MrptSimulatedGroundTruth)

@@ -65,9 +65,7 @@ TEST(FitnessPaper, SumOfCellValuesAtEndpoints)
 	EXPECT_NEAR(fitnessPaper(g, beamsAt({{-0.75, 0.05}}), pose), -1.0, kValTol);
 	EXPECT_NEAR(fitnessPaper(g, beamsAt({{0.05, -0.75}}), pose), 0.0, kValTol);
 	// Two beams on the same occupied cell count twice.
-	EXPECT_NEAR(
-		fitnessPaper(g, beamsAt({{0.35, 0.05}, {0.33, 0.02}}), pose), 2.0,
-		2 * kValTol);
+	EXPECT_NEAR(fitnessPaper(g, beamsAt({{0.35, 0.05}, {0.33, 0.02}}), pose), 2.0, 2 * kValTol);
 	// Shifting the pose by one cell moves every endpoint off its cell.
 	EXPECT_NEAR(fitnessPaper(g, b, TPose2D(0.6, 0.3, 0.0)), 0.0, 2 * kValTol);
 }
@@ -95,14 +93,10 @@ TEST(FitnessPaper, RotationByPiMirrorsEndpoints)
 	const auto b = beamsAt({{0.55, 0.35}, {1.25, -0.65}});
 	EXPECT_NEAR(fitnessPaper(g, b, TPose2D(0, 0, 0)), -1.0 + 0.5, 2 * kValTol);
 	EXPECT_NEAR(fitnessPaper(g, b, TPose2D(0, 0, M_PI)), 1.0 - 1.0, 2 * kValTol);
-	EXPECT_NEAR(
-		fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, M_PI)), 1.0, kValTol);
-	EXPECT_NEAR(
-		fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, -M_PI)), 1.0, kValTol);
+	EXPECT_NEAR(fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, M_PI)), 1.0, kValTol);
+	EXPECT_NEAR(fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, -M_PI)), 1.0, kValTol);
 	// +90 deg: (0.55, 0.35) -> (-0.35, 0.55), unknown.
-	EXPECT_NEAR(
-		fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, M_PI / 2)), 0.0,
-		kValTol);
+	EXPECT_NEAR(fitnessPaper(g, beamsAt({{0.55, 0.35}}), TPose2D(0, 0, M_PI / 2)), 0.0, kValTol);
 }
 
 TEST(FitnessPaper, MaxRangeAndInvalidBeamsDoNotCount)
@@ -123,8 +117,8 @@ TEST(FitnessPaper, MaxRangeAndInvalidBeamsDoNotCount)
 	scan.setScanRangeValidity(3, false);
 	setPaper(g, 0.05, -0.45, CellState::Occupied);
 	setPaper(g, 1.05, 0.05, CellState::Occupied);
-	setPaper(g, 0.05 + 0.8 * std::cos(M_PI / 4), 0.05 + 0.8 * std::sin(M_PI / 4),
-			 CellState::Occupied);
+	setPaper(
+		g, 0.05 + 0.8 * std::cos(M_PI / 4), 0.05 + 0.8 * std::sin(M_PI / 4), CellState::Occupied);
 	setPaper(g, 0.05, 0.55, CellState::Occupied);
 
 	const ScanBeams b = makeScanBeams(scan);
@@ -175,7 +169,10 @@ struct StampedField
 		field.stamp(cx, cy);
 	}
 };
-double gauss(double d, double sigma) { return std::exp(-d * d / (2 * sigma * sigma)); }
+double gauss(double d, double sigma)
+{
+	return std::exp(-d * d / (2 * sigma * sigma));
+}
 }  // namespace
 
 TEST(MatchField, StampIsAGaussianOfTheCellDistance)
@@ -220,8 +217,7 @@ TEST(FitnessField, NearestCellValueAtKnownOffsets)
 	// A rotated pose: the robot at (1.025, 0.025) facing +y sees the stamp
 	// 0.5 m straight ahead.
 	EXPECT_NEAR(
-		fitnessField(s.field, beamsAt({{0.5, 0.0}}), TPose2D(1.025, 0.025, M_PI / 2)),
-		1.0, 1e-5);
+		fitnessField(s.field, beamsAt({{0.5, 0.0}}), TPose2D(1.025, 0.025, M_PI / 2)), 1.0, 1e-5);
 }
 
 TEST(FitnessField, GridMapperFieldModeStampsOccupiedCells)
@@ -252,8 +248,8 @@ TEST(MatchField, BilinearValueAndGradientPointToTheStamp)
 	EXPECT_NEAR(s.field.bilinear(s.x + h / 2, s.y, gx, gy), 0.5 * (1 + g1), 1e-5);
 	EXPECT_NEAR(s.field.bilinear(s.x, s.y - h / 2, gx, gy), 0.5 * (1 + g1), 1e-5);
 	// A quarter cell diagonally: the bilinear mix of 4 centre values.
-	const double expected =
-		0.75 * 0.75 * 1.0 + 0.25 * 0.75 * g1 + 0.75 * 0.25 * g1 + 0.25 * 0.25 * g2;
+	const double expected = 0.75 * 0.75 * 1.0 + 0.25 * 0.75 * g1 + 0.75 * 0.25 * g1 +
+		0.25 * 0.25 * g2;
 	EXPECT_NEAR(s.field.bilinear(s.x + h / 4, s.y + h / 4, gx, gy), expected, 1e-5);
 	EXPECT_LT(gx, 0.0);
 	EXPECT_LT(gy, 0.0);

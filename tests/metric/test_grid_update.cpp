@@ -21,8 +21,7 @@ using namespace mrpt_gbaram;
 namespace
 {
 constexpr CellState kAll[] = {
-	CellState::Empty, CellState::Unknown, CellState::Partial,
-	CellState::Occupied};
+	CellState::Empty, CellState::Unknown, CellState::Partial, CellState::Occupied};
 
 /** MRPT stores log-odds in 8 bits: a stored probability reads back within
  * this of the value written. */
@@ -63,9 +62,7 @@ int knownCells(const COccupancyGridMap2D& g)
 	int n = 0;
 	for (unsigned y = 0; y < g.getSizeY(); y++)
 		for (unsigned x = 0; x < g.getSizeX(); x++)
-			if (stateAtIdx(g, static_cast<int>(x), static_cast<int>(y)) !=
-				CellState::Unknown)
-				n++;
+			if (stateAtIdx(g, static_cast<int>(x), static_cast<int>(y)) != CellState::Unknown) n++;
 	return n;
 }
 }  // namespace
@@ -138,8 +135,7 @@ TEST(GridValues, RawCodesReadBackThroughGetCell)
 	{
 		g.getRow(3)[cx] = lut.code(s);
 		const float expected = paperToCell(paperValue(s));
-		EXPECT_NEAR(g.getCell(cx, 3), expected, kCellTol)
-			<< "state " << static_cast<int>(s);
+		EXPECT_NEAR(g.getCell(cx, 3), expected, kCellTol) << "state " << static_cast<int>(s);
 		EXPECT_EQ(nearestState(cellToPaper(g.getCell(cx, 3))), s);
 		EXPECT_EQ(lut.state(lut.code(s)), s);
 		EXPECT_NEAR(lut.paper(lut.code(s)), paperValue(s), 2 * kCellTol);
@@ -178,8 +174,7 @@ TEST(PaperCellIndex, CeilSemanticsOnBorders)
 	COccupancyGridMap2D g(-1.0f, 1.0f, -1.0f, 1.0f, 0.25f);
 	ASSERT_FLOAT_EQ(g.getXMin(), -1.0f);
 	for (double u : {-0.9, -0.6, -0.1, 0.1, 0.3, 0.6, 0.9})
-		EXPECT_EQ(paperCellIndex(u, g.getXMin(), g.getResolution()), g.x2idx(u))
-			<< u;
+		EXPECT_EQ(paperCellIndex(u, g.getXMin(), g.getResolution()), g.x2idx(u)) << u;
 	// On a border x2idx() gives the cell above.
 	EXPECT_EQ(g.x2idx(0.5), 6);
 	EXPECT_EQ(paperCellIndex(0.5, g.getXMin(), g.getResolution()), 5);
@@ -197,8 +192,7 @@ TEST(Algorithm1, SingleBeamIntoUnknownGrid)
 	EXPECT_EQ(visited, 10u);
 	ASSERT_FLOAT_EQ(g.getXMin(), -1.0f);  // no growth needed
 
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 1.05, 0.05), CellState::Occupied);
 	// The robot's own cell (j = 0) and the cell past the endpoint: untouched.
 	EXPECT_EQ(stateAt(g, 0.05, 0.05), CellState::Unknown);
@@ -210,8 +204,7 @@ TEST(Algorithm1, SingleBeamIntoUnknownGrid)
 
 	// The same beam again: every cell keeps its value (Table I).
 	insertScanTableI(g, b, pose, 10.0);
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 1.05, 0.05), CellState::Occupied);
 	EXPECT_EQ(knownCells(g), 10);
 }
@@ -225,10 +218,8 @@ TEST(Algorithm1, EndpointOnEmptyCellBecomesPartial)
 	// A shorter beam ends on x = 0.55, a cell the first one emptied.
 	insertScanTableI(g, oneBeam(0.5, 0.0), pose, 10.0);
 	EXPECT_EQ(stateAt(g, 0.55, 0.05), CellState::Partial);
-	for (int k = 1; k <= 4; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
-	for (int k = 6; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 4; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 6; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 1.05, 0.05), CellState::Occupied);
 	// A partial cell keeps its value under both kinds of samples.
 	insertScanTableI(g, oneBeam(0.5, 0.0), pose, 10.0);
@@ -259,8 +250,7 @@ TEST(Algorithm1, BeamAlongMinusYFromRotatedPose)
 	COccupancyGridMap2D g(-1.0f, 1.0f, -2.0f, 1.0f, 0.1f);
 	const TPose2D pose(0.05, 0.05, M_PI / 2);
 	insertScanTableI(g, oneBeam(1.0, -M_PI), pose, 10.0);
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05, 0.05 - 0.1 * k), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05, 0.05 - 0.1 * k), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 0.05, -0.95), CellState::Occupied);
 	EXPECT_EQ(knownCells(g), 10);
 }
@@ -289,8 +279,7 @@ TEST(Algorithm1, SampleCountIsCeilOfAlphaResTimesRange)
 	// x = 0.05 + j * 0.42: 0.47, 0.89, 1.31, 1.73, endpoint 2.15.
 	const std::size_t visited = insertScanTableI(g, oneBeam(2.1, 0.0), pose, 2.0);
 	EXPECT_EQ(visited, 5u);
-	for (double x : {0.47, 0.89, 1.31, 1.73})
-		EXPECT_EQ(stateAt(g, x, 0.05), CellState::Empty) << x;
+	for (double x : {0.47, 0.89, 1.31, 1.73}) EXPECT_EQ(stateAt(g, x, 0.05), CellState::Empty) << x;
 	EXPECT_EQ(stateAt(g, 2.15, 0.05), CellState::Occupied);
 	// With floor(4.2) = 4 the samples would be at 0.575, 1.1, 1.625.
 	EXPECT_EQ(stateAt(g, 0.55, 0.05), CellState::Unknown);
@@ -306,8 +295,7 @@ TEST(Algorithm1, FineAlphaResKeepsEndpointOccupied)
 	const TPose2D pose(0.05, 0.05, 0.0);
 	insertScanTableI(g, oneBeam(1.0, 0.0), pose, 47.0);
 	EXPECT_EQ(stateAt(g, 1.05, 0.05), CellState::Occupied);
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
 	// The sample j=1 lies at 0.05 + 1/47 m: still the robot's cell.
 	EXPECT_EQ(stateAt(g, 0.05, 0.05), CellState::Empty);
 	EXPECT_EQ(knownCells(g), 11);
@@ -327,8 +315,8 @@ TEST(Algorithm1, EndpointOnGridLineUsesCeil)
 	EXPECT_EQ(stateAtIdx(g, g.x2idx(0.125), row), CellState::Empty);  // [0, .25]
 	EXPECT_EQ(stateAtIdx(g, g.x2idx(0.375), row), CellState::Empty);
 	EXPECT_EQ(stateAtIdx(g, g.x2idx(0.625), row), CellState::Empty);
-	EXPECT_EQ(stateAtIdx(g, g.x2idx(0.875), row), CellState::Occupied);  // [.75, 1]
-	EXPECT_EQ(stateAtIdx(g, g.x2idx(1.125), row), CellState::Unknown);  // floor's cell
+	EXPECT_EQ(stateAtIdx(g, g.x2idx(0.875), row), CellState::Occupied);	 // [.75, 1]
+	EXPECT_EQ(stateAtIdx(g, g.x2idx(1.125), row), CellState::Unknown);	// floor's cell
 	EXPECT_EQ(stateAtIdx(g, g.x2idx(-0.125), row), CellState::Unknown);
 	EXPECT_EQ(knownCells(g), 4);
 }
@@ -353,8 +341,7 @@ TEST(Algorithm1, SensorOffsetMovesBeamOrigin)
 	COccupancyGridMap2D g(-1.0f, 3.0f, -1.0f, 1.0f, 0.1f);
 	insertScanTableI(g, b, TPose2D(0.05, 0.05, 0.0), 10.0);
 	EXPECT_EQ(stateAt(g, 1.25, 0.05), CellState::Occupied);
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.25 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.25 + 0.1 * k, 0.05), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 0.25, 0.05), CellState::Unknown);
 	EXPECT_EQ(stateAt(g, 0.15, 0.05), CellState::Unknown);
 	EXPECT_EQ(knownCells(g), 10);
@@ -423,8 +410,9 @@ TEST(ScanBeams, InvalidBeamsAreCountedAndNotInserted)
 	EXPECT_EQ(stateAt(g, 0.05, 2.05), CellState::Occupied);
 	// Where the max-range beam (0 - 22.5 deg... index 5: +22.5 deg) would
 	// have gone, nothing changed.
-	EXPECT_EQ(stateAt(g, 0.05 + 2.0 * std::cos(M_PI / 8), 0.05 + 2.0 * std::sin(M_PI / 8)),
-			  CellState::Unknown);
+	EXPECT_EQ(
+		stateAt(g, 0.05 + 2.0 * std::cos(M_PI / 8), 0.05 + 2.0 * std::sin(M_PI / 8)),
+		CellState::Unknown);
 
 	// min_range drops short beams too.
 	const ScanBeams b2 = makeScanBeams(scan, 1.5f);
@@ -462,8 +450,7 @@ TEST(GridMapper, TableIModeRunsAlgorithm1WithOneSamplePerCell)
 	m.insert(scan, b, TPose2D(0.05, 0.05, 0.0));
 
 	const auto& g = m.grid();
-	for (int k = 1; k <= 9; k++)
-		EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
+	for (int k = 1; k <= 9; k++) EXPECT_EQ(stateAt(g, 0.05 + 0.1 * k, 0.05), CellState::Empty) << k;
 	EXPECT_EQ(stateAt(g, 1.05, 0.05), CellState::Occupied);
 	EXPECT_EQ(knownCells(g), 10);
 	EXPECT_EQ(m.insertedScans(), 1u);

@@ -30,7 +30,10 @@ TPose2D offsetPose(const TPose2D& p, const TPose2D& d)
 {
 	return {p.x + d.x, p.y + d.y, mrpt::math::wrapToPi(p.phi + d.phi)};
 }
-double angDiff(double a, double b) { return std::abs(mrpt::math::wrapToPi(a - b)); }
+double angDiff(double a, double b)
+{
+	return std::abs(mrpt::math::wrapToPi(a - b));
+}
 
 /** The GA of the searches without refinement: 1000 individuals, 10
  * offspring a generation, 3000 in all, no stall rule. */
@@ -118,8 +121,7 @@ Brute bruteForce(const GridMapper& map, const ScanBeams& b, const TPose2D& pred)
 			for (int ix = -15; ix <= 15; ix++)
 			{
 				const TPose2D p(
-					pred.x + 0.02 * ix, pred.y + 0.02 * iy,
-					pred.phi + mrpt::DEG2RAD(0.5 * ia));
+					pred.x + 0.02 * ix, pred.y + 0.02 * iy, pred.phi + mrpt::DEG2RAD(0.5 * ia));
 				const double f = map.fitness(b, p);
 				if (f > r.best)
 				{

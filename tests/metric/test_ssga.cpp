@@ -112,8 +112,8 @@ TEST(SSGA, SameSeedSameRunDifferentSeedSameOptimum)
 		std::mt19937_64 rng(seed);
 		return ga.run(
 			[&](const Gene& g) {
-				seen.push_back(g);
-				return bowl(g);
+			seen.push_back(g);
+			return bowl(g);
 			},
 			rng);
 	};
@@ -191,8 +191,7 @@ TEST(SSGA, AdaptiveMutationScaleGrowsWithRelativeBadness)
 				k = p;
 			}
 		}
-		for (int h = 0; h < 2; h++)
-			sumXY[k] += (c[h] - parents[k][h]) * (c[h] - parents[k][h]);
+		for (int h = 0; h < 2; h++) sumXY[k] += (c[h] - parents[k][h]) * (c[h] - parents[k][h]);
 		sumPhi[k] += (c[2] - parents[k][2]) * (c[2] - parents[k][2]);
 		n[k]++;
 	}
@@ -278,8 +277,7 @@ TEST(SSGAOptions, LoadFromConfigRejectsPopulationZero)
 	}
 	catch (const std::invalid_argument& e)
 	{
-		EXPECT_NE(std::string(e.what()).find("population"), std::string::npos)
-			<< e.what();
+		EXPECT_NE(std::string(e.what()).find("population"), std::string::npos) << e.what();
 	}
 }
 

@@ -20,6 +20,8 @@
 
 #include "SimWorld.h"
 
+using gbaram_test::makeRoomWorld;
+using gbaram_test::simulateScanAt;
 using mrpt::maps::COccupancyGridMap2D;
 using mrpt::maps::CSimplePointsMap;
 using mrpt::math::TPose2D;
@@ -29,8 +31,6 @@ using mrpt::poses::CPosePDFGaussian;
 using mrpt::slam::CMetricMapsAlignmentAlgorithm;
 using mrpt::slam::TMetricMapAlignmentResult;
 using mrpt_gbaram::CSSGAMatcher;
-using gbaram_test::makeRoomWorld;
-using gbaram_test::simulateScanAt;
 
 namespace
 {
@@ -45,7 +45,10 @@ CSimplePointsMap pointsOf(const mrpt::obs::CObservation2DRangeScan& scan)
 const TPose2D kTruth(2.6, 2.3, 0.35);
 const CPose2D kGuess(kTruth.x + 0.2, kTruth.y + 0.1, kTruth.phi + mrpt::DEG2RAD(5.0));
 
-double angDiff(double a, double b) { return std::abs(mrpt::math::wrapToPi(a - b)); }
+double angDiff(double a, double b)
+{
+	return std::abs(mrpt::math::wrapToPi(a - b));
+}
 
 void expectPositiveDefinite(const mrpt::math::CMatrixDouble33& cov)
 {
@@ -86,8 +89,7 @@ TEST(CSSGAMatcher, AlignsPointsToGridThroughBaseClass)
 
 	CSSGAMatcher::TReturnInfo info;
 	const auto pdf = alg->Align(
-		&s.world, &s.points, kGuess,
-		std::ref(static_cast<TMetricMapAlignmentResult&>(info)));
+		&s.world, &s.points, kGuess, std::ref(static_cast<TMetricMapAlignmentResult&>(info)));
 	ASSERT_TRUE(pdf);
 	const auto g = asGaussian(pdf);
 	EXPECT_NEAR(g.mean.x(), kTruth.x, 0.02);
@@ -173,8 +175,8 @@ TEST(CSSGAMatcher, PointsMapAsReference)
 	CMetricMapsAlignmentAlgorithm* alg = &matcher;
 	CSSGAMatcher::TReturnInfo info;
 	const CPose2D guess(B.x + 0.2, B.y - 0.1, B.phi + mrpt::DEG2RAD(5.0));
-	const auto g = asGaussian(alg->Align(
-		&ref, &pts, guess, std::ref(static_cast<TMetricMapAlignmentResult&>(info))));
+	const auto g = asGaussian(
+		alg->Align(&ref, &pts, guess, std::ref(static_cast<TMetricMapAlignmentResult&>(info))));
 	EXPECT_NEAR(g.mean.x(), B.x, 0.03);
 	EXPECT_NEAR(g.mean.y(), B.y, 0.03);
 	EXPECT_LT(angDiff(g.mean.phi(), B.phi), mrpt::DEG2RAD(0.75));
@@ -209,8 +211,7 @@ TEST(CSSGAMatcher, WrongMapTypesThrow)
 	}
 	catch (const std::exception& e)
 	{
-		EXPECT_NE(std::string(e.what()).find("COccupancyGridMap2D"), std::string::npos)
-			<< e.what();
+		EXPECT_NE(std::string(e.what()).find("COccupancyGridMap2D"), std::string::npos) << e.what();
 	}
 	// An empty scan.
 	CSimplePointsMap none;

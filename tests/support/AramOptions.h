@@ -14,8 +14,7 @@ namespace gbaram_test
 {
 /** A channel with the given name, size, weight, S_MAX and initial variance. */
 inline mrpt_gbaram::ARAMChannelSpec chan(
-	const std::string& name, std::size_t dim, double alpha, double s_max,
-	double sigma2_init = 0.01)
+	const std::string& name, std::size_t dim, double alpha, double s_max, double sigma2_init = 0.01)
 {
 	mrpt_gbaram::ARAMChannelSpec s;
 	s.name = name;
@@ -48,6 +47,9 @@ inline mrpt_gbaram::TARAMOptions poseLaser8()
 }
 
 /** A laser channel input of 8 equal sectors. */
-inline std::vector<double> laser8(double v) { return std::vector<double>(8, v); }
+inline std::vector<double> laser8(double v)
+{
+	return std::vector<double>(8, v);
+}
 
 }  // namespace gbaram_test

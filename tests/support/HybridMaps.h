@@ -23,7 +23,7 @@ struct LoopRun
 	gbaram_apps::HybridMap map;
 	mrpt_gbaram::Trajectory gt;
 	double lapLength = 0;
-	mrpt::math::TPose2D alignment;  //!< estimate -> ground truth (ATE)
+	mrpt::math::TPose2D alignment;	//!< estimate -> ground truth (ATE)
 };
 
 /** Made once per test program, on first use (simulateLaps(2), default
@@ -62,7 +62,7 @@ inline gbaram_apps::HybridMap smallHybridMap()
 	m.topology.linkOrTraverse(0, 1, 1.0);
 	m.topology.linkOrTraverse(1, 2, 2.0);
 	m.trajectory = {{0.0, {0, 0, 0}}, {1.0, {1.5, 0, 0}}, {2.0, {3.0, 0, 0.5}}};
-	m.scan_places = {0, 1};  // last scan: no place column
+	m.scan_places = {0, 1};	 // last scan: no place column
 	return m;
 }
 

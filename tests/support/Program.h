@@ -45,8 +45,10 @@ inline ProgramResult runProgram(
 	cmd += " > " + shellQuoted(out) + " 2> " + shellQuoted(err) + " < /dev/null";
 	const int st = std::system(cmd.c_str());
 	ProgramResult r;
-	if (st != -1 && WIFEXITED(st)) r.code = WEXITSTATUS(st);
-	else if (st != -1 && WIFSIGNALED(st)) r.code = 128 + WTERMSIG(st);
+	if (st != -1 && WIFEXITED(st))
+		r.code = WEXITSTATUS(st);
+	else if (st != -1 && WIFSIGNALED(st))
+		r.code = 128 + WTERMSIG(st);
 	r.out = readFile(out);
 	r.err = readFile(err);
 	return r;

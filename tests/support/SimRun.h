@@ -20,7 +20,7 @@ struct SimLaps
 {
 	mrpt_gbaram::Trajectory gt;
 	double lapLength = 0;  ///< [m] one lap of gt
-	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans;  ///< one per pose of gt
+	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans;	 ///< one per pose of gt
 };
 
 /** `laps` times around makeCorridorLoopWorld() (the other TrajectoryOptions

@@ -34,24 +34,24 @@ const Rect kFree[] = {
 	{0, 0, 2, 16},
 	{22, 0, 24, 16},
 	// rooms outside the ring (+ their doorways)
-	{3.0, -4.0, 8.5, -0.2},  // big south room
+	{3.0, -4.0, 8.5, -0.2},	 // big south room
 	{5.0, -0.2, 6.0, 0.0},
 	{13.0, -3.0, 16.0, -0.2},  // small south room
 	{13.4, -0.2, 14.3, 0.0},
-	{24.2, 3.0, 28.0, 9.0},  // east room
+	{24.2, 3.0, 28.0, 9.0},	 // east room
 	{24.0, 5.5, 24.2, 6.5},
 	{15.0, 16.2, 21.0, 20.0},  // big north room
 	{18.0, 16.0, 19.0, 16.2},
-	{4.0, 16.2, 7.0, 18.5},  // small north room
+	{4.0, 16.2, 7.0, 18.5},	 // small north room
 	{5.5, 16.0, 6.4, 16.2},
 	// rooms inside the block (+ doorways)
 	{2.2, 2.2, 7.5, 6.5},  // south-west inner room, door from the south
 	{4.5, 2.0, 5.4, 2.2},
-	{10.0, 2.2, 14.0, 5.0},  // south inner room
+	{10.0, 2.2, 14.0, 5.0},	 // south inner room
 	{11.0, 2.0, 12.0, 2.2},
 	{16.0, 9.0, 21.8, 13.8},  // north-east inner room, door from the east
 	{21.8, 10.5, 22.0, 11.5},
-	{2.2, 9.5, 5.0, 12.0},  // west inner room, door from the west
+	{2.2, 9.5, 5.0, 12.0},	// west inner room, door from the west
 	{2.0, 10.2, 2.2, 11.0},
 	// alcoves (recesses) in the corridor walls
 	{-0.6, 4.0, 0.0, 5.2},
@@ -72,10 +72,9 @@ struct Pillar
 	bool round;
 };
 const Pillar kPillars[] = {
-	{9.0, 0.3, 0.15, false},	{17.5, 1.75, 0.125, false},
-	{23.7, 8.0, 0.15, true},	{22.3, 12.5, 0.15, false},
-	{13.0, 15.7, 0.15, false},	{3.5, 14.25, 0.125, true},
-	{0.3, 7.0, 0.2, true},		{1.75, 11.0, 0.1, false},
+	{9.0, 0.3, 0.15, false},   {17.5, 1.75, 0.125, false}, {23.7, 8.0, 0.15, true},
+	{22.3, 12.5, 0.15, false}, {13.0, 15.7, 0.15, false},  {3.5, 14.25, 0.125, true},
+	{0.3, 7.0, 0.2, true},	   {1.75, 11.0, 0.1, false},
 };
 
 // World bounds: the ring plus the rooms, with a margin.
@@ -160,15 +159,13 @@ void addClutter(Raster& r, unsigned count, uint32_t seed)
 		const int wall = static_cast<int>(rng() % 8);
 		const double w = uniform(rng, 0.1, 0.5), d = uniform(rng, 0.05, 0.3);
 		const bool horizontal = wall < 4;  // walls along x (bottom/top corridors)
-		const double along =
-			horizontal ? uniform(rng, 2.5, 21.5 - w) : uniform(rng, 2.5, 13.5 - w);
+		const double along = horizontal ? uniform(rng, 2.5, 21.5 - w) : uniform(rng, 2.5, 13.5 - w);
 		// wall coordinate and the side the box grows into the corridor
 		static const double kWallPos[8] = {0, 2, 14, 16, 0, 2, 22, 24};
 		static const double kInto[8] = {+1, -1, +1, -1, +1, -1, +1, -1};
 		const double p = kWallPos[wall], s = kInto[wall];
 		const double q0 = std::min(p, p + s * d), q1 = std::max(p, p + s * d);
-		Rect box = horizontal ? Rect{along, q0, along + w, q1}
-							  : Rect{q0, along, q1, along + w};
+		Rect box = horizontal ? Rect{along, q0, along + w, q1} : Rect{q0, along, q1, along + w};
 		r.fill(box, Occupied);
 	}
 }
@@ -184,11 +181,11 @@ struct Piece
 	mrpt::math::TPose2D at(double s) const
 	{
 		const double th0 = start.phi;
-		if (k == 0)
-			return {start.x + s * std::cos(th0), start.y + s * std::sin(th0), th0};
+		if (k == 0) return {start.x + s * std::cos(th0), start.y + s * std::sin(th0), th0};
 		const double th = th0 + k * s;
-		return {start.x + (std::sin(th) - std::sin(th0)) / k,
-				start.y - (std::cos(th) - std::cos(th0)) / k, th};
+		return {
+			start.x + (std::sin(th) - std::sin(th0)) / k,
+			start.y - (std::cos(th) - std::cos(th0)) / k, th};
 	}
 };
 
@@ -205,8 +202,8 @@ std::vector<Piece> loopPieces(const TrajectoryOptions& o)
 	// straight lengths in driving order: bottom (part), right, top, left,
 	// bottom (rest); each followed by a corner except the last.
 	const double straights[5] = {
-		x1 - r - o.startX, (y1 - y0) - 2 * r, (x1 - x0) - 2 * r,
-		(y1 - y0) - 2 * r, o.startX - (x0 + r)};
+		x1 - r - o.startX, (y1 - y0) - 2 * r, (x1 - x0) - 2 * r, (y1 - y0) - 2 * r,
+		o.startX - (x0 + r)};
 	std::vector<Piece> out;
 	mrpt::math::TPose2D p{o.startX, y0, 0};
 	for (int i = 0; i < 5; i++)
@@ -233,8 +230,9 @@ mrpt::maps::COccupancyGridMap2D makeCorridorLoopWorld(const WorldOptions& opts)
 	for (const Rect& f : kFree) r.fill(f, Free);
 	r.growWalls(std::max(1, static_cast<int>(std::lround(opts.wallThickness / opts.resolution))));
 	for (const Pillar& p : kPillars)
-		r.fill({p.x - p.halfSize, p.y - p.halfSize, p.x + p.halfSize, p.y + p.halfSize},
-			   Occupied, p.round);
+		r.fill(
+			{p.x - p.halfSize, p.y - p.halfSize, p.x + p.halfSize, p.y + p.halfSize}, Occupied,
+			p.round);
 	addClutter(r, opts.clutterCount, opts.clutterSeed);
 
 	for (int j = 0; j < r.ny; j++)
@@ -264,7 +262,7 @@ mrpt_gbaram::Trajectory makeLoopTrajectory(const TrajectoryOptions& opts)
 
 	mrpt_gbaram::Trajectory out;
 	size_t piece = 0;  // the piece the current sample falls in
-	double pieceT0 = 0;  // time (since t0) at which that piece starts
+	double pieceT0 = 0;	 // time (since t0) at which that piece starts
 	for (size_t k = 0;; k++)
 	{
 		double t = k / opts.hz;
@@ -290,8 +288,8 @@ mrpt_gbaram::Trajectory makeLoopTrajectory(const TrajectoryOptions& opts)
 }
 
 std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> simulateScans(
-	const mrpt::maps::COccupancyGridMap2D& world,
-	const mrpt_gbaram::Trajectory& gt, const ScanSimOptions& opts)
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt_gbaram::Trajectory& gt,
+	const ScanSimOptions& opts)
 {
 	if (opts.beams < 2) throw std::invalid_argument("simulateScans: beams < 2");
 	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans(gt.size());
@@ -359,18 +357,17 @@ mrpt::maps::COccupancyGridMap2D makeRoomWorld(float resolution)
 			}
 	};
 	fill(-0.3, -0.3, 6.8, 5.3, 0.0f);  // solid block
-	fill(0.0, 0.0, 6.0, 5.0, 1.0f);  // the room
-	fill(6.0, 2.0, 6.5, 2.8, 1.0f);  // an alcove in the east wall
-	fill(1.0, 3.5, 1.6, 4.2, 0.0f);  // L-shaped box
+	fill(0.0, 0.0, 6.0, 5.0, 1.0f);	 // the room
+	fill(6.0, 2.0, 6.5, 2.8, 1.0f);	 // an alcove in the east wall
+	fill(1.0, 3.5, 1.6, 4.2, 0.0f);	 // L-shaped box
 	fill(1.0, 3.5, 2.2, 3.8, 0.0f);
-	fill(4.4, 1.1, 4.6, 1.3, 0.0f);  // pillar
-	fill(2.5, 0.0, 3.0, 0.4, 0.0f);  // box on the south wall
+	fill(4.4, 1.1, 4.6, 1.3, 0.0f);	 // pillar
+	fill(2.5, 0.0, 3.0, 0.4, 0.0f);	 // box on the south wall
 	return g;
 }
 
 mrpt::obs::CObservation2DRangeScan::Ptr simulateScanAt(
-	const mrpt::maps::COccupancyGridMap2D& world, const mrpt::math::TPose2D& pose,
-	uint32_t seed)
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt::math::TPose2D& pose, uint32_t seed)
 {
 	mrpt_gbaram::Trajectory t(1);
 	t[0].t = 0;

@@ -26,21 +26,20 @@ struct WorldOptions
 {
 	double resolution = 0.05;  ///< cell size [m]
 	double wallThickness = 0.20;  ///< walls grown around the free space [m]
-	unsigned clutterCount = 60;  ///< random boxes stuck to the corridor walls
+	unsigned clutterCount = 60;	 ///< random boxes stuck to the corridor walls
 	uint32_t clutterSeed = 1;  ///< seed of the clutter placement
 };
 
 /** Ground-truth grid of the corridor-loop floor (free = 1, occupied = 0). */
-mrpt::maps::COccupancyGridMap2D makeCorridorLoopWorld(
-	const WorldOptions& opts = WorldOptions());
+mrpt::maps::COccupancyGridMap2D makeCorridorLoopWorld(const WorldOptions& opts = WorldOptions());
 
 struct TrajectoryOptions
 {
-	unsigned loops = 1;  ///< times around the loop
-	double v = 0.5;  ///< speed on straight parts [m/s]
+	unsigned loops = 1;	 ///< times around the loop
+	double v = 0.5;	 ///< speed on straight parts [m/s]
 	double hz = 10.0;  ///< pose (= scan) rate [Hz]
 	double t0 = 0.0;  ///< time of the first pose [s]
-	double cornerRadius = 1.0;  ///< radius of the rounded corners [m]
+	double cornerRadius = 1.0;	///< radius of the rounded corners [m]
 	/** Max angular speed [rad/s]: in the corners the speed drops to
 	 * min(v, maxOmega * cornerRadius). */
 	double maxOmega = 0.4;
@@ -54,8 +53,7 @@ struct TrajectoryOptions
  * time <= the end of the last loop (so at most v/hz short of the start).
  * Times are rounded through mrpt::Clock, so they equal exactly
  * mrpt::Clock::toDouble() of the simulated scans' timestamps. */
-mrpt_gbaram::Trajectory makeLoopTrajectory(
-	const TrajectoryOptions& opts = TrajectoryOptions());
+mrpt_gbaram::Trajectory makeLoopTrajectory(const TrajectoryOptions& opts = TrajectoryOptions());
 
 /** Length [m] of one loop of the path makeLoopTrajectory() drives. */
 double loopLength(const TrajectoryOptions& opts = TrajectoryOptions());
@@ -63,10 +61,10 @@ double loopLength(const TrajectoryOptions& opts = TrajectoryOptions());
 struct ScanSimOptions
 {
 	size_t beams = 1081;
-	double aperture = mrpt::DEG2RAD(270.0);  ///< 270 deg field of view [rad]
-	double maxRange = 30.0;  ///< [m]; beams with no hit within it are invalid
+	double aperture = mrpt::DEG2RAD(270.0);	 ///< 270 deg field of view [rad]
+	double maxRange = 30.0;	 ///< [m]; beams with no hit within it are invalid
 	double rangeNoiseStd = 0.01;  ///< Gaussian noise added to ranges [m]
-	uint32_t seed = 1;  ///< noise seed: same seed, same scans
+	uint32_t seed = 1;	///< noise seed: same seed, same scans
 	/** Worker threads for ray casting (0 = hardware concurrency). Results do
 	 * not depend on it: noise is added afterwards in scan order. */
 	unsigned threads = 0;
@@ -75,8 +73,7 @@ struct ScanSimOptions
 /** One scan per pose of `gt`: label "LASER", timestamp
  * mrpt::Clock::fromDouble(pose.t), sensor pose zero, right-to-left. */
 std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> simulateScans(
-	const mrpt::maps::COccupancyGridMap2D& world,
-	const mrpt_gbaram::Trajectory& gt,
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt_gbaram::Trajectory& gt,
 	const ScanSimOptions& opts = ScanSimOptions());
 
 /** A 6 x 5 m room (x = 0..6, y = 0..5) with an alcove, an L-shaped box, a

@@ -53,15 +53,18 @@ std::filesystem::path makeTempDir(const std::string& tag)
 	const fs::path base = fs::temp_directory_path();
 	for (int attempt = 0; attempt < 100; attempt++)
 	{
-		const fs::path p = base / ("gbaram_" + tag + "_" + std::to_string(::getpid()) + "_" +
-								   std::to_string(counter++) + "_" +
-								   std::to_string(rng() % 1000000));
+		const fs::path p = base /
+			("gbaram_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
+			 "_" + std::to_string(rng() % 1000000));
 		std::error_code ec;
-		if (fs::create_directory(p, ec)) return p;  // false if it already existed
+		if (fs::create_directory(p, ec)) return p;	// false if it already existed
 	}
 	throw std::runtime_error("makeTempDir: could not create a folder under " + base.string());
 }
 
-std::string configDir() { return GBARAM_SOURCE_CONFIG_DIR; }
+std::string configDir()
+{
+	return GBARAM_SOURCE_CONFIG_DIR;
+}
 
 }  // namespace gbaram_test

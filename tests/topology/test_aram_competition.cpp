@@ -22,8 +22,7 @@ using gbaram_test::withChannels;
 // ---------------------------------------------------------------------------
 TEST(BayesianARAM, LogDomainPosteriorsMatchDirectComputation)
 {
-	auto opts = withChannels(
-		{chan("a", 2, 0.3, 1.0, 0.5), chan("b", 3, 0.7, 1.0, 0.5)});
+	auto opts = withChannels({chan("a", 2, 0.3, 1.0, 0.5), chan("b", 3, 0.7, 1.0, 0.5)});
 	BayesianARAM aram(opts);
 	std::vector<ARAMNode> nodes(3);
 	nodes[0].channels = {{{0.0, 0.0}, {1.0, 0.5}}, {{1.0, 2.0, 0.0}, {0.8, 1.2, 2.0}}};
@@ -53,8 +52,7 @@ TEST(BayesianARAM, LogDomainPosteriorsMatchDirectComputation)
 			for (std::size_t d = 0; d < g.mean.size(); d++)
 			{
 				const double e = x[k][d] - g.mean[d];
-				p *= std::exp(-0.5 * e * e / g.var[d]) /
-					std::sqrt(2 * M_PI * g.var[d]);
+				p *= std::exp(-0.5 * e * e / g.var[d]) / std::sqrt(2 * M_PI * g.var[d]);
 			}
 			post[k][j] = p * nodes[j].N / sumN;
 			Z += post[k][j];
@@ -117,9 +115,7 @@ TEST(BayesianARAM, SixtyDimensionsUnderflowDirectButNotInLogDomain)
 	ASSERT_TRUE(std::isfinite(c.log_posterior[0][1]));
 	EXPECT_NEAR(c.log_posterior[0][0], -5250.0, 1e-6);
 	EXPECT_NEAR(c.log_posterior[0][1], 0.0, 1e-12);
-	EXPECT_NEAR(
-		std::exp(c.log_posterior[0][0]) + std::exp(c.log_posterior[0][1]), 1.0,
-		1e-12);
+	EXPECT_NEAR(std::exp(c.log_posterior[0][0]) + std::exp(c.log_posterior[0][1]), 1.0, 1e-12);
 	EXPECT_EQ(c.map, 1u);
 }
 
@@ -197,9 +193,7 @@ TEST(BayesianARAM, RecognizeFindsTheRightNode)
 		p.x += 0.05;
 		p.y -= 0.03;
 		p.phi += 0.02;
-		EXPECT_EQ(
-			aram.recognize({encodePose(p), laser8(0.1 + 0.2 * i + 0.02)}),
-			std::size_t(i));
+		EXPECT_EQ(aram.recognize({encodePose(p), laser8(0.1 + 0.2 * i + 0.02)}), std::size_t(i));
 	}
 	EXPECT_EQ(aram.nodes(), before);  // no learning
 	// A map loaded from its nodes recognizes the same way.
@@ -207,4 +201,3 @@ TEST(BayesianARAM, RecognizeFindsTheRightNode)
 	loaded.setNodes(before);
 	EXPECT_EQ(loaded.recognize({encodePose({5.1, 4.9, 3.1}), laser8(0.5)}), 2u);
 }
-

@@ -22,9 +22,8 @@ using gbaram_test::withChannels;
 // ---------------------------------------------------------------------------
 TEST(BayesianARAM, FirstInputMakesOneNode)
 {
-	BayesianARAM aram(paperARAMOptions());  // the paper's: pose + 32 laser sectors
-	const ARAMInput x{
-		encodePose({1.0, 2.0, 0.5}), std::vector<double>(32, 0.4)};
+	BayesianARAM aram(paperARAMOptions());	// the paper's: pose + 32 laser sectors
+	const ARAMInput x{encodePose({1.0, 2.0, 0.5}), std::vector<double>(32, 0.4)};
 	const auto r = aram.learn(x);
 	EXPECT_TRUE(r.created);
 	EXPECT_EQ(r.winner, 0u);
@@ -43,8 +42,7 @@ TEST(BayesianARAM, FirstInputMakesOneNode)
 TEST(BayesianARAM, SameInputUpdatesThatNode)
 {
 	BayesianARAM aram(paperARAMOptions());
-	const ARAMInput x{
-		encodePose({1.0, 2.0, 0.5}), std::vector<double>(32, 0.4)};
+	const ARAMInput x{encodePose({1.0, 2.0, 0.5}), std::vector<double>(32, 0.4)};
 	aram.learn(x);
 	for (int i = 0; i < 2; i++)
 	{
@@ -105,8 +103,7 @@ TEST(BayesianARAM, ThirdChannelNeedsNoChange)
 	ch[1].alpha = 0.5;
 	ch.push_back(chan("camera", 16, 0.3, std::pow(0.01, 16)));
 	BayesianARAM aram(withChannels(ch, 0.01));
-	const ARAMInput A{
-		encodePose({0, 0, 0}), laser8(0.3), std::vector<double>(16, 0.0)};
+	const ARAMInput A{encodePose({0, 0, 0}), laser8(0.3), std::vector<double>(16, 0.0)};
 	ARAMInput B = A;
 	B[2].assign(16, 1.0);  // another view at the same pose and scan
 	EXPECT_TRUE(aram.learn(A).created);
@@ -121,18 +118,14 @@ TEST(BayesianARAM, InputShapeIsChecked)
 	BayesianARAM aram(poseLaser8());
 	EXPECT_THROW(aram.learn({encodePose({0, 0, 0})}), std::invalid_argument);
 	EXPECT_THROW(
-		aram.learn({encodePose({0, 0, 0}), laser8(0.3), laser8(0.3)}),
-		std::invalid_argument);
+		aram.learn({encodePose({0, 0, 0}), laser8(0.3), laser8(0.3)}), std::invalid_argument);
 	EXPECT_THROW(
-		aram.learn({encodePose({0, 0, 0}), std::vector<double>(7, 0.3)}),
-		std::invalid_argument);
+		aram.learn({encodePose({0, 0, 0}), std::vector<double>(7, 0.3)}), std::invalid_argument);
 	EXPECT_THROW(
-		aram.learn(
-			{{0, std::numeric_limits<double>::quiet_NaN(), 0}, laser8(0.3)}),
+		aram.learn({{0, std::numeric_limits<double>::quiet_NaN(), 0}, laser8(0.3)}),
 		std::invalid_argument);
 	EXPECT_EQ(aram.size(), 0u);
-	EXPECT_THROW((void)aram.recognize({encodePose({0, 0, 0}), laser8(0.3)}),
-				 std::logic_error);
+	EXPECT_THROW((void)aram.recognize({encodePose({0, 0, 0}), laser8(0.3)}), std::logic_error);
 }
 
 // ---------------------------------------------------------------------------
@@ -255,4 +248,3 @@ TEST(BayesianARAM, HeadingIsCircular)
 		EXPECT_TRUE(aram.learn({{0, 0, -M_PI + 0.01}}).created);
 	}
 }
-

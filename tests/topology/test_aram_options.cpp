@@ -43,8 +43,9 @@ TEST(TARAMOptions, ValidateNamesTheKey)
 {
 	TARAMOptions o = paperARAMOptions();
 	o.channels[1].alpha = 0.7;	// sum 0.9
-	EXPECT_NE(errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] alpha:"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] alpha:"),
+		std::string::npos);
 	EXPECT_THROW(BayesianARAM{o}, std::invalid_argument);
 
 	o = paperARAMOptions();
@@ -55,13 +56,15 @@ TEST(TARAMOptions, ValidateNamesTheKey)
 
 	o = paperARAMOptions();
 	o.channels[0].circular = {false, true};
-	EXPECT_NE(errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] pose.circular:"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] pose.circular:"),
+		std::string::npos);
 
 	o = paperARAMOptions();
 	o.channels[0].s_max = 0;
-	EXPECT_NE(errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] pose.s_max:"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf<std::invalid_argument>([&] { o.validate(); }).find("[ARAM] pose.s_max:"),
+		std::string::npos);
 }
 
 TEST(TARAMOptions, ConfigFileRoundTrip)
@@ -85,12 +88,13 @@ TEST(TARAMOptions, ConfigFileRoundTrip)
 	EXPECT_EQ(back.scan_max_range, 30.0);
 
 	// A bad value in the file is reported with its key.
-	const mrpt::config::CConfigFileMemory g(
-		std::string("[ARAM]\nlaser.alpha = 0.9\n"));
+	const mrpt::config::CConfigFileMemory g(std::string("[ARAM]\nlaser.alpha = 0.9\n"));
 	TARAMOptions t = paperARAMOptions();
-	EXPECT_NE(errorOf<std::invalid_argument>([&] { t.loadFromConfigFile(g, "ARAM"); })
-				  .find("[ARAM] alpha:"),
-			  std::string::npos);
+	EXPECT_NE(
+		errorOf<std::invalid_argument>([&] {
+			t.loadFromConfigFile(g, "ARAM");
+		}).find("[ARAM] alpha:"),
+		std::string::npos);
 }
 
 // ---------------------------------------------------------------------------
@@ -103,7 +107,7 @@ TEST(ARAMChannels, EncodePoseWrapsHeading)
 	EXPECT_EQ(v[0], 1.0);
 	EXPECT_EQ(v[1], -2.0);
 	EXPECT_NEAR(v[2], -0.5 * M_PI, 1e-12);
-	EXPECT_NEAR(encodePose({0, 0, -M_PI})[2], M_PI, 1e-12);  // (-pi, pi]
+	EXPECT_NEAR(encodePose({0, 0, -M_PI})[2], M_PI, 1e-12);	 // (-pi, pi]
 	const auto s = poseChannelSpec();
 	EXPECT_EQ(s.dim, 3u);
 	EXPECT_EQ(s.circular, (std::vector<bool>{false, false, true}));

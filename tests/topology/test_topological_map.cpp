@@ -22,7 +22,7 @@ TEST(TopologicalMap, AddPlaceGivesSequentialIds)
 	TopologicalMap m;
 	EXPECT_EQ(m.numPlaces(), 0u);
 	PlaceNode n = placeAt(1, 2);
-	n.id = 42;  // ignored
+	n.id = 42;	// ignored
 	EXPECT_EQ(m.addPlace(n), 0u);
 	EXPECT_EQ(m.addPlace(placeAt(3, 4)), 1u);
 	EXPECT_EQ(m.numPlaces(), 2u);
@@ -159,7 +159,7 @@ TEST(TopologicalMap, NearestPlace)
 	m.addPlace(placeAt(0, 0));
 	m.addPlace(placeAt(10, 0));
 	m.addPlace(placeAt(10, 10));
-	m.addPlace(placeAt(0, 0));  // same spot as 0: ties go to the lowest id
+	m.addPlace(placeAt(0, 0));	// same spot as 0: ties go to the lowest id
 	EXPECT_EQ(m.nearestPlace(1, 1), 0u);
 	EXPECT_EQ(m.nearestPlace(9, 2), 1u);
 	EXPECT_EQ(m.nearestPlace(100, 100), 2u);
@@ -221,7 +221,7 @@ TEST(TopologyAStar, HandMadeGraph)
 {
 	const auto m = squareMap();
 
-	auto r = m.shortestPath(A, C);  // the diagonal (5) beats both sides (7)
+	auto r = m.shortestPath(A, C);	// the diagonal (5) beats both sides (7)
 	ASSERT_TRUE(r.found) << r.message;
 	EXPECT_EQ(r.places, (std::vector<std::size_t>{A, C}));
 	EXPECT_NEAR(r.length, 5.0, 1e-12);
@@ -312,5 +312,5 @@ TEST(TopologyAStar, AgreesWithDijkstraOnRandomGraph)
 		expectConnectedPath(m, r);
 		if (r.places.size() > 3) ++nontrivial;
 	}
-	EXPECT_GT(nontrivial, 10);  // the comparison is not only on trivial routes
+	EXPECT_GT(nontrivial, 10);	// the comparison is not only on trivial routes
 }

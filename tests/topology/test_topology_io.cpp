@@ -31,7 +31,10 @@ TopologicalMap fromGraphml(const std::string& s)
 }
 
 /** Bitwise equality: tells 0.1 from 0.1 + 1 ulp, and -0.0 from 0.0. */
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b)
+{
+	return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 /** A map with awkward doubles everywhere and two named channels. */
 TopologicalMap richMap()
@@ -57,7 +60,7 @@ TopologicalMap richMap()
 		n.channels.push_back(scan);
 		m.addPlace(n);
 	}
-	PlaceNode neg = placeAt(-0.0, 2.5e-17, -M_PI);  // no channels, no names
+	PlaceNode neg = placeAt(-0.0, 2.5e-17, -M_PI);	// no channels, no names
 	m.addPlace(neg);
 	m.linkOrTraverse(0, 1, 10.5);
 	m.linkOrTraverse(1, 2, 11.25);
@@ -215,8 +218,7 @@ TEST(TopologyGraphML, MalformedInputThrowsOneLineMessage)
 	};
 	const auto k = [&](const char* forWhat, const char* name) {
 		// The key id of an attribute, e.g. "key12".
-		const std::string tag =
-			std::string("for=\"") + forWhat + "\" attr.name=\"" + name + "\"";
+		const std::string tag = std::string("for=\"") + forWhat + "\" attr.name=\"" + name + "\"";
 		const auto p = good.find(tag);
 		const auto q = good.rfind("id=\"", p) + 4;
 		return good.substr(q, good.find('"', q) - q);
@@ -229,7 +231,8 @@ TEST(TopologyGraphML, MalformedInputThrowsOneLineMessage)
 		{"not XML", "this is not <graphml"},
 		{"truncated", good.substr(0, good.size() / 2)},
 		{"bad number", replaced("<data key=\"" + xKey + "\">", "<data key=\"" + xKey + "\">abc")},
-		{"bad channel", replaced("<data key=\"" + chKey + "\">", "<data key=\"" + chKey + "\">1 2|")},
+		{"bad channel",
+		 replaced("<data key=\"" + chKey + "\">", "<data key=\"" + chKey + "\">1 2|")},
 		{"bad channel number",
 		 replaced("<data key=\"" + chKey + "\">", "<data key=\"" + chKey + "\">x1")},
 		{"negative length",
@@ -272,13 +275,15 @@ TEST(TopologyDot, ContainsEveryNodeAndEdge)
 	const std::string dot = os.str();
 	EXPECT_EQ(dot.rfind("graph G {", 0), 0u) << dot;
 	for (std::size_t i = 0; i < m.numPlaces(); ++i)
-		EXPECT_NE(dot.find("\n" + std::to_string(i) + "[label=\"" + std::to_string(i) + " ("),
-				  std::string::npos)
+		EXPECT_NE(
+			dot.find("\n" + std::to_string(i) + "[label=\"" + std::to_string(i) + " ("),
+			std::string::npos)
 			<< i << "\n"
 			<< dot;
 	EXPECT_NE(
-		dot.find(std::to_string(id) + "[label=\"" + std::to_string(id) +
-				 " (7)\", pos=\"3.000,-4.500!\"]"),
+		dot.find(
+			std::to_string(id) + "[label=\"" + std::to_string(id) +
+			" (7)\", pos=\"3.000,-4.500!\"]"),
 		std::string::npos)
 		<< dot;
 	for (const auto& l : m.edges()) EXPECT_TRUE(dotHasEdge(dot, l.source, l.target)) << dot;

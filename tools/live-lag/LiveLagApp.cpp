@@ -78,14 +78,16 @@ void LiveLagApp::addOptions(CLI::App& cli)
 	using namespace gbaram_apps;
 	addPositiveOption(cli, "--seconds", seconds_, "S", "seconds", "how long to run (default 60)");
 	addPositiveOption(cli, "--rate", rate_, "HZ", "a rate", "scans per second (default 40)");
-	addParsedOption(cli, "--beams", beams_, "N", "steps of the laser, 10..9999 (default 1081)",
+	addParsedOption(
+		cli, "--beams", beams_, "N", "steps of the laser, 10..9999 (default 1081)",
 		[](const std::string& v) {
-			const uint64_t n = parseUnsignedArg(v, "--beams");
-			if (n < 10 || n > 9999)
-				throw std::invalid_argument("--beams: expected an integer 10..9999, got '" + v + "'");
-			return static_cast<unsigned>(n);
+		const uint64_t n = parseUnsignedArg(v, "--beams");
+		if (n < 10 || n > 9999)
+			throw std::invalid_argument("--beams: expected an integer 10..9999, got '" + v + "'");
+		return static_cast<unsigned>(n);
 		});
-	addTextOption(cli, "--config", config_, "INI",
+	addTextOption(
+		cli, "--config", config_, "INI",
 		"adds this INI's SLAM and [LIVE] sections (default: SLAM defaults)");
 	addTextOption(cli, "--out", out_, "DIR", "output folder (default live-lag-out)");
 }
@@ -94,14 +96,18 @@ int LiveLagApp::run()
 {
 	const gbaram_scip::EmulatorOptions o = emulatorOptions(beams_, rate_);
 	const unsigned laps = static_cast<unsigned>(seconds_ / 30) + 2;
-	gbaram_scip::ScipEmulator emu(o, gbaram_scip::simulateScans(gbaram_scip::builtinRoom(),
-										 gbaram_scip::builtinRoomPath(0.5, rate_, laps), o.device, 0.01, 1));
+	gbaram_scip::ScipEmulator emu(
+		o,
+		gbaram_scip::simulateScans(
+			gbaram_scip::builtinRoom(), gbaram_scip::builtinRoomPath(0.5, rate_, laps), o.device,
+			0.01, 1));
 	emu.start();
 	fs::create_directories(out_);
 	const std::string iniPath = writeLagIni(out_, config_, emu.port());
 	gbaram_apps::LiveSlamApp app;
 	const std::string dur = std::to_string(seconds_), outMap = (fs::path(out_) / "map").string();
-	const char* argv[] = {"gbaram-slam-live", iniPath.c_str(), "--out", outMap.c_str(), "--duration", dur.c_str(), "--quiet"};
+	const char* argv[] = {"gbaram-slam-live", iniPath.c_str(), "--out",	 outMap.c_str(),
+						  "--duration",		  dur.c_str(),	   "--quiet"};
 	if (!app.initialize(7, argv)) return 1;
 	const int rc = app.run();
 	emu.stop();
@@ -110,10 +116,11 @@ int LiveLagApp::run()
 	const auto& live = app.liveStats();
 	std::vector<double> lag;
 	for (std::size_t i = 0; i < live.seq.size(); i++)
-		if (live.seq[i] < st.sent_at_s.size()) lag.push_back(1000 * (live.pose_at_s[i] - st.sent_at_s[live.seq[i]]));
+		if (live.seq[i] < st.sent_at_s.size())
+			lag.push_back(1000 * (live.pose_at_s[i] - st.sent_at_s[live.seq[i]]));
 	// Scans sent in the last moments before the stop are in flight, not lost.
-	const std::size_t dropped = live.scans_dropped + (st.scans_sent > live.scans_received + 2
-															 ? st.scans_sent - live.scans_received - 2 : 0);
+	const std::size_t dropped = live.scans_dropped +
+		(st.scans_sent > live.scans_received + 2 ? st.scans_sent - live.scans_received - 2 : 0);
 	const double med = gbaram_apps::percentile(lag, 0.5), p95 = gbaram_apps::percentile(lag, 0.95),
 				 mx = lag.empty() ? 0 : *std::max_element(lag.begin(), lag.end());
 	using gbaram_apps::roundedFixed;
@@ -125,18 +132,23 @@ int LiveLagApp::run()
 	j["scans_received"] = live.scans_received;
 	j["scans_processed"] = live.scans_processed;
 	j["scans_dropped"] = dropped;
-	j["e2e_lag_ms"] = {{"median", roundedFixed(med, 3)}, {"p95", roundedFixed(p95, 3)},
+	j["e2e_lag_ms"] = {
+		{"median", roundedFixed(med, 3)},
+		{"p95", roundedFixed(p95, 3)},
 		{"max", roundedFixed(mx, 3)}};
-	j["driver_to_pose_ms"] = {{"median", roundedFixed(gbaram_apps::percentile(live.lag_ms, 0.5), 3)},
+	j["driver_to_pose_ms"] = {
+		{"median", roundedFixed(gbaram_apps::percentile(live.lag_ms, 0.5), 3)},
 		{"p95", roundedFixed(gbaram_apps::percentile(live.lag_ms, 0.95), 3)}};
 	j["hardware_threads"] = std::thread::hardware_concurrency();
-	gbaram_apps::writeTextAtomically((fs::path(out_) / "lag.json").string(), gbaram_apps::jsonText(j));
+	gbaram_apps::writeTextAtomically(
+		(fs::path(out_) / "lag.json").string(), gbaram_apps::jsonText(j));
 	std::printf(
 		"gbaram-live-lag: %u beams at %.0f Hz for %.0f s: sent %zu, received %zu, processed %zu, dropped %zu\n"
 		"  end-to-end lag (socket write -> pose): median %.2f ms, p95 %.2f ms, max %.2f ms\n"
 		"  driver hand-over -> pose: median %.2f ms, p95 %.2f ms\n",
-		o.device.steps(), rate_, seconds_, st.scans_sent, live.scans_received, live.scans_processed, dropped, med,
-		p95, mx, gbaram_apps::percentile(live.lag_ms, 0.5), gbaram_apps::percentile(live.lag_ms, 0.95));
+		o.device.steps(), rate_, seconds_, st.scans_sent, live.scans_received, live.scans_processed,
+		dropped, med, p95, mx, gbaram_apps::percentile(live.lag_ms, 0.5),
+		gbaram_apps::percentile(live.lag_ms, 0.95));
 	return 0;
 }
 

@@ -116,8 +116,8 @@ mrpt::maps::COccupancyGridMap2D pictureGrid(
 			d = std::max(d, std::min(p.pose.y + 1, y1 + 50));
 		}
 	grid->resizeGrid(
-		static_cast<float>(a), static_cast<float>(b), static_cast<float>(c),
-		static_cast<float>(d), 0.5f, false);
+		static_cast<float>(a), static_cast<float>(b), static_cast<float>(c), static_cast<float>(d),
+		0.5f, false);
 	return *grid;
 }
 
@@ -138,14 +138,13 @@ void printFinished(
 		std::snprintf(err, sizeof(err), "ATE rmse %.4f m", *row.ate_rmse_m);
 	else
 		std::snprintf(
-			err, sizeof(err), "trans %.4f m  rot %.3f deg", row.trans_mean_m,
-			row.rot_mean_deg);
+			err, sizeof(err), "trans %.4f m  rot %.3f deg", row.trans_mean_m, row.rot_mean_deg);
 	std::printf(
 		"[%s %zu/%zu] %-34s %s  wall %.1f s  (%.0fx real time, %.2f ms/scan "
 		"median)%s%s\n",
-		log.name.c_str(), done, total, run.label.c_str(), err, row.wall_s,
-		row.realtime_factor, row.scan_median_ms,
-		row.status == "ok" ? "" : "  ", row.status == "ok" ? "" : row.status.c_str());
+		log.name.c_str(), done, total, run.label.c_str(), err, row.wall_s, row.realtime_factor,
+		row.scan_median_ms, row.status == "ok" ? "" : "  ",
+		row.status == "ok" ? "" : row.status.c_str());
 	std::fflush(stdout);
 }
 
@@ -182,13 +181,17 @@ void writeLogPictures(
 		outDir + "/" + log.name + "-trajectories.png",
 		trajectoriesImage(pg, trajs, log.name + ": trajectories over gbaram's grid"));
 	if (!errors.empty())
-		saveImageAtomically(outDir + "/" + log.name + "-error.png", errorPlotImage(errors, log.name));
+		saveImageAtomically(
+			outDir + "/" + log.name + "-error.png", errorPlotImage(errors, log.name));
 }
 }  // namespace
 
 BenchApp::BenchApp() : AppBase("gbaram-bench", benchHelp()) {}
 
-void BenchApp::addOptions(CLI::App& cli) { addBenchOptions(cli, args_); }
+void BenchApp::addOptions(CLI::App& cli)
+{
+	addBenchOptions(cli, args_);
+}
 
 void BenchApp::configure()
 {
@@ -217,12 +220,12 @@ void BenchApp::runLog(const BenchLog& log)
 
 	std::printf("== %s: reading %s\n", log.name.c_str(), log.file.c_str());
 	std::fflush(stdout);
-	const auto scans =
-		loadScans(log.file, log.sensor_label, args_.quick ? suite_.quick_max_scans : 0);
+	const auto scans = loadScans(
+		log.file, log.sensor_label, args_.quick ? suite_.quick_max_scans : 0);
 	const auto plan = planRuns(suite_, args_.out_dir, log);
 	std::printf(
-		"== %s: %zu scans, %zu runs, %u at a time\n", log.name.c_str(), scans.size(),
-		plan.size(), suite_.jobs);
+		"== %s: %zu scans, %zu runs, %u at a time\n", log.name.c_str(), scans.size(), plan.size(),
+		suite_.jobs);
 	std::fflush(stdout);
 
 	std::vector<std::optional<BenchChildResult>> results(plan.size());
@@ -236,8 +239,7 @@ void BenchApp::runLog(const BenchLog& log)
 			printFinished(log, ++done, plan.size(), plan[i], rows_.back(), !ref.rels.empty());
 			writeTables();
 		});
-	if (finished)
-		writeLogPictures(args_.out_dir, log, plan, results, reports, !ref.rels.empty());
+	if (finished) writeLogPictures(args_.out_dir, log, plan, results, reports, !ref.rels.empty());
 }
 
 int BenchApp::run()

@@ -41,10 +41,10 @@ void addBenchOptions(CLI::App& cli, BenchArgs& a)
 	addParsedOption(
 		cli, "--jobs", a.jobs, "N", "runs at a time, 1..64 (default: [BENCH] jobs)",
 		[](const std::string& v) {
-			const uint64_t n = parseUnsignedArg(v, "--jobs");
-			if (n < 1 || n > 64)
-				throw std::invalid_argument("--jobs: expected an integer 1..64, got '" + v + "'");
-			return static_cast<unsigned>(n);
+		const uint64_t n = parseUnsignedArg(v, "--jobs");
+		if (n < 1 || n > 64)
+			throw std::invalid_argument("--jobs: expected an integer 1..64, got '" + v + "'");
+		return static_cast<unsigned>(n);
 		});
 }
 

@@ -18,8 +18,8 @@ std::vector<PlannedRun> planRuns(
 		{
 			PlannedRun p{c, odo, {}, {}};
 			p.label = c.method + " " + c.name + " odo " + (odo ? "on" : "off");
-			p.dir = outDir + "/runs/" + log.name + "_" + c.method + "_" + c.name +
-				"_odo-" + (odo ? "on" : "off");
+			p.dir = outDir + "/runs/" + log.name + "_" + c.method + "_" + c.name + "_odo-" +
+				(odo ? "on" : "off");
 			plan.push_back(p);
 		}
 	return plan;
@@ -42,8 +42,8 @@ bool runPlanned(
 		}
 		while (next < plan.size() && active.size() < suite.jobs)
 		{
-			BenchRunSpec spec{plan[next].config.method, plan[next].config.file,
-							  plan[next].odometry, suite.seed};
+			BenchRunSpec spec{
+				plan[next].config.method, plan[next].config.file, plan[next].odometry, suite.seed};
 			active.emplace_back(next, startBenchChild(scans, spec, plan[next].dir));
 			next++;
 		}

@@ -34,9 +34,8 @@ void legend(mrpt::img::CImage& img, const std::vector<std::string>& labels, int 
 
 TColor benchColor(std::size_t i)
 {
-	static const TColor palette[] = {
-		{230, 25, 75},	{0, 130, 200},	{60, 180, 75},	{245, 130, 48},
-		{145, 30, 180}, {70, 200, 200}, {240, 50, 230}, {128, 128, 0}};
+	static const TColor palette[] = {{230, 25, 75},	 {0, 130, 200},	 {60, 180, 75},	 {245, 130, 48},
+									 {145, 30, 180}, {70, 200, 200}, {240, 50, 230}, {128, 128, 0}};
 	return palette[i % (sizeof(palette) / sizeof(palette[0]))];
 }
 
@@ -144,7 +143,8 @@ void drawFrame(mrpt::img::CImage& img, const PlotAxes& ax, const std::string& ti
 	}
 	img.rectangle(L, T, W - R, H - B, kBlack);
 	img.textOut(L, H - 18, "time since the first relation (s)", kBlack);
-	img.textOut(L, 8, title + "  -  translational relation error (m, log scale, running median)", kBlack);
+	img.textOut(
+		L, 8, title + "  -  translational relation error (m, log scale, running median)", kBlack);
 }
 }  // namespace
 

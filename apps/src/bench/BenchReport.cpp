@@ -22,8 +22,10 @@ template <class T>
 std::string opt(const std::optional<T>& v, const char* f)
 {
 	if (!v) return "";
-	if constexpr (std::is_floating_point_v<T>) return fmt(*v, f);
-	else return std::to_string(*v);
+	if constexpr (std::is_floating_point_v<T>)
+		return fmt(*v, f);
+	else
+		return std::to_string(*v);
 }
 
 std::string csvField(const std::string& s)
@@ -35,8 +37,8 @@ std::string csvField(const std::string& s)
 }
 
 const BenchRow* find(
-	const std::vector<BenchRow>& rows, const std::string& log, const std::string& method,
-	bool odo, const std::string& config = {})
+	const std::vector<BenchRow>& rows, const std::string& log, const std::string& method, bool odo,
+	const std::string& config = {})
 {
 	const BenchRow* best = nullptr;
 	for (const auto& r : rows)
@@ -60,10 +62,9 @@ std::string mdRow(const BenchRow& r, const BenchRow* peer)
 {
 	std::ostringstream o;
 	o << "| " << r.log << " | " << r.method << " | " << r.config << " | "
-	  << (r.odometry ? "on" : "off") << " | " << fmt(r.trans_mean_m) << " ± "
-	  << fmt(r.trans_std_m) << " | " << fmt(r.rot_mean_deg, "%.3f") << " ± "
-	  << fmt(r.rot_std_deg, "%.3f") << " | " << (r.relations - r.missing) << "/" << r.relations
-	  << " | " << fmt(r.wall_s, "%.1f") << " | "
+	  << (r.odometry ? "on" : "off") << " | " << fmt(r.trans_mean_m) << " ± " << fmt(r.trans_std_m)
+	  << " | " << fmt(r.rot_mean_deg, "%.3f") << " ± " << fmt(r.rot_std_deg, "%.3f") << " | "
+	  << (r.relations - r.missing) << "/" << r.relations << " | " << fmt(r.wall_s, "%.1f") << " | "
 	  << (peer && peer->wall_s > 0 ? fmt(r.wall_s / peer->wall_s, "%.2f") : std::string("–"))
 	  << " | " << fmt(r.scan_median_ms, "%.2f") << " / " << fmt(r.scan_p95_ms, "%.2f") << " | "
 	  << fmt(r.realtime_factor, "%.0f") << " | " << fmt(r.peak_rss_mb, "%.0f") << " | "
@@ -85,10 +86,11 @@ const char* kHeader =
 const std::vector<std::string>& benchCsvColumns()
 {
 	static const std::vector<std::string> cols = {
-		"log", "method", "config", "odometry", "relations", "missing", "trans_mean_m",
-		"trans_std_m", "rot_mean_deg", "rot_std_deg", "wall_s", "scan_median_ms",
-		"scan_p95_ms", "realtime_factor", "peak_rss_mb", "nodes", "edges", "trans_max_m",
-		"rot_max_deg", "ate_rmse_m", "scans", "status"};
+		"log",	   "method",		 "config",		"odometry",		   "relations",
+		"missing", "trans_mean_m",	 "trans_std_m", "rot_mean_deg",	   "rot_std_deg",
+		"wall_s",  "scan_median_ms", "scan_p95_ms", "realtime_factor", "peak_rss_mb",
+		"nodes",   "edges",			 "trans_max_m", "rot_max_deg",	   "ate_rmse_m",
+		"scans",   "status"};
 	return cols;
 }
 
@@ -106,8 +108,8 @@ std::string benchCsv(const std::vector<BenchRow>& rows)
 		  << fmt(r.rot_mean_deg, "%.5f") << "," << fmt(r.rot_std_deg, "%.5f") << ","
 		  << fmt(r.wall_s, "%.3f") << "," << fmt(r.scan_median_ms, "%.4f") << ","
 		  << fmt(r.scan_p95_ms, "%.4f") << "," << fmt(r.realtime_factor, "%.2f") << ","
-		  << fmt(r.peak_rss_mb, "%.1f") << "," << opt(r.nodes, "") << "," << opt(r.edges, "")
-		  << "," << fmt(r.trans_max_m, "%.6f") << "," << fmt(r.rot_max_deg, "%.5f") << ","
+		  << fmt(r.peak_rss_mb, "%.1f") << "," << opt(r.nodes, "") << "," << opt(r.edges, "") << ","
+		  << fmt(r.trans_max_m, "%.6f") << "," << fmt(r.rot_max_deg, "%.5f") << ","
 		  << opt(r.ate_rmse_m, "%.6f") << "," << r.scans << "," << csvField(r.status) << "\n";
 	}
 	return o.str();
@@ -136,8 +138,8 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 
 	std::ostringstream o;
 	o << "# gbaram-bench results\n\n"
-	  << "- Date: " << ctx.date << "\n- Machine: " << ctx.machine << "\n- Command: `"
-	  << ctx.command << "`\n- Suite: `" << ctx.suite << "`"
+	  << "- Date: " << ctx.date << "\n- Machine: " << ctx.machine << "\n- Command: `" << ctx.command
+	  << "`\n- Suite: `" << ctx.suite << "`"
 	  << (ctx.quick ? " (**--quick**: only the first scans of each log)" : "") << "\n"
 	  << "- Runs at a time: " << ctx.jobs << " (each run is one single-threaded process)\n"
 	  << "- Errors: Kümmerle et al. 2009 relation metric, mean ± std; `relations` is "

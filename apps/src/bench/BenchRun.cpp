@@ -26,8 +26,7 @@ void finishTiming(BenchRunOutput& out)
 	double total = 0;
 	for (double ms : out.scan_ms) total += ms;
 	out.wall_s = total / 1000.0;
-	if (!out.trajectory.empty())
-		out.data_s = out.trajectory.back().t - out.trajectory.front().t;
+	if (!out.trajectory.empty()) out.data_s = out.trajectory.back().t - out.trajectory.front().t;
 }
 
 mrpt::config::CConfigFile openIni(const std::string& file)

@@ -11,8 +11,7 @@ namespace gbaram_apps
 {
 namespace fs = std::filesystem;
 
-void writeAtomically(
-	const std::string& path, const std::function<void(const std::string&)>& write)
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write)
 {
 	const fs::path target(path);
 	fs::path tmp = target.parent_path() /
@@ -21,8 +20,7 @@ void writeAtomically(
 	try
 	{
 		write(tmp.string());
-		if (!fs::exists(tmp))
-			throw std::runtime_error("nothing was written");
+		if (!fs::exists(tmp)) throw std::runtime_error("nothing was written");
 		fs::rename(tmp, target);
 	}
 	catch (const std::exception& e)

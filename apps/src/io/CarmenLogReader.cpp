@@ -44,8 +44,7 @@ Sniff sniff(const std::string& path)
 		if (overlong || !isText(line)) return Sniff::NotCarmen;
 		if (isBlank(line) || isComment(line)) continue;
 		split(line, tok);
-		return isKnownCarmenMessage(tok.at(0)) ? Sniff::Carmen
-											   : Sniff::NotCarmen;
+		return isKnownCarmenMessage(tok.at(0)) ? Sniff::Carmen : Sniff::NotCarmen;
 	}
 	return Sniff::NotCarmen;
 }
@@ -62,7 +61,7 @@ std::size_t countScanLines(const std::string& path, std::string label)
 	const auto starts = [&line](const char* name) {
 		const std::size_t k = std::strlen(name);
 		return line.compare(0, k, name) == 0 && line.size() > k &&
-			   (line[k] == ' ' || line[k] == '\t');
+			(line[k] == ' ' || line[k] == '\t');
 	};
 	while (lr.getLine(line, overlong))
 	{
@@ -140,8 +139,7 @@ bool CarmenLogReader::Impl::parseLine(ScanRecord& out, ScanSourceStats& st)
 		return false;
 	}
 	if (!looksLikeMessageName(type))
-		throw LineError(
-			"not a CARMEN message: '" + std::string(type.substr(0, 32)) + "'");
+		throw LineError("not a CARMEN message: '" + std::string(type.substr(0, 32)) + "'");
 	++st.skipped_records;
 	++skippedByType[std::string(type)];
 	return false;
@@ -152,15 +150,13 @@ CarmenLogReader::CarmenLogReader(const std::string& path)
 {
 }
 
-CarmenLogReader::CarmenLogReader(
-	const std::string& path, const CarmenReaderOptions& opts)
+CarmenLogReader::CarmenLogReader(const std::string& path, const CarmenReaderOptions& opts)
 {
 	if (!std::filesystem::is_regular_file(path))
 		throw std::runtime_error("cannot open '" + path + "': no such file");
 	if (sniff(path) != Sniff::Carmen)
 		throw std::runtime_error(path + ": not a CARMEN log or rawlog");
-	if (!opts.sensorLabel.empty() && opts.sensorLabel != "LASER" &&
-		opts.sensorLabel != "FLASER")
+	if (!opts.sensorLabel.empty() && opts.sensorLabel != "LASER" && opts.sensorLabel != "FLASER")
 		throw std::runtime_error(
 			path + ": sensor label '" + opts.sensorLabel +
 			"' is not one of a CARMEN log (LASER for ROBOTLASER1, FLASER)");
@@ -198,8 +194,7 @@ bool CarmenLogReader::next(ScanRecord& out)
 				throw std::runtime_error(d.where() + ": " + e.what());
 			stats_.truncated = true;
 			stats_.warnings.push_back(
-				d.where() + ": incomplete last line ignored (truncated file?): " +
-				e.what());
+				d.where() + ": incomplete last line ignored (truncated file?): " + e.what());
 			d.done = true;
 		}
 	}
@@ -212,13 +207,14 @@ bool CarmenLogReader::next(ScanRecord& out)
 	if (stats_.records_read == 0)
 		throw std::runtime_error(
 			d.path + ": no laser scans found" +
-			(d.opts.sensorLabel.empty()
-				 ? std::string()
-				 : " (label '" + d.opts.sensorLabel + "')"));
+			(d.opts.sensorLabel.empty() ? std::string() : " (label '" + d.opts.sensorLabel + "')"));
 	return false;
 }
 
-std::size_t CarmenLogReader::sizeHint() const { return impl_->total; }
+std::size_t CarmenLogReader::sizeHint() const
+{
+	return impl_->total;
+}
 
 std::string CarmenLogReader::describe() const
 {
@@ -232,10 +228,12 @@ const std::optional<mrpt::poses::CPose2D>& CarmenLogReader::lastOdom() const
 	return impl_->lastOdom;
 }
 
-std::size_t CarmenLogReader::odomMessages() const { return impl_->odomCount; }
+std::size_t CarmenLogReader::odomMessages() const
+{
+	return impl_->odomCount;
+}
 
-const std::map<std::string, std::size_t>& CarmenLogReader::skippedByType()
-	const
+const std::map<std::string, std::size_t>& CarmenLogReader::skippedByType() const
 {
 	return impl_->skippedByType;
 }
@@ -244,8 +242,7 @@ bool CarmenLogReader::looksLikeCarmen(const std::string& path)
 {
 	try
 	{
-		return std::filesystem::is_regular_file(path) &&
-			   sniff(path) == Sniff::Carmen;
+		return std::filesystem::is_regular_file(path) && sniff(path) == Sniff::Carmen;
 	}
 	catch (const std::exception&)
 	{

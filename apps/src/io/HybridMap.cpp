@@ -106,8 +106,8 @@ void saveHybridMap(const std::string& dir, const HybridMap& map)
 {
 	if (map.scan_places.size() > map.trajectory.size())
 		throw std::invalid_argument(
-			"saveHybridMap: " + std::to_string(map.scan_places.size()) +
-			" scan places for " + std::to_string(map.trajectory.size()) + " poses");
+			"saveHybridMap: " + std::to_string(map.scan_places.size()) + " scan places for " +
+			std::to_string(map.trajectory.size()) + " poses");
 	fs::create_directories(dir);
 	const fs::path d(dir);
 	std::ostringstream g, o;

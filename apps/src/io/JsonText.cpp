@@ -5,7 +5,10 @@
 
 namespace gbaram_apps
 {
-std::string jsonText(const Json& j) { return j.dump(2) + "\n"; }
+std::string jsonText(const Json& j)
+{
+	return j.dump(2) + "\n";
+}
 
 double roundedFixed(double v, int decimals)
 {

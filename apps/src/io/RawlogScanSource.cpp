@@ -29,10 +29,7 @@ class CountingArchive : public mrpt::serialization::CArchive
 	std::uint64_t bytesRead() const { return bytes_; }
 	/** True once a read returned less than asked (end of the data). */
 	bool hitEnd() const { return hitEnd_; }
-	std::string getArchiveDescription() const override
-	{
-		return in_.getStreamDescription();
-	}
+	std::string getArchiveDescription() const override { return in_.getStreamDescription(); }
 
    protected:
 	size_t write(const void*, size_t) override
@@ -100,15 +97,12 @@ struct RawlogScanSource::Impl
 	mrpt::serialization::CSerializable::Ptr readObject(ScanSourceStats& st);
 	/** Turns one object into pending records. */
 	void process(
-		const mrpt::serialization::CSerializable::Ptr& obj, std::size_t idx,
-		ScanSourceStats& st);
+		const mrpt::serialization::CSerializable::Ptr& obj, std::size_t idx, ScanSourceStats& st);
 	void processObservation(
-		const mrpt::obs::CObservation::Ptr& obs, std::size_t idx,
-		ScanSourceStats& st);
+		const mrpt::obs::CObservation::Ptr& obs, std::size_t idx, ScanSourceStats& st);
 };
 
-mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(
-	ScanSourceStats& st)
+mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(ScanSourceStats& st)
 {
 	const std::uint64_t before = arch->bytesRead();
 	try
@@ -127,8 +121,7 @@ mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(
 			// more than our own message; other reasons (e.g. a class that is
 			// not registered) are worth showing.
 			const std::string why = shortMessage(e);
-			const bool useful = !why.empty() &&
-								why.rfind("Exception while parsing", 0) != 0;
+			const bool useful = !why.empty() && why.rfind("Exception while parsing", 0) != 0;
 			throw std::runtime_error(
 				path + ": not a CARMEN log or rawlog" +
 				(useful ? " (" + why + ")" : std::string()));
@@ -137,16 +130,14 @@ mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(
 		st.warnings.push_back(
 			path + ":#" + std::to_string(entry) +
 			(arch->hitEnd() ? ": file ends in the middle of this entry"
-							: ": cannot read this entry (" + shortMessage(e) +
-								  ")") +
+							: ": cannot read this entry (" + shortMessage(e) + ")") +
 			"; input ends here");
 		return nullptr;
 	}
 }
 
 void RawlogScanSource::Impl::process(
-	const mrpt::serialization::CSerializable::Ptr& obj, std::size_t idx,
-	ScanSourceStats& st)
+	const mrpt::serialization::CSerializable::Ptr& obj, std::size_t idx, ScanSourceStats& st)
 {
 	using namespace mrpt::obs;
 	if (auto acts = std::dynamic_pointer_cast<CActionCollection>(obj))
@@ -174,8 +165,7 @@ void RawlogScanSource::Impl::process(
 }
 
 void RawlogScanSource::Impl::processObservation(
-	const mrpt::obs::CObservation::Ptr& obs, std::size_t idx,
-	ScanSourceStats& st)
+	const mrpt::obs::CObservation::Ptr& obs, std::size_t idx, ScanSourceStats& st)
 {
 	using namespace mrpt::obs;
 	if (auto od = std::dynamic_pointer_cast<CObservationOdometry>(obs))
@@ -199,8 +189,7 @@ void RawlogScanSource::Impl::processObservation(
 	for (std::size_t i = 0; i < scan->getScanSize(); ++i)
 	{
 		const float r = scan->getScanRange(i);
-		if (scan->getScanRangeValidity(i) &&
-			!(std::isfinite(r) && r > 0 && r < scan->maxRange))
+		if (scan->getScanRangeValidity(i) && !(std::isfinite(r) && r > 0 && r < scan->maxRange))
 			scan->setScanRangeValidity(i, false);
 		if (!scan->getScanRangeValidity(i)) ++st.invalid_ranges;
 	}
@@ -211,8 +200,7 @@ void RawlogScanSource::Impl::processObservation(
 	pending.push_back(std::move(rec));
 }
 
-RawlogScanSource::RawlogScanSource(
-	const std::string& path, const std::string& sensorLabel)
+RawlogScanSource::RawlogScanSource(const std::string& path, const std::string& sensorLabel)
 	: impl_(std::make_unique<Impl>())
 {
 	Impl& d = *impl_;
@@ -250,8 +238,7 @@ bool RawlogScanSource::next(ScanRecord& out)
 		{
 			if (stats_.records_read == 0)
 				throw std::runtime_error(
-					d.path + ": no 2D laser scans (label '" +
-					d.label.value_or("") + "')");
+					d.path + ": no 2D laser scans (label '" + d.label.value_or("") + "')");
 			return false;
 		}
 		d.process(obj, idx, stats_);
@@ -265,12 +252,10 @@ bool RawlogScanSource::next(ScanRecord& out)
 std::string RawlogScanSource::describe() const
 {
 	const char* fmt = impl_->format == Format::Observations
-						  ? "observations"
-						  : (impl_->format == Format::ActionsSensoryFrames
-								 ? "actions/sensory frames"
-								 : "format not known yet");
-	return impl_->path + " (MRPT rawlog, " + fmt + ", label '" +
-		   impl_->label.value_or("") + "')";
+		? "observations"
+		: (impl_->format == Format::ActionsSensoryFrames ? "actions/sensory frames"
+														 : "format not known yet");
+	return impl_->path + " (MRPT rawlog, " + fmt + ", label '" + impl_->label.value_or("") + "')";
 }
 
 std::optional<std::string> RawlogScanSource::sensorLabel() const

@@ -14,8 +14,7 @@ namespace gbaram_apps
 {
 namespace
 {
-[[noreturn]] void fail(const std::string& path, std::size_t line,
-					   const std::string& what)
+[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what)
 {
 	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
@@ -34,33 +33,37 @@ void forEachRow(
 	std::vector<double> fields;
 	for (std::size_t lineNo = 1; std::getline(in, text); ++lineNo)
 	{
-		if (!text.empty() && text.back() == '\r') text.pop_back();  // CRLF
+		if (!text.empty() && text.back() == '\r') text.pop_back();	// CRLF
 		std::istringstream ss(text);
 		std::string tok;
 		fields.clear();
 		while (ss >> tok)
 		{
-			if (fields.empty() && tok[0] == '#') break;  // comment line
+			if (fields.empty() && tok[0] == '#') break;	 // comment line
 			if (fields.size() == maxFields)
-				fail(path, lineNo,
-					 "too many fields (expected at most " +
-						 std::to_string(maxFields) + ")");
+				fail(
+					path, lineNo,
+					"too many fields (expected at most " + std::to_string(maxFields) + ")");
 			errno = 0;
 			char* end = nullptr;
 			const double v = std::strtod(tok.c_str(), &end);
 			if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-				fail(path, lineNo, "field " + std::to_string(fields.size() + 1) +
-									   " is not a number: '" + tok + "'");
+				fail(
+					path, lineNo,
+					"field " + std::to_string(fields.size() + 1) + " is not a number: '" + tok +
+						"'");
 			if (!std::isfinite(v))
-				fail(path, lineNo, "field " + std::to_string(fields.size() + 1) +
-									   " is not finite: '" + tok + "'");
+				fail(
+					path, lineNo,
+					"field " + std::to_string(fields.size() + 1) + " is not finite: '" + tok + "'");
 			fields.push_back(v);
 		}
 		if (fields.empty()) continue;  // blank or comment
 		if (fields.size() < minFields)
-			fail(path, lineNo,
-				 "too few fields (" + std::to_string(fields.size()) +
-					 ", expected " + std::to_string(minFields) + ")");
+			fail(
+				path, lineNo,
+				"too few fields (" + std::to_string(fields.size()) + ", expected " +
+					std::to_string(minFields) + ")");
 		onRow(lineNo, fields);
 	}
 	if (in.bad()) throw std::runtime_error(path + ": read error");
@@ -70,14 +73,10 @@ void forEachRow(
 mrpt_gbaram::Trajectory loadPoses(const std::string& path, std::size_t maxFields)
 {
 	mrpt_gbaram::Trajectory traj;
-	forEachRow(
-		path, 4, maxFields,
-		[&](std::size_t lineNo, const std::vector<double>& f)
-		{
-			if (!traj.empty() && f[0] < traj.back().t)
-				fail(path, lineNo, "timestamp goes backwards");
-			traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
-		});
+	forEachRow(path, 4, maxFields, [&](std::size_t lineNo, const std::vector<double>& f) {
+		if (!traj.empty() && f[0] < traj.back().t) fail(path, lineNo, "timestamp goes backwards");
+		traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
+	});
 	return traj;
 }
 }  // namespace
@@ -85,13 +84,10 @@ mrpt_gbaram::Trajectory loadPoses(const std::string& path, std::size_t maxFields
 std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path)
 {
 	std::vector<mrpt_gbaram::Relation> rels;
-	forEachRow(
-		path, 8, 8,
-		[&](std::size_t, const std::vector<double>& f)
-		{
-			// t1 t2 x y z roll pitch yaw: z, roll, pitch dropped (2D).
-			rels.push_back({f[0], f[1], mrpt::math::TPose2D(f[2], f[3], f[7])});
-		});
+	forEachRow(path, 8, 8, [&](std::size_t, const std::vector<double>& f) {
+		// t1 t2 x y z roll pitch yaw: z, roll, pitch dropped (2D).
+		rels.push_back({f[0], f[1], mrpt::math::TPose2D(f[2], f[3], f[7])});
+	});
 	return rels;
 }
 

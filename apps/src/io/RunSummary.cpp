@@ -6,7 +6,10 @@ namespace gbaram_apps
 namespace
 {
 /** To 6 significant digits, as the figures were always written. */
-double sig6(double v) { return roundedSignificant(v, 6); }
+double sig6(double v)
+{
+	return roundedSignificant(v, 6);
+}
 }  // namespace
 
 std::string RunSummary::toJson() const
@@ -31,10 +34,14 @@ std::string RunSummary::toJson() const
 	j["odometry"] = odometry;
 	j["truncated_input"] = truncated;
 	j["interrupted"] = interrupted;
-	j["beams"] = {{"total", beams.total},	{"valid", beams.valid},
-				  {"invalid_flag", beams.invalid_flag}, {"non_finite", beams.non_finite},
-				  {"non_positive", beams.non_positive}, {"max_range", beams.max_range},
-				  {"too_short", beams.too_short}};
+	j["beams"] = {
+		{"total", beams.total},
+		{"valid", beams.valid},
+		{"invalid_flag", beams.invalid_flag},
+		{"non_finite", beams.non_finite},
+		{"non_positive", beams.non_positive},
+		{"max_range", beams.max_range},
+		{"too_short", beams.too_short}};
 	j["skipped_ranges"] = beams.non_finite + beams.non_positive + beams.invalid_flag;
 	j["warnings"] = warnings;
 	return jsonText(j);

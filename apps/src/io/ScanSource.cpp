@@ -16,12 +16,11 @@ namespace
 bool endsWith(const std::string& s, const std::string& suffix)
 {
 	return s.size() >= suffix.size() &&
-		   s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+		s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }  // namespace
 
-std::unique_ptr<ScanSource> openScanSource(
-	const std::string& path, const std::string& sensorLabel)
+std::unique_ptr<ScanSource> openScanSource(const std::string& path, const std::string& sensorLabel)
 {
 	namespace fs = std::filesystem;
 	std::error_code ec;
@@ -43,8 +42,7 @@ std::unique_ptr<ScanSource> openScanSource(
 
 	// 2) By content: CARMEN logs are text with known message names; anything
 	// else is tried as a rawlog, which throws "not a CARMEN log or rawlog".
-	if (fs::file_size(path, ec) == 0 && !ec)
-		throw std::runtime_error(path + ": empty file");
+	if (fs::file_size(path, ec) == 0 && !ec) throw std::runtime_error(path + ": empty file");
 	if (CarmenLogReader::looksLikeCarmen(path))
 		return std::make_unique<CarmenLogReader>(path, carmenOpts);
 	return std::make_unique<RawlogScanSource>(path, sensorLabel);

@@ -19,7 +19,8 @@ namespace
 	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
 
-double parseDouble(const std::string& path, std::size_t line, std::size_t field, const std::string& tok)
+double parseDouble(
+	const std::string& path, std::size_t line, std::size_t field, const std::string& tok)
 {
 	errno = 0;
 	char* end = nullptr;
@@ -31,7 +32,8 @@ double parseDouble(const std::string& path, std::size_t line, std::size_t field,
 	return v;
 }
 
-long parsePlace(const std::string& path, std::size_t line, const std::string& tok, std::size_t places)
+long parsePlace(
+	const std::string& path, std::size_t line, const std::string& tok, std::size_t places)
 {
 	errno = 0;
 	char* end = nullptr;
@@ -39,8 +41,10 @@ long parsePlace(const std::string& path, std::size_t line, const std::string& to
 	if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
 		fail(path, line, "field 5 (place) is not an integer: '" + tok + "'");
 	if (v < -1 || (v >= 0 && static_cast<std::size_t>(v) >= places))
-		fail(path, line, "field 5: place " + tok + " is not in the topology (" +
-							 std::to_string(places) + " places)");
+		fail(
+			path, line,
+			"field 5: place " + tok + " is not in the topology (" + std::to_string(places) +
+				" places)");
 	return v;
 }
 
@@ -105,9 +109,10 @@ TrajectoryFile readTrajectoryFile(const std::string& path, std::optional<std::si
 		splitFields(text, tok);
 		if (tok.empty()) continue;
 		if (tok.size() < 4 || tok.size() > 5)
-			fail(path, lineNo,
-				 std::string(tok.size() < 4 ? "too few" : "too many") + " fields (" +
-					 std::to_string(tok.size()) + ", expected 't x y theta [place]')");
+			fail(
+				path, lineNo,
+				std::string(tok.size() < 4 ? "too few" : "too many") + " fields (" +
+					std::to_string(tok.size()) + ", expected 't x y theta [place]')");
 		double f[4];
 		for (std::size_t k = 0; k < 4; k++) f[k] = parseDouble(path, lineNo, k + 1, tok[k]);
 		if (!traj.empty() && f[0] < traj.back().t) fail(path, lineNo, "timestamp goes backwards");

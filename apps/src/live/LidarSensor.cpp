@@ -25,8 +25,8 @@ std::string mrptErrorLine(const std::string& what)
 	while (std::getline(in, l))
 	{
 		while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.pop_back();
-		if (l.empty() || l[0] == '=' || l.rfind("Call stack", 0) == 0 || l.rfind("Location:", 0) == 0 ||
-			l.rfind("[", 0) == 0)
+		if (l.empty() || l[0] == '=' || l.rfind("Call stack", 0) == 0 ||
+			l.rfind("Location:", 0) == 0 || l.rfind("[", 0) == 0)
 			continue;
 		if (l.rfind("Message:", 0) == 0) l = l.substr(l.find_first_not_of(' ', 8));
 		const auto br = l.find("] ");
@@ -87,13 +87,12 @@ struct LidarSensor::State
 			const std::string expected = m.substr(e + 9, r - e - 9);
 			std::string got = m.substr(r + 22);
 			got = got.substr(0, got.find_first_not_of("0123456789"));
-			text = opts.section + ": bad scan from " + where + ": " + got + " data bytes instead of " +
-				   expected + " (short or garbled scan; dropped)";
+			text = opts.section + ": bad scan from " + where + ": " + got +
+				" data bytes instead of " + expected + " (short or garbled scan; dropped)";
 		}
 		else if (m.find("connection lost") != std::string::npos)
 			text = opts.section + ": connection to " + where + " lost; the driver is reconnecting";
-		if (suppressed[m] > 0)
-			text += " (and " + std::to_string(suppressed[m]) + " more times)";
+		if (suppressed[m] > 0) text += " (and " + std::to_string(suppressed[m]) + " more times)";
 		suppressed[m] = 0;
 		last_said[m] = now;
 		messages.push_back(text);
@@ -110,7 +109,8 @@ struct LidarSensor::State
 		{
 			lg->logging_enable_console_output = false;
 			lg->setMinLoggingLevel(mrpt::system::LVL_WARN);
-			lg->logRegisterCallback([this](std::string_view msg, mrpt::system::VerbosityLevel lvl,
+			lg->logRegisterCallback([this](
+										std::string_view msg, mrpt::system::VerbosityLevel lvl,
 										std::string_view, mrpt::Clock::time_point) {
 				if (lvl >= mrpt::system::LVL_WARN) driverSays(std::string(msg));
 			});
@@ -132,8 +132,9 @@ struct LidarSensor::State
 			char b[64];
 			std::snprintf(b, sizeof b, "%.1f", backoff);
 			say(opts.section + ": " + why + "; next attempt in " + b + " s");
-			nextTry = steady::now() + std::chrono::duration_cast<steady::duration>(
-										  std::chrono::duration<double>(backoff));
+			nextTry = steady::now() +
+				std::chrono::duration_cast<steady::duration>(
+						  std::chrono::duration<double>(backoff));
 			backoff = std::min(opts.backoff_max_s, backoff * 2);
 		};
 		while (!stop)
@@ -175,7 +176,8 @@ struct LidarSensor::State
 			bool got = false;
 			for (auto& kv : drv->getObservations())
 			{
-				auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(kv.second);
+				auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(
+					kv.second);
 				if (!scan)
 				{
 					std::lock_guard<std::mutex> lk(mtx);
@@ -213,10 +215,11 @@ struct LidarSensor::State
 			}
 			if (std::chrono::duration<double>(now - quietSince).count() > opts.no_scan_timeout_s)
 			{
-				retryLater("no scan from " + where + " for " +
-						   std::to_string(static_cast<int>(
-							   1000 * std::chrono::duration<double>(now - quietSince).count())) +
-						   " ms: re-creating the driver");
+				retryLater(
+					"no scan from " + where + " for " +
+					std::to_string(static_cast<int>(
+						1000 * std::chrono::duration<double>(now - quietSince).count())) +
+					" ms: re-creating the driver");
 				continue;
 			}
 			std::this_thread::sleep_for(std::chrono::duration<double>(period_s));
@@ -245,14 +248,18 @@ LidarSensor::LidarSensor(
 	if (keys.empty()) throw std::runtime_error(iniName + ": no [" + sec + "] section");
 	s.driverClass = ini.read_string(sec, "driver", "");
 	if (s.driverClass.empty())
-		throw std::runtime_error(iniName + ": [" + sec + "] driver: missing (e.g. driver = CHokuyoURG)");
+		throw std::runtime_error(
+			iniName + ": [" + sec + "] driver: missing (e.g. driver = CHokuyoURG)");
 	const double rate = ini.read_double(sec, "process_rate", 80.0);
 	if (!(rate > 0) || rate > 10000)
-		throw std::runtime_error(iniName + ": [" + sec + "] process_rate: must be in (0, 10000] Hz");
+		throw std::runtime_error(
+			iniName + ": [" + sec + "] process_rate: must be in (0, 10000] Hz");
 	s.period_s = 1.0 / rate;
-	const std::string ip = ini.read_string(sec, "IP_DIR", ""), com = ini.read_string(sec, "COM_port_LIN", "");
-	s.where = s.driverClass + (ip.empty() ? (com.empty() ? std::string() : " on " + com)
-										  : " at " + ip + ":" + ini.read_string(sec, "PORT_DIR", "10940"));
+	const std::string ip = ini.read_string(sec, "IP_DIR", ""),
+					  com = ini.read_string(sec, "COM_port_LIN", "");
+	s.where = s.driverClass +
+		(ip.empty() ? (com.empty() ? std::string() : " on " + com)
+					: " at " + ip + ":" + ini.read_string(sec, "PORT_DIR", "10940"));
 	try
 	{
 		s.make(true);  // the driver's own checks of the section, no connection
@@ -310,7 +317,10 @@ LidarSensorStats LidarSensor::stats() const
 	return st_->stats;
 }
 
-const std::string& LidarSensor::describe() const { return st_->where; }
+const std::string& LidarSensor::describe() const
+{
+	return st_->where;
+}
 
 std::string LidarSensor::recordingError() const
 {

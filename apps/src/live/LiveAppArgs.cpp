@@ -32,7 +32,9 @@ no scan ever arrived, 2 bad command line.)";
 void addLiveOptions(CLI::App& cli, LiveAppArgs& a)
 {
 	addConfigOptions(cli, a.config_file, a.out_dir, a.overrides, "gbaram_live_out");
-	cli.add_flag("--view", a.view, "live 2D view of the map (off, with a note, without a\n"
+	cli.add_flag(
+		"--view", a.view,
+		"live 2D view of the map (off, with a note, without a\n"
 		"display)");
 	addPositiveOption(
 		cli, "--duration", a.duration_s, "S", "seconds", "stop after S seconds (as Ctrl-C)");

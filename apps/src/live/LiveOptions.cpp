@@ -8,7 +8,8 @@ namespace gbaram_apps
 {
 namespace
 {
-double nonNeg(const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& k, double def,
+double nonNeg(
+	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& k, double def,
 	bool strictlyPositive = false)
 {
 	const double v = c.read_double(s, k, def);
@@ -25,7 +26,8 @@ void TLiveOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	save_period_s = nonNeg(c, s, "save_period_s", save_period_s);
 	try
 	{
-		backlog_policy = parseBacklogPolicy(c.read_string(s, "backlog_policy", backlogPolicyName(backlog_policy)));
+		backlog_policy = parseBacklogPolicy(
+			c.read_string(s, "backlog_policy", backlogPolicyName(backlog_policy)));
 	}
 	catch (const std::invalid_argument& e)
 	{
@@ -35,10 +37,13 @@ void TLiveOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	if (q < 1) throw std::invalid_argument("[" + s + "] queue_max: must be >= 1");
 	queue_max = static_cast<std::size_t>(q);
 	no_scan_timeout_s = nonNeg(c, s, "no_scan_timeout_s", no_scan_timeout_s, true);
-	reconnect_backoff_min_s = nonNeg(c, s, "reconnect_backoff_min_s", reconnect_backoff_min_s, true);
-	reconnect_backoff_max_s = nonNeg(c, s, "reconnect_backoff_max_s", reconnect_backoff_max_s, true);
+	reconnect_backoff_min_s = nonNeg(
+		c, s, "reconnect_backoff_min_s", reconnect_backoff_min_s, true);
+	reconnect_backoff_max_s = nonNeg(
+		c, s, "reconnect_backoff_max_s", reconnect_backoff_max_s, true);
 	if (reconnect_backoff_max_s < reconnect_backoff_min_s)
-		throw std::invalid_argument("[" + s + "] reconnect_backoff_max_s: must be >= reconnect_backoff_min_s");
+		throw std::invalid_argument(
+			"[" + s + "] reconnect_backoff_max_s: must be >= reconnect_backoff_min_s");
 	status_period_s = nonNeg(c, s, "status_period_s", status_period_s);
 	rawlog_sync_period_s = nonNeg(c, s, "rawlog_sync_period_s", rawlog_sync_period_s);
 	stop_timeout_s = nonNeg(c, s, "stop_timeout_s", stop_timeout_s);
@@ -66,7 +71,8 @@ void TLiveOptions::dumpToTextStream(std::ostream& o) const
 	  << "backlog_policy           = " << backlogPolicyName(backlog_policy) << "\n"
 	  << "queue_max                = " << queue_max << " scans\n"
 	  << "no_scan_timeout_s        = " << no_scan_timeout_s << " s\n"
-	  << "reconnect_backoff        = " << reconnect_backoff_min_s << " .. " << reconnect_backoff_max_s << " s\n"
+	  << "reconnect_backoff        = " << reconnect_backoff_min_s << " .. "
+	  << reconnect_backoff_max_s << " s\n"
 	  << "status_period_s          = " << status_period_s << " s\n"
 	  << "rawlog_sync_period_s     = " << rawlog_sync_period_s << " s\n"
 	  << "stop_timeout_s           = " << stop_timeout_s << " s\n";

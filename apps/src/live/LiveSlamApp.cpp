@@ -39,10 +39,11 @@ double secondsSince(steady::time_point t)
 	return std::chrono::duration<double>(steady::now() - t).count();
 }
 
-const KnownKeys kLiveKeys = {{"LIVE",
-	{"save_period_s", "backlog_policy", "queue_max", "no_scan_timeout_s",
-		"reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
-		"rawlog_sync_period_s", "stop_timeout_s", "view_period_s"}}};
+const KnownKeys kLiveKeys = {
+	{"LIVE",
+	 {"save_period_s", "backlog_policy", "queue_max", "no_scan_timeout_s",
+	  "reconnect_backoff_min_s", "reconnect_backoff_max_s", "status_period_s",
+	  "rawlog_sync_period_s", "stop_timeout_s", "view_period_s"}}};
 }  // namespace
 
 LiveSlamApp::LiveSlamApp() : AppBase("gbaram-slam-live", liveHelp()) {}
@@ -67,7 +68,9 @@ void LiveSlamApp::configure()
 		throw std::runtime_error(cfg + ": " + e.what());
 	}
 	// The sensor section, checked by the driver itself (no connection yet).
-	LidarSensor check(ini_, cfg, LidarSensorOptions{}, std::make_shared<ScanQueue>(BacklogPolicy::ProcessAll, 1), nullptr);
+	LidarSensor check(
+		ini_, cfg, LidarSensorOptions{}, std::make_shared<ScanQueue>(BacklogPolicy::ProcessAll, 1),
+		nullptr);
 
 	out_dir_ = outputDir(args_.out_dir, "gbaram_live_out");
 	builder_ = makeBuilder(params_);
@@ -80,7 +83,8 @@ std::string LiveSlamApp::configText() const
 	opts_.saveToConfigFile(used, "LIVE");
 	std::vector<std::string> keys;
 	ini_.getAllKeys("LIDAR_SENSOR", keys);
-	for (const auto& k : keys) used.write("LIDAR_SENSOR", k, ini_.read_string("LIDAR_SENSOR", k, ""));
+	for (const auto& k : keys)
+		used.write("LIDAR_SENSOR", k, ini_.read_string("LIDAR_SENSOR", k, ""));
 	used.write("MappingApplication", "logOutput_dir", out_dir_);
 	return used.getContent();
 }
@@ -94,7 +98,8 @@ struct LiveSlamApp::Session
 	Session(const LiveSlamApp& app, const LidarSensorOptions& so)
 		: queue(std::make_shared<ScanQueue>(app.opts_.backlog_policy, app.opts_.queue_max)),
 		  rec(std::make_shared<RawlogRecorder>(
-			  (fs::path(app.out_dir_) / "session.rawlog").string(), app.opts_.rawlog_sync_period_s)),
+			  (fs::path(app.out_dir_) / "session.rawlog").string(),
+			  app.opts_.rawlog_sync_period_s)),
 		  sensor(app.ini_, app.args_.config_file, so, queue, rec),
 		  checkpoint(app.out_dir_),
 		  watchdog(app.opts_.no_scan_timeout_s),
@@ -153,8 +158,9 @@ int LiveSlamApp::run()
 		opts_.dumpToTextStream(o);
 		MRPT_LOG_INFO(o.str());
 	}
-	MRPT_LOG_INFO_STREAM("Sensor: " << ss.sensor.describe() << "; backlog policy "
-									<< live_.backlog_policy << "; output " << out_dir_);
+	MRPT_LOG_INFO_STREAM(
+		"Sensor: " << ss.sensor.describe() << "; backlog policy " << live_.backlog_policy
+				   << "; output " << out_dir_);
 
 	std::optional<StopSignals> stopSignals(std::in_place);
 	try
@@ -174,7 +180,8 @@ int LiveSlamApp::run()
 	writeTextAtomically((fs::path(out_dir_) / "live.json").string(), live_.toJson());
 	if (processed_ == 0)
 	{
-		MRPT_LOG_ERROR("no scan received from " + ss.sensor.describe() + "; no map written (see live.json)");
+		MRPT_LOG_ERROR(
+			"no scan received from " + ss.sensor.describe() + "; no map written (see live.json)");
 		return 1;
 	}
 	writeResults(ss);
@@ -186,8 +193,10 @@ void LiveSlamApp::event(const std::string& m, bool warn)
 	char b[32];
 	std::snprintf(b, sizeof b, "t=%.2f s: ", secondsSince(start_));
 	live_.events.push_back(b + m);
-	if (warn) MRPT_LOG_WARN(m);
-	else MRPT_LOG_INFO(m);
+	if (warn)
+		MRPT_LOG_WARN(m);
+	else
+		MRPT_LOG_INFO(m);
 }
 
 void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
@@ -200,7 +209,8 @@ void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
 	live_.seq.push_back(s.seq);
 	live_.pose_at_s.push_back(std::chrono::duration<double>(t1.time_since_epoch()).count());
 	live_.stamp_lag_ms.push_back(
-		1000.0 * (mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
+		1000.0 *
+		(mrpt::Clock::toDouble(mrpt::Clock::now()) - mrpt::Clock::toDouble(s.scan->timestamp)));
 	const double t = mrpt::Clock::toDouble(s.scan->timestamp);
 	if (processed_ == 0) ss.tFirst = t;
 	ss.tLast = t;
@@ -230,8 +240,8 @@ void LiveSlamApp::mapUntilStopped(Session& ss)
 	}
 	if (ss.tty && !args_.quiet) std::fprintf(stderr, "\n");
 	MRPT_LOG_INFO("Stopping: sensor off, processing the queued scans, writing the map");
-	live_.sensor_stopped_cleanly =
-		ss.sensor.stop(std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
+	live_.sensor_stopped_cleanly = ss.sensor.stop(
+		std::chrono::milliseconds(static_cast<long>(1000 * opts_.stop_timeout_s)));
 	if (!live_.sensor_stopped_cleanly)
 		event("the driver did not return within stop_timeout_s; leaving it", true);
 	for (const auto& m : ss.sensor.takeMessages()) event(m, true);
@@ -245,13 +255,15 @@ void LiveSlamApp::periodicWork(Session& ss)
 	const double quiet = std::chrono::duration<double>(now - ss.sensor.lastScanTime()).count();
 	if (const auto m = ss.watchdog.update(now, ss.sensor.lastScanTime(), ss.sensor.describe()))
 		event(*m, !ss.watchdog.up());
-	if (opts_.save_period_s > 0 && secondsSince(ss.lastSave) >= opts_.save_period_s && processed_ > 0)
+	if (opts_.save_period_s > 0 && secondsSince(ss.lastSave) >= opts_.save_period_s &&
+		processed_ > 0)
 	{
 		ss.lastSave = now;
 		live_.scans_processed = processed_;
 		ss.checkpoint.startWrite(hybridMapOf(*builder_), "live.json", live_.toJson());
 	}
-	if (const auto e = ss.checkpoint.takeError(); !e.empty()) event("periodic map save failed: " + e, true);
+	if (const auto e = ss.checkpoint.takeError(); !e.empty())
+		event("periodic map save failed: " + e, true);
 	if (ss.view && secondsSince(ss.lastView) >= opts_.view_period_s)
 	{
 		ss.lastView = now;
@@ -261,7 +273,8 @@ void LiveSlamApp::periodicWork(Session& ss)
 			MRPT_LOG_WARN("--view: window closed; view off");
 		}
 	}
-	if (!args_.quiet && opts_.status_period_s > 0 && secondsSince(ss.lastStatus) >= opts_.status_period_s)
+	if (!args_.quiet && opts_.status_period_s > 0 &&
+		secondsSince(ss.lastStatus) >= opts_.status_period_s)
 		showStatus(ss, now, quiet);
 }
 
@@ -273,8 +286,9 @@ void LiveSlamApp::showStatus(Session& ss, steady::time_point now, double quietS)
 	ss.lastStatus = now;
 	const std::size_t k = std::min<std::size_t>(live_.lag_ms.size(), 200);
 	std::vector<double> recent(live_.lag_ms.end() - static_cast<long>(k), live_.lag_ms.end());
-	const std::string line = statusLine(n / dt, percentile(recent, 0.5), percentile(recent, 0.95),
-		ss.queue->size(), builder_->places().topology().numPlaces(), quietS, ss.watchdog.up());
+	const std::string line = statusLine(
+		n / dt, percentile(recent, 0.5), percentile(recent, 0.95), ss.queue->size(),
+		builder_->places().topology().numPlaces(), quietS, ss.watchdog.up());
 	std::fprintf(stderr, ss.tty ? "\r%s\033[K" : "%s\n", line.c_str());
 }
 
@@ -316,8 +330,8 @@ void LiveSlamApp::writeResults(const Session& ss)
 		"  map folder: %s (session.rawlog: %zu entries)\n",
 		MRPT_GBARAM_VERSION, s.scans, s.input.c_str(), s.wall_s, percentile(live_.lag_ms, 0.5),
 		percentile(live_.lag_ms, 0.95), s.scan_ms_median, live_.backlog_policy.c_str(),
-		live_.scans_dropped, live_.max_backlog, live_.outages, live_.downtime_s, s.nodes, s.edges, p.x,
-		p.y, mrpt::RAD2DEG(p.phi), out_dir_.c_str(), live_.rawlog_entries);
+		live_.scans_dropped, live_.max_backlog, live_.outages, live_.downtime_s, s.nodes, s.edges,
+		p.x, p.y, mrpt::RAD2DEG(p.phi), out_dir_.c_str(), live_.rawlog_entries);
 	std::fflush(stdout);
 }
 

@@ -10,7 +10,10 @@ namespace gbaram_apps
 namespace
 {
 /** A lag or a duration to the microsecond [ms] / millisecond [s]. */
-double ms3(double v) { return roundedFixed(v, 3); }
+double ms3(double v)
+{
+	return roundedFixed(v, 3);
+}
 }  // namespace
 
 std::string LiveStats::toJson() const
@@ -24,10 +27,13 @@ std::string LiveStats::toJson() const
 	j["scans_processed"] = scans_processed;
 	j["scans_dropped"] = scans_dropped;
 	j["max_backlog"] = max_backlog;
-	j["lag_ms"] = {{"median", ms3(percentile(lag_ms, 0.5))},
-				   {"p95", ms3(percentile(lag_ms, 0.95))}, {"max", ms3(mx)}};
-	j["stamp_lag_ms"] = {{"median", ms3(percentile(stamp_lag_ms, 0.5))},
-						 {"p95", ms3(percentile(stamp_lag_ms, 0.95))}};
+	j["lag_ms"] = {
+		{"median", ms3(percentile(lag_ms, 0.5))},
+		{"p95", ms3(percentile(lag_ms, 0.95))},
+		{"max", ms3(mx)}};
+	j["stamp_lag_ms"] = {
+		{"median", ms3(percentile(stamp_lag_ms, 0.5))},
+		{"p95", ms3(percentile(stamp_lag_ms, 0.95))}};
 	j["outages"] = outages;
 	j["downtime_s"] = ms3(downtime_s);
 	j["driver_starts"] = driver_starts;
@@ -43,13 +49,15 @@ std::string LiveStats::toJson() const
 }
 
 std::string statusLine(
-	double scansPerSecond, double lagMedianMs, double lagP95Ms, std::size_t queue, std::size_t places,
-	double sinceLastScanS, bool linkUp)
+	double scansPerSecond, double lagMedianMs, double lagP95Ms, std::size_t queue,
+	std::size_t places, double sinceLastScanS, bool linkUp)
 {
 	char b[200];
-	std::snprintf(b, sizeof b,
+	std::snprintf(
+		b, sizeof b,
 		"live %.1f scans/s | lag %.1f ms (p95 %.1f) | queue %zu | places %zu | last scan %.2f s ago | link %s",
-		scansPerSecond, lagMedianMs, lagP95Ms, queue, places, sinceLastScanS, linkUp ? "up" : "DOWN");
+		scansPerSecond, lagMedianMs, lagP95Ms, queue, places, sinceLastScanS,
+		linkUp ? "up" : "DOWN");
 	return b;
 }
 

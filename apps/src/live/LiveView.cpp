@@ -60,7 +60,8 @@ bool LiveView::show(const HybridMap& map)
 	{
 		if (!impl_->win || !impl_->win->isOpen()) return false;
 		auto img = hybridImage(map.grid, map.topology);
-		mrpt_gbaram::drawTrajectory(img, map.grid, map.trajectory, mrpt::img::TColor(30, 30, 230), 1);
+		mrpt_gbaram::drawTrajectory(
+			img, map.grid, map.trajectory, mrpt::img::TColor(30, 30, 230), 1);
 		impl_->win->showImage(img);
 		return true;
 	}

@@ -9,14 +9,18 @@ namespace fs = std::filesystem;
 
 MapCheckpoint::MapCheckpoint(std::string dir) : dir_(std::move(dir)) {}
 
-MapCheckpoint::~MapCheckpoint() { wait(); }
+MapCheckpoint::~MapCheckpoint()
+{
+	wait();
+}
 
 bool MapCheckpoint::startWrite(HybridMap map, std::string extraName, std::string extraText)
 {
 	if (busy_) return false;
 	wait();
 	busy_ = true;
-	th_ = std::thread([this, m = std::move(map), n = std::move(extraName), t = std::move(extraText)] {
+	th_ = std::thread(
+		[this, m = std::move(map), n = std::move(extraName), t = std::move(extraText)] {
 		try
 		{
 			saveHybridMap(dir_, m);

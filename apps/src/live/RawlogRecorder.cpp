@@ -15,8 +15,7 @@ RawlogRecorder::RawlogRecorder(const std::string& path, double sync_period_s)
 	: path_(path), sync_period_s_(sync_period_s)
 {
 	fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-	if (fd_ < 0)
-		throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
+	if (fd_ < 0) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
 	last_sync_ = std::chrono::steady_clock::now();
 }
 

@@ -24,7 +24,8 @@ double parseNumber(const std::string& tok, const std::string& opt, const std::st
 	char* end = nullptr;
 	const double v = std::strtod(tok.c_str(), &end);
 	if (tok.empty() || end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-		throw std::invalid_argument(opt + ": expected X,Y (two numbers in metres), got '" + whole + "'");
+		throw std::invalid_argument(
+			opt + ": expected X,Y (two numbers in metres), got '" + whole + "'");
 	return v;
 }
 
@@ -57,9 +58,11 @@ mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt)
 {
 	const auto comma = text.find(',');
 	if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
-		throw std::invalid_argument(opt + ": expected X,Y (two numbers in metres), got '" + text + "'");
-	return {parseNumber(text.substr(0, comma), opt, text),
-			parseNumber(text.substr(comma + 1), opt, text)};
+		throw std::invalid_argument(
+			opt + ": expected X,Y (two numbers in metres), got '" + text + "'");
+	return {
+		parseNumber(text.substr(0, comma), opt, text),
+		parseNumber(text.substr(comma + 1), opt, text)};
 }
 
 namespace
@@ -99,14 +102,17 @@ void PlanApp::addOptions(CLI::App& cli)
 	auto id = [](const std::string& opt) {
 		return [opt](const std::string& v) { return parseId(v, opt); };
 	};
-	addParsedOption(cli, "--from", a.from_xy, "X,Y",
-		"start point [m, map frame]: snapped to the nearest place", point("--from"));
-	addParsedOption(cli, "--to", a.to_xy, "X,Y",
-		"goal point [m]: snapped to the nearest place", point("--to"));
-	addParsedOption(cli, "--from-place", a.from_place, "ID",
+	addParsedOption(
+		cli, "--from", a.from_xy, "X,Y", "start point [m, map frame]: snapped to the nearest place",
+		point("--from"));
+	addParsedOption(
+		cli, "--to", a.to_xy, "X,Y", "goal point [m]: snapped to the nearest place", point("--to"));
+	addParsedOption(
+		cli, "--from-place", a.from_place, "ID",
 		"start place id (as in topology.graphml, \"n<ID>\")", id("--from-place"));
 	addParsedOption(cli, "--to-place", a.to_place, "ID", "goal place id", id("--to-place"));
-	addTextOption(cli, "--out", a.out_file, "FILE.png",
+	addTextOption(
+		cli, "--out", a.out_file, "FILE.png",
 		"picture of the route (default MAPDIR/route.png): the grid, places\n"
 		"and links as in hybrid.png, the route in thick blue, the start\n"
 		"place green, the goal magenta");
@@ -117,7 +123,8 @@ void PlanApp::configure()
 	const auto& a = args_;
 	if (a.from_xy && a.from_place) throw UsageError("give --from or --from-place, not both");
 	if (a.to_xy && a.to_place) throw UsageError("give --to or --to-place, not both");
-	if (!a.from_xy && !a.from_place) throw UsageError("missing start: --from X,Y or --from-place ID");
+	if (!a.from_xy && !a.from_place)
+		throw UsageError("missing start: --from X,Y or --from-place ID");
 	if (!a.to_xy && !a.to_place) throw UsageError("missing goal: --to X,Y or --to-place ID");
 	map_ = loadHybridMap(a.map_dir);
 }
@@ -147,8 +154,7 @@ mrpt::img::CImage routeImage(
 		const auto& p = at(e->place);
 		if (e->query)
 		{
-			img.line(
-				m.px(e->query->x), m.py(e->query->y), m.px(p.x), m.py(p.y), color, w);
+			img.line(m.px(e->query->x), m.py(e->query->y), m.px(p.x), m.py(p.y), color, w);
 			img.drawMark(m.px(e->query->x), m.py(e->query->y), color, 'x', r, 2 * w);
 		}
 		for (int rr = r; rr > 0; rr -= static_cast<int>(2 * w))
@@ -201,8 +207,7 @@ int PlanApp::run()
 	auto describe = [&](const char* label, const RouteEnd& e) {
 		const auto& p = topo.place(static_cast<std::size_t>(e.place));
 		out_ << label;
-		if (e.query)
-			out_ << fmt("(%.3f, %.3f) snapped to ", e.query->x, e.query->y);
+		if (e.query) out_ << fmt("(%.3f, %.3f) snapped to ", e.query->x, e.query->y);
 		out_ << "place " << e.place << fmt(" at (%.3f, %.3f)", p.x, p.y);
 		if (e.query) out_ << fmt1(", %.3f m away", e.snap_distance);
 		out_ << "\n";
@@ -220,8 +225,7 @@ int PlanApp::run()
 	}
 	out_ << "route:";
 	for (const auto id : route_.places) out_ << " " << id;
-	out_ << " (" << route_.places.size() << " places, " << route_.places.size() - 1
-		 << " links)\n";
+	out_ << " (" << route_.places.size() << " places, " << route_.places.size() - 1 << " links)\n";
 	out_ << fmt1("length: %.3f m\n", route_.length);
 
 	image_file_ = args_.out_file.empty() ? (fs::path(args_.map_dir) / "route.png").string()

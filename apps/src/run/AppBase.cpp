@@ -24,16 +24,27 @@ std::string lower(std::string s)
 }
 
 // [MappingApplication] keys gbaram-slam uses.
-const std::set<std::string> kAppKeys = {
-	"rawlog_file", "rawlog_offset", "logoutput_dir", "insertionlindistance",
-	"insertionangdistance", "max_scans"};
+const std::set<std::string> kAppKeys = {"rawlog_file",			"rawlog_offset",
+										"logoutput_dir",		"insertionlindistance",
+										"insertionangdistance", "max_scans"};
 // icp-slam keys accepted for compatibility, with no meaning here.
 const std::set<std::string> kIcpSlamKeys = {
-	"log_frequency", "save_3d_scene", "save_pose_log", "camera_3dscene_follows_robot",
-	"show_progress_3d_real_time", "show_progress_3d_real_time_delay_ms",
-	"show_laser_scans_3d", "localizationlindistance", "localizationangdistance",
-	"minicpgoodnesstoaccept", "matchagainstthegrid", "occupancygrid_count",
-	"gasgrid_count", "landmarksmap_count", "beaconmap_count", "pointsmap_count",
+	"log_frequency",
+	"save_3d_scene",
+	"save_pose_log",
+	"camera_3dscene_follows_robot",
+	"show_progress_3d_real_time",
+	"show_progress_3d_real_time_delay_ms",
+	"show_laser_scans_3d",
+	"localizationlindistance",
+	"localizationangdistance",
+	"minicpgoodnesstoaccept",
+	"matchagainstthegrid",
+	"occupancygrid_count",
+	"gasgrid_count",
+	"landmarksmap_count",
+	"beaconmap_count",
+	"pointsmap_count",
 	"likelihoodmapselection"};
 
 std::vector<std::string> keysOf(const mrpt::config::CConfigFileBase& c, const std::string& sec)
@@ -124,7 +135,8 @@ void addConfigOptions(
 	addTextOption(
 		cli, "--out", outDir, "DIR",
 		"output folder (default: [MappingApplication] logOutput_dir,\n"
-		"else ./" + outFallback + ")");
+		"else ./" +
+			outFallback + ")");
 	addUnsignedOption(
 		cli, "--seed", o.seed, "random seed (overrides [GBARAM] seed): same seed, same map");
 }
@@ -168,22 +180,21 @@ bool AppBase::initialize(int argc, const char* const* argv)
 	return true;
 }
 
-void AppBase::addLogOptions(
-	CLI::App& cli, bool& quiet, bool* verbose, const std::string& quietHelp)
+void AppBase::addLogOptions(CLI::App& cli, bool& quiet, bool* verbose, const std::string& quietHelp)
 {
 	cli.add_flag_callback(
 		"-q,--quiet",
 		[this, &quiet] {
-			quiet = true;
-			setMinLoggingLevel(mrpt::system::LVL_WARN);
+		quiet = true;
+		setMinLoggingLevel(mrpt::system::LVL_WARN);
 		},
 		quietHelp);
 	if (!verbose) return;
 	cli.add_flag_callback(
 		"-v,--verbose",
 		[this, verbose] {
-			*verbose = true;
-			setMinLoggingLevel(mrpt::system::LVL_DEBUG);
+		*verbose = true;
+		setMinLoggingLevel(mrpt::system::LVL_DEBUG);
 		},
 		"log every scan's match (score, evaluations)");
 }
@@ -215,7 +226,10 @@ std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> AppBase::makeBuilder(
 	return b;
 }
 
-bool AppBase::stopRequested() const { return stop_requested_ || StopSignals::requested(); }
+bool AppBase::stopRequested() const
+{
+	return stop_requested_ || StopSignals::requested();
+}
 
 void AppBase::printSummary(const std::string& text) const
 {
@@ -229,7 +243,7 @@ int runApp(AppBase& app, int argc, const char* const* argv)
 	auto report = [&](const std::exception& e) {
 		std::string what = e.what();
 		const std::string own = app.name() + ": ";
-		if (what.rfind(own, 0) == 0) what.erase(0, own.size());	// the name once
+		if (what.rfind(own, 0) == 0) what.erase(0, own.size());	 // the name once
 		std::fprintf(stderr, "%s: error: %s\n", app.name().c_str(), what.c_str());
 	};
 	try

@@ -30,10 +30,10 @@ mrpt_gbaram::TGBARAMParams loadGbaramParams(
 	}
 	const std::string app = "MappingApplication";
 	auto& b = params.builder;
-	b.insertion_lin_distance =
-		ini.read_double(app, "insertionLinDistance", b.insertion_lin_distance);
-	b.insertion_ang_distance = mrpt::DEG2RAD(ini.read_double(
-		app, "insertionAngDistance", mrpt::RAD2DEG(b.insertion_ang_distance)));
+	b.insertion_lin_distance = ini.read_double(
+		app, "insertionLinDistance", b.insertion_lin_distance);
+	b.insertion_ang_distance = mrpt::DEG2RAD(
+		ini.read_double(app, "insertionAngDistance", mrpt::RAD2DEG(b.insertion_ang_distance)));
 	return params;
 }
 

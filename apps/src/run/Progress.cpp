@@ -25,8 +25,8 @@ std::string Progress::format(
 		const double eta = rate > 0 ? (total - std::min(done, total)) / rate : 0.0;
 		const int m = static_cast<int>(eta) / 60, s = static_cast<int>(eta) % 60;
 		std::snprintf(
-			buf, sizeof(buf), "%zu/%zu scans (%5.1f%%)  %.0f scans/s  ETA %d:%02d",
-			done, total, 100.0 * done / total, rate, m, s);
+			buf, sizeof(buf), "%zu/%zu scans (%5.1f%%)  %.0f scans/s  ETA %d:%02d", done, total,
+			100.0 * done / total, rate, m, s);
 	}
 	else
 		std::snprintf(buf, sizeof(buf), "%zu scans  %.0f scans/s", done, rate);
@@ -60,8 +60,7 @@ void Progress::finish(std::size_t done)
 	if (!enabled_ || !out_) return;
 	const double elapsed =
 		std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-	std::fprintf(
-		out_, "%s%s\n", tty_ ? "\r\033[K" : "", format(done, total_, elapsed, {}).c_str());
+	std::fprintf(out_, "%s%s\n", tty_ ? "\r\033[K" : "", format(done, total_, elapsed, {}).c_str());
 }
 
 }  // namespace gbaram_apps

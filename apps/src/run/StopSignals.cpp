@@ -8,7 +8,10 @@ namespace gbaram_apps
 namespace
 {
 std::atomic<bool> g_stop{false};
-extern "C" void onStopSignal(int) { g_stop = true; }
+extern "C" void onStopSignal(int)
+{
+	g_stop = true;
+}
 }  // namespace
 
 StopSignals::StopSignals()
@@ -24,6 +27,9 @@ StopSignals::~StopSignals()
 	std::signal(SIGTERM, old_term_);
 }
 
-bool StopSignals::requested() { return g_stop; }
+bool StopSignals::requested()
+{
+	return g_stop;
+}
 
 }  // namespace gbaram_apps

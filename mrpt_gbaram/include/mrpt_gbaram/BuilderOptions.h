@@ -47,10 +47,8 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	/** Seed of the one random generator; same seed, same map. */
 	uint64_t seed = 1;
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
 };
 

@@ -51,13 +51,11 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 		const mrpt::poses::CPosePDF* x0 = nullptr) override;
 	mrpt::poses::CPose3DPDF::Ptr getCurrentPoseEstimation() const override;
 	void processActionObservation(
-		mrpt::obs::CActionCollection& action,
-		mrpt::obs::CSensoryFrame& observations) override;
+		mrpt::obs::CActionCollection& action, mrpt::obs::CSensoryFrame& observations) override;
 	void getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const override;
 	unsigned int getCurrentlyBuiltMapSize() override;
 	const mrpt::maps::CMultiMetricMap* getCurrentlyBuiltMetricMap() const override;
-	void saveCurrentEstimationToImage(
-		const std::string& file, bool formatEMF_BMP = true) override;
+	void saveCurrentEstimationToImage(const std::string& file, bool formatEMF_BMP = true) override;
 
 	/** Observation-only input (as CMetricMapBuilderICP::processObservation):
 	 * 2D scans are processed, odometry observations feed the prior. */
@@ -108,8 +106,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 
 	/** A scan with too few beams: the pose is the prediction, nothing is
 	 * inserted. */
-	void skipScan(
-		double t, bool startsMap, const std::optional<mrpt::poses::CPose2D>& odometry);
+	void skipScan(double t, bool startsMap, const std::optional<mrpt::poses::CPose2D>& odometry);
 	/** SSGA match around the motion prior's prediction; sets the pose. */
 	MatchResult matchScan(
 		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry);

@@ -44,16 +44,14 @@ class CSSGAMatcher : public mrpt::slam::CMetricMapsAlignmentAlgorithm
 	mrpt::poses::CPosePDF::Ptr AlignPDF(
 		const mrpt::maps::CMetricMap* m1, const mrpt::maps::CMetricMap* m2,
 		const mrpt::poses::CPosePDFGaussian& initialEstimationPDF,
-		mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo =
-			std::nullopt) override;
+		mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo = std::nullopt) override;
 
 	/** Planar alignment of 3D poses: x, y, yaw are estimated; z, pitch and
 	 * roll are kept from the initial estimate. */
 	mrpt::poses::CPose3DPDF::Ptr Align3DPDF(
 		const mrpt::maps::CMetricMap* m1, const mrpt::maps::CMetricMap* m2,
 		const mrpt::poses::CPose3DPDFGaussian& initialEstimationPDF,
-		mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo =
-			std::nullopt) override;
+		mrpt::optional_ref<mrpt::slam::TMetricMapAlignmentResult> outInfo = std::nullopt) override;
 
    private:
 	/** The reference map turned into a grid with its match field. */

@@ -14,8 +14,8 @@ mrpt::img::CImage gridImage(const mrpt::maps::COccupancyGridMap2D& grid)
 }
 
 void drawTrajectory(
-	mrpt::img::CImage& img, const mrpt::maps::COccupancyGridMap2D& grid,
-	const Trajectory& traj, const mrpt::img::TColor& color, unsigned width)
+	mrpt::img::CImage& img, const mrpt::maps::COccupancyGridMap2D& grid, const Trajectory& traj,
+	const mrpt::img::TColor& color, unsigned width)
 {
 	if (traj.empty()) return;
 	const PixelMapper m{grid};
@@ -30,8 +30,8 @@ void drawTrajectory(
 	const int rp = std::max(2, static_cast<int>(r / grid.getResolution()));
 	img.drawCircle(m.px(p.x), m.py(p.y), rp, color, width);
 	img.line(
-		m.px(p.x), m.py(p.y), m.px(p.x + r * std::cos(p.phi)),
-		m.py(p.y + r * std::sin(p.phi)), color, width);
+		m.px(p.x), m.py(p.y), m.px(p.x + r * std::cos(p.phi)), m.py(p.y + r * std::sin(p.phi)),
+		color, width);
 }
 
 void drawPlaces(

@@ -18,16 +18,14 @@ TPose2D composePose(const TPose2D& a, const TPose2D& b)
 {
 	const double c = std::cos(a.phi), s = std::sin(a.phi);
 	return TPose2D(
-		a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y,
-		mrpt::math::wrapToPi(a.phi + b.phi));
+		a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, mrpt::math::wrapToPi(a.phi + b.phi));
 }
 
 TPose2D relativePose(const TPose2D& a, const TPose2D& b)
 {
 	const double c = std::cos(a.phi), s = std::sin(a.phi);
 	const double dx = b.x - a.x, dy = b.y - a.y;
-	return TPose2D(
-		c * dx + s * dy, -s * dx + c * dy, mrpt::math::wrapToPi(b.phi - a.phi));
+	return TPose2D(c * dx + s * dy, -s * dx + c * dy, mrpt::math::wrapToPi(b.phi - a.phi));
 }
 
 void requireSortedByTime(const Trajectory& traj, const char* what)
@@ -39,14 +37,12 @@ void requireSortedByTime(const Trajectory& traj, const char* what)
 				std::to_string(i));
 }
 
-std::optional<std::size_t> nearestInTime(
-	const Trajectory& traj, double t, double maxTimeGap)
+std::optional<std::size_t> nearestInTime(const Trajectory& traj, double t, double maxTimeGap)
 {
 	if (traj.empty()) return std::nullopt;
 	// First pose with time >= t; the nearest is it or the one before it.
 	const auto it = std::lower_bound(
-		traj.begin(), traj.end(), t,
-		[](const TimedPose2D& p, double v) { return p.t < v; });
+		traj.begin(), traj.end(), t, [](const TimedPose2D& p, double v) { return p.t < v; });
 	std::size_t best;
 	if (it == traj.end())
 		best = traj.size() - 1;

@@ -32,8 +32,7 @@ ErrorStats computeErrorStats(const std::vector<double>& values)
 }
 
 RelationReport evaluateRelations(
-	const Trajectory& est, const std::vector<Relation>& rels,
-	double maxTimeGap)
+	const Trajectory& est, const std::vector<Relation>& rels, double maxTimeGap)
 {
 	if (!(maxTimeGap >= 0))
 		throw std::invalid_argument("evaluateRelations: maxTimeGap must be >= 0");
@@ -51,10 +50,9 @@ RelationReport evaluateRelations(
 			continue;
 		}
 		const TPose2D estRel = relativePose(est[*i1].pose, est[*i2].pose);
-		const TPose2D e = relativePose(rel.delta, estRel);  // delta⁻¹ ⊕ est_rel
+		const TPose2D e = relativePose(rel.delta, estRel);	// delta⁻¹ ⊕ est_rel
 		r.per_relation_trans.push_back(std::hypot(e.x, e.y));
-		r.per_relation_rot_deg.push_back(
-			mrpt::RAD2DEG(std::abs(mrpt::math::wrapToPi(e.phi))));
+		r.per_relation_rot_deg.push_back(mrpt::RAD2DEG(std::abs(mrpt::math::wrapToPi(e.phi))));
 		r.per_relation_t2.push_back(rel.t2);
 	}
 	r.trans_m = computeErrorStats(r.per_relation_trans);

@@ -16,17 +16,14 @@ Trajectory alignTrajectory(const Trajectory& traj, const TPose2D& alignment)
 {
 	Trajectory out;
 	out.reserve(traj.size());
-	for (const TimedPose2D& p : traj)
-		out.push_back({p.t, composePose(alignment, p.pose)});
+	for (const TimedPose2D& p : traj) out.push_back({p.t, composePose(alignment, p.pose)});
 	return out;
 }
 
-ATEReport absoluteTrajectoryError(
-	const Trajectory& est, const Trajectory& gt, double maxTimeGap)
+ATEReport absoluteTrajectoryError(const Trajectory& est, const Trajectory& gt, double maxTimeGap)
 {
 	if (!(maxTimeGap >= 0))
-		throw std::invalid_argument(
-			"absoluteTrajectoryError: maxTimeGap must be >= 0");
+		throw std::invalid_argument("absoluteTrajectoryError: maxTimeGap must be >= 0");
 	requireSortedByTime(gt, "absoluteTrajectoryError (gt)");
 
 	ATEReport r;
@@ -62,7 +59,7 @@ ATEReport absoluteTrajectoryError(
 		sdot += ax * bx + ay * by;
 		scross += ax * by - ay * bx;
 	}
-	const double th = std::atan2(scross, sdot);  // 0 when all points coincide
+	const double th = std::atan2(scross, sdot);	 // 0 when all points coincide
 	const double c = std::cos(th), s = std::sin(th);
 	r.alignment = TPose2D(gx - (c * ex - s * ey), gy - (s * ex + c * ey), th);
 

@@ -20,8 +20,7 @@ inline int cellOf(float u, float origin, float invRes)
 }  // namespace
 
 double fitnessPaper(
-	const mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& b,
-	const mrpt::math::TPose2D& p)
+	const mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& b, const mrpt::math::TPose2D& p)
 {
 	const auto& lut = RawCellTables::instance();
 	const auto& cells = grid.getRawMap();
@@ -96,17 +95,21 @@ __attribute__((target("avx2"))) float fieldSumAvx2(
 	for (; i + 8 <= n; i += 8)
 	{
 		const __m256 x = _mm256_loadu_ps(bx + i), y = _mm256_loadu_ps(by + i);
-		const __m256 wx = _mm256_sub_ps(_mm256_add_ps(px, _mm256_mul_ps(c, x)), _mm256_mul_ps(s, y));
-		const __m256 wy = _mm256_add_ps(_mm256_add_ps(py, _mm256_mul_ps(s, x)), _mm256_mul_ps(c, y));
-		const __m256i cx = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(_mm256_sub_ps(wx, ox), inv)));
-		const __m256i cy = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(_mm256_sub_ps(wy, oy), inv)));
+		const __m256 wx = _mm256_sub_ps(
+			_mm256_add_ps(px, _mm256_mul_ps(c, x)), _mm256_mul_ps(s, y));
+		const __m256 wy = _mm256_add_ps(
+			_mm256_add_ps(py, _mm256_mul_ps(s, x)), _mm256_mul_ps(c, y));
+		const __m256i cx = _mm256_cvttps_epi32(
+			_mm256_floor_ps(_mm256_mul_ps(_mm256_sub_ps(wx, ox), inv)));
+		const __m256i cy = _mm256_cvttps_epi32(
+			_mm256_floor_ps(_mm256_mul_ps(_mm256_sub_ps(wy, oy), inv)));
 		const __m256i in = _mm256_and_si256(
 			_mm256_and_si256(_mm256_cmpgt_epi32(cx, minus1), _mm256_cmpgt_epi32(sx, cx)),
 			_mm256_and_si256(_mm256_cmpgt_epi32(cy, minus1), _mm256_cmpgt_epi32(sy, cy)));
 		const __m256i idx = _mm256_add_epi32(cx, _mm256_mullo_epi32(cy, sx));
 		_mm256_store_ps(
-			v, _mm256_mask_i32gather_ps(
-				   _mm256_setzero_ps(), f.data, idx, _mm256_castsi256_ps(in), 4));
+			v,
+			_mm256_mask_i32gather_ps(_mm256_setzero_ps(), f.data, idx, _mm256_castsi256_ps(in), 4));
 		for (int k = 0; k < 8; k++) sum += v[k];
 	}
 	// The last n % 8 beams, continuing the same running sum.
@@ -116,21 +119,21 @@ __attribute__((target("avx2"))) float fieldSumAvx2(
 
 FieldPose fieldPose(const MatchField& f, const mrpt::math::TPose2D& p)
 {
-	return FieldPose{f.data(),
-					   f.sizeX(),
-					   f.sizeY(),
-					   static_cast<float>(f.xMin()),
-					   static_cast<float>(f.yMin()),
-					   static_cast<float>(1.0 / f.resolution()),
-					   static_cast<float>(std::cos(p.phi)),
-					   static_cast<float>(std::sin(p.phi)),
-					   static_cast<float>(p.x),
-					   static_cast<float>(p.y)};
+	return FieldPose{
+		f.data(),
+		f.sizeX(),
+		f.sizeY(),
+		static_cast<float>(f.xMin()),
+		static_cast<float>(f.yMin()),
+		static_cast<float>(1.0 / f.resolution()),
+		static_cast<float>(std::cos(p.phi)),
+		static_cast<float>(std::sin(p.phi)),
+		static_cast<float>(p.x),
+		static_cast<float>(p.y)};
 }
 }  // namespace
 
-double fitnessField(
-	const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p)
+double fitnessField(const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p)
 {
 	const FieldPose fp = fieldPose(f, p);
 #ifdef GBARAM_FIELD_AVX2
@@ -140,15 +143,13 @@ double fitnessField(
 	return fieldSumScalar(fp, b.x.data(), b.y.data(), b.size());
 }
 
-double fitnessFieldScalar(
-	const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p)
+double fitnessFieldScalar(const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p)
 {
 	return fieldSumScalar(fieldPose(f, p), b.x.data(), b.y.data(), b.size());
 }
 
 double fitnessFieldWithGradient(
-	const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p,
-	double grad[3])
+	const MatchField& f, const ScanBeams& b, const mrpt::math::TPose2D& p, double grad[3])
 {
 	const double c = std::cos(p.phi), s = std::sin(p.phi);
 	grad[0] = grad[1] = grad[2] = 0;

@@ -26,19 +26,17 @@ double fitnessPaper(
  * [0, 1], nearest cell). On a CPU with AVX2 eight beams go at once; the
  * result is bit for bit that of fitnessFieldScalar(). */
 double fitnessField(
-	const MatchField& field, const ScanBeams& beams,
-	const mrpt::math::TPose2D& pose);
+	const MatchField& field, const ScanBeams& beams, const mrpt::math::TPose2D& pose);
 
 /** fitnessField() one beam after the other, on any CPU: the reference the
  * vector path is tested against. */
 double fitnessFieldScalar(
-	const MatchField& field, const ScanBeams& beams,
-	const mrpt::math::TPose2D& pose);
+	const MatchField& field, const ScanBeams& beams, const mrpt::math::TPose2D& pose);
 
 /** The same as fitnessField() but bilinear, returning the gradient with
  * respect to (x, y, phi) too; used by the local refinement. */
 double fitnessFieldWithGradient(
-	const MatchField& field, const ScanBeams& beams,
-	const mrpt::math::TPose2D& pose, double grad[3]);
+	const MatchField& field, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+	double grad[3]);
 
 }  // namespace mrpt_gbaram

@@ -12,8 +12,7 @@
 
 namespace mrpt_gbaram
 {
-void TGridOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
+void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	resolution = c.read_double(s, "resolution", resolution);
 	const std::string gu = c.read_string(
@@ -33,44 +32,45 @@ void TGridOptions::loadFromConfigFile(
 	else if (fm == "paper")
 		fitness = FitnessMode::Paper;
 	else
-		throw std::invalid_argument(
-			"[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
+		throw std::invalid_argument("[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
 	field_sigma = c.read_double(s, "field_sigma", field_sigma);
 	field_min_value = c.read_double(s, "field_min_value", field_min_value);
 	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
 	field_rebuild_every = c.read_uint64_t(s, "field_rebuild_every", field_rebuild_every);
 	max_insert_range = c.read_double(s, "max_insert_range", max_insert_range);
-	occupancy_certainty =
-		c.read_double(s, "occupancy_certainty", occupancy_certainty);
+	occupancy_certainty = c.read_double(s, "occupancy_certainty", occupancy_certainty);
 	min_range = c.read_double(s, "min_range", min_range);
 	validate();
 }
 
-void TGridOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TGridOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
 	c.write(s, "resolution", resolution, np, vp, "Grid cell size [m]");
-	c.write(s, "grid_update",
-			std::string(grid_update == GridUpdateMode::Bayes ? "bayes" : "table1"),
-			np, vp, "table1 (paper, Algorithm 1) | bayes (MRPT log-odds)");
-	c.write(s, "alpha_res", alpha_res, np, vp,
-			"Algorithm 1 samples per metre (0: 1/resolution)");
-	c.write(s, "fitness",
-			std::string(fitness == FitnessMode::Field ? "field" : "paper"), np, vp,
-			"paper (eq. 6 on cell values) | field (eq. 6 on smoothed field)");
+	c.write(
+		s, "grid_update", std::string(grid_update == GridUpdateMode::Bayes ? "bayes" : "table1"),
+		np, vp, "table1 (paper, Algorithm 1) | bayes (MRPT log-odds)");
+	c.write(s, "alpha_res", alpha_res, np, vp, "Algorithm 1 samples per metre (0: 1/resolution)");
+	c.write(
+		s, "fitness", std::string(fitness == FitnessMode::Field ? "field" : "paper"), np, vp,
+		"paper (eq. 6 on cell values) | field (eq. 6 on smoothed field)");
 	c.write(s, "field_sigma", field_sigma, np, vp, "Match field Gaussian std [m]");
-	c.write(s, "field_min_value", field_min_value, np, vp,
-			"Paper value at which a cell stamps the match field (0,1]");
-	c.write(s, "field_weighted", field_weighted, np, vp,
-			"Stamp the field scaled by the cell's occupancy (true) or flat (false)");
-	c.write(s, "field_rebuild_every", field_rebuild_every, np, vp,
-			"Rebuild the match field from the grid every N insertions (0: never)");
-	c.write(s, "max_insert_range", max_insert_range, np, vp,
-			"bayes: beams inserted up to this range [m]");
-	c.write(s, "occupancy_certainty", occupancy_certainty, np, vp,
-			"bayes: MRPT maxOccupancyUpdateCertainty (0.5,1)");
+	c.write(
+		s, "field_min_value", field_min_value, np, vp,
+		"Paper value at which a cell stamps the match field (0,1]");
+	c.write(
+		s, "field_weighted", field_weighted, np, vp,
+		"Stamp the field scaled by the cell's occupancy (true) or flat (false)");
+	c.write(
+		s, "field_rebuild_every", field_rebuild_every, np, vp,
+		"Rebuild the match field from the grid every N insertions (0: never)");
+	c.write(
+		s, "max_insert_range", max_insert_range, np, vp,
+		"bayes: beams inserted up to this range [m]");
+	c.write(
+		s, "occupancy_certainty", occupancy_certainty, np, vp,
+		"bayes: MRPT maxOccupancyUpdateCertainty (0.5,1)");
 	c.write(s, "min_range", min_range, np, vp, "Shorter beams ignored [m]");
 }
 
@@ -82,8 +82,7 @@ void TGridOptions::validate() const
 	if (!(resolution > 0 && resolution <= 5)) bad("resolution", "must be in (0, 5] m");
 	if (!(alpha_res >= 0)) bad("alpha_res", "must be >= 0");
 	if (!(field_sigma > 0 && field_sigma <= 2)) bad("field_sigma", "must be in (0, 2] m");
-	if (!(field_min_value > 0 && field_min_value <= 1))
-		bad("field_min_value", "must be in (0, 1]");
+	if (!(field_min_value > 0 && field_min_value <= 1)) bad("field_min_value", "must be in (0, 1]");
 	if (!(max_insert_range > 0)) bad("max_insert_range", "must be > 0");
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
 		bad("occupancy_certainty", "must be in (0.5, 1)");
@@ -121,7 +120,10 @@ mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
 	return c;
 }
 
-GridMapper::GridMapper(const TGridOptions& o) : opts_(o) { clear(); }
+GridMapper::GridMapper(const TGridOptions& o) : opts_(o)
+{
+	clear();
+}
 GridMapper::~GridMapper() = default;
 GridMapper::GridMapper(GridMapper&&) noexcept = default;
 GridMapper& GridMapper::operator=(GridMapper&&) noexcept = default;
@@ -138,7 +140,10 @@ GridMapper& GridMapper::operator=(const GridMapper& o)
 	return *this;
 }
 
-void GridMapper::rebuildField(float min_value) { field_->rebuildFrom(*grid_, min_value); }
+void GridMapper::rebuildField(float min_value)
+{
+	field_->rebuildFrom(*grid_, min_value);
+}
 
 void GridMapper::setOptions(const TGridOptions& o)
 {
@@ -175,13 +180,13 @@ void GridMapper::insert(
 {
 	if (opts_.grid_update == GridUpdateMode::TableI)
 	{
-		const double ar =
-			opts_.alpha_res > 0 ? opts_.alpha_res : 1.0 / opts_.resolution;
+		const double ar = opts_.alpha_res > 0 ? opts_.alpha_res : 1.0 / opts_.resolution;
 		insertScanTableI(*grid_, beams, pose, ar);
 	}
 	else
 	{
-		grid_->insertObservation(mrptInsertionCopy(scan, opts_.min_range), mrpt::poses::CPose3D(pose));
+		grid_->insertObservation(
+			mrptInsertionCopy(scan, opts_.min_range), mrpt::poses::CPose3D(pose));
 	}
 	inserted_++;
 	if (opts_.field_rebuild_every > 0 && inserted_ % opts_.field_rebuild_every == 0)
@@ -224,8 +229,7 @@ double GridMapper::fitnessWithGradient(
 }
 
 GridMapper makePointsReference(
-	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts,
-	float margin)
+	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts, float margin)
 {
 	ASSERTMSG_(n > 0, "makePointsReference: no points");
 	const auto [x0, x1] = std::minmax_element(xs, xs + n);
@@ -233,8 +237,7 @@ GridMapper makePointsReference(
 	mrpt::maps::COccupancyGridMap2D g(
 		*x0 - margin, *x1 + margin, *y0 - margin, *y1 + margin,
 		static_cast<float>(opts.resolution));
-	for (std::size_t i = 0; i < n; i++)
-		g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
+	for (std::size_t i = 0; i < n; i++) g.setCell(g.x2idx(xs[i]), g.y2idx(ys[i]), 0.0f);
 	GridMapper ref(opts);
 	ref.setGrid(g);
 	return ref;

@@ -12,8 +12,7 @@ static_assert(
 CellState nearestState(float v)
 {
 	constexpr CellState all[] = {
-		CellState::Empty, CellState::Unknown, CellState::Partial,
-		CellState::Occupied};
+		CellState::Empty, CellState::Unknown, CellState::Partial, CellState::Occupied};
 	CellState best = CellState::Unknown;
 	float bestD = 1e9f;
 	for (CellState s : all)
@@ -45,8 +44,7 @@ RawCellTables::RawCellTables()
 		state_[index(r)] = nearestState(v);
 	}
 	for (CellState s :
-		 {CellState::Empty, CellState::Unknown, CellState::Partial,
-		  CellState::Occupied})
+		 {CellState::Empty, CellState::Unknown, CellState::Partial, CellState::Occupied})
 	{
 		const cell_t c = G::p2l(paperToCell(paperValue(s)));
 		code_[static_cast<int>(s) + 1] = c;

@@ -37,9 +37,15 @@ constexpr float paperValue(CellState s)
 }
 
 /** Paper value v -> MRPT free probability. */
-constexpr float paperToCell(float v) { return 0.5f * (1.0f - v); }
+constexpr float paperToCell(float v)
+{
+	return 0.5f * (1.0f - v);
+}
 /** MRPT free probability -> paper value v. */
-constexpr float cellToPaper(float pFree) { return 1.0f - 2.0f * pFree; }
+constexpr float cellToPaper(float pFree)
+{
+	return 1.0f - 2.0f * pFree;
+}
 
 /** Nearest of the four states to a paper value (cells written by MRPT's
  * Bayesian insertion hold any value in [-1, 1]). */

@@ -20,8 +20,7 @@ void TLoopClosureOptions::loadFromConfigFile(
 	min_conditioning = c.read_double(s, "min_conditioning", min_conditioning);
 	max_drift_ratio = c.read_double(s, "max_drift_ratio", max_drift_ratio);
 	confirm_xy = c.read_double(s, "confirm_xy", confirm_xy);
-	confirm_phi =
-		mrpt::DEG2RAD(c.read_double(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
+	confirm_phi = mrpt::DEG2RAD(c.read_double(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
 	search_sigma_xy = c.read_double(s, "search_sigma_xy", search_sigma_xy);
 	search_sigma_phi = mrpt::DEG2RAD(
 		c.read_double(s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi)));
@@ -31,10 +30,8 @@ void TLoopClosureOptions::loadFromConfigFile(
 	loop_sigma_xy = c.read_double(s, "loop_sigma_xy", loop_sigma_xy);
 	loop_sigma_phi = mrpt::DEG2RAD(
 		c.read_double(s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
-	rebuild_min_correction =
-		c.read_double(s, "rebuild_min_correction", rebuild_min_correction);
-	rebuild_field_min_value =
-		c.read_double(s, "rebuild_field_min_value", rebuild_field_min_value);
+	rebuild_min_correction = c.read_double(s, "rebuild_min_correction", rebuild_min_correction);
+	rebuild_field_min_value = c.read_double(s, "rebuild_field_min_value", rebuild_field_min_value);
 	validate();
 }
 
@@ -44,37 +41,49 @@ void TLoopClosureOptions::saveToConfigFile(
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
 	c.write(s, "enabled", enabled, np, vp, "Pose graph with loop closures (false: front end only)");
-	c.write(s, "min_keyframe_gap", min_keyframe_gap, np, vp,
-			"Loop candidates are at least this many keyframes old");
-	c.write(s, "search_radius", search_radius, np, vp,
-			"... and within this distance of the current estimate [m]");
-	c.write(s, "submap_keyframes", submap_keyframes, np, vp,
-			"Keyframes on each side of a candidate in its submap");
-	c.write(s, "min_score", min_score, np, vp,
-			"Accept a loop match at this fitness/beams on the submap [0,1]");
-	c.write(s, "min_conditioning", min_conditioning, np, vp,
-			"... constrained in both directions (eigenvalue ratio) [0,1]");
-	c.write(s, "max_drift_ratio", max_drift_ratio, np, vp,
-			"... correcting at most 0.1 m + this x the path since the old keyframe (0: no limit)");
-	c.write(s, "confirm_xy", confirm_xy, np, vp,
-			"... confirmed by the next keyframe within this [m]");
-	c.write(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi), np, vp,
-			"... and this [deg]");
-	c.write(s, "search_sigma_xy", search_sigma_xy, np, vp,
-			"Loop search: initial population spread [m]");
-	c.write(s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi), np, vp,
-			"Loop search: initial population spread [deg]");
-	c.write(s, "odom_sigma_xy", odom_sigma_xy, np, vp,
-			"Std of a consecutive-keyframe edge, translation [m]");
-	c.write(s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi), np, vp,
-			"Std of a consecutive-keyframe edge, rotation [deg]");
+	c.write(
+		s, "min_keyframe_gap", min_keyframe_gap, np, vp,
+		"Loop candidates are at least this many keyframes old");
+	c.write(
+		s, "search_radius", search_radius, np, vp,
+		"... and within this distance of the current estimate [m]");
+	c.write(
+		s, "submap_keyframes", submap_keyframes, np, vp,
+		"Keyframes on each side of a candidate in its submap");
+	c.write(
+		s, "min_score", min_score, np, vp,
+		"Accept a loop match at this fitness/beams on the submap [0,1]");
+	c.write(
+		s, "min_conditioning", min_conditioning, np, vp,
+		"... constrained in both directions (eigenvalue ratio) [0,1]");
+	c.write(
+		s, "max_drift_ratio", max_drift_ratio, np, vp,
+		"... correcting at most 0.1 m + this x the path since the old keyframe (0: no limit)");
+	c.write(
+		s, "confirm_xy", confirm_xy, np, vp, "... confirmed by the next keyframe within this [m]");
+	c.write(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi), np, vp, "... and this [deg]");
+	c.write(
+		s, "search_sigma_xy", search_sigma_xy, np, vp,
+		"Loop search: initial population spread [m]");
+	c.write(
+		s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi), np, vp,
+		"Loop search: initial population spread [deg]");
+	c.write(
+		s, "odom_sigma_xy", odom_sigma_xy, np, vp,
+		"Std of a consecutive-keyframe edge, translation [m]");
+	c.write(
+		s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi), np, vp,
+		"Std of a consecutive-keyframe edge, rotation [deg]");
 	c.write(s, "loop_sigma_xy", loop_sigma_xy, np, vp, "Std of a loop edge, translation [m]");
-	c.write(s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi), np, vp,
-			"Std of a loop edge, rotation [deg]");
-	c.write(s, "rebuild_min_correction", rebuild_min_correction, np, vp,
-			"Re-build the grid when a keyframe moved this far [m]");
-	c.write(s, "rebuild_field_min_value", rebuild_field_min_value, np, vp,
-			"Re-built grid: paper value at which a cell stamps the field (0,1]");
+	c.write(
+		s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi), np, vp,
+		"Std of a loop edge, rotation [deg]");
+	c.write(
+		s, "rebuild_min_correction", rebuild_min_correction, np, vp,
+		"Re-build the grid when a keyframe moved this far [m]");
+	c.write(
+		s, "rebuild_field_min_value", rebuild_field_min_value, np, vp,
+		"Re-built grid: paper value at which a cell stamps the field (0,1]");
 }
 
 void TLoopClosureOptions::validate() const
@@ -133,8 +142,7 @@ void LoopCloser::clear()
 }
 
 mrpt::poses::CPosePDFGaussianInf LoopCloser::edge(
-	const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
-	double sphi) const
+	const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy, double sphi) const
 {
 	mrpt::poses::CPosePDFGaussianInf e;
 	e.mean = mrpt::poses::CPose2D(to) - mrpt::poses::CPose2D(from);
@@ -174,8 +182,7 @@ LoopCloser::Result LoopCloser::addKeyframe(
 		graph_.insertEdge(
 			k - 1, k,
 			edge(kfs[k - 1].pose, kfs[k].pose, opts_.odom_sigma_xy, opts_.odom_sigma_phi));
-	if (!search || !opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty())
-		return r;
+	if (!search || !opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty()) return r;
 
 	const auto found = nearestOldKeyframe(kfs, k);
 	if (!found) return r;
@@ -205,10 +212,8 @@ LoopCloser::Result LoopCloser::addKeyframe(
 	// Loop edges: where each keyframe sits relative to its old one.
 	graph_.insertEdge(
 		pending_->j, pending_->k,
-		edge(kfs[pending_->j].pose, pending_->matched, opts_.loop_sigma_xy,
-			 opts_.loop_sigma_phi));
-	graph_.insertEdge(
-		j, k, edge(kfs[j].pose, m.pose, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
+		edge(kfs[pending_->j].pose, pending_->matched, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
+	graph_.insertEdge(j, k, edge(kfs[j].pose, m.pose, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
 	pending_ = now;
 	closures_++;
 	r.closed = true;
@@ -248,7 +253,8 @@ bool LoopCloser::acceptMatch(
 	{
 		double path = 0;
 		for (std::size_t i = j + 1; i <= k; i++)
-			path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
+			path += std::hypot(
+				kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
 		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
 			return false;
 	}
@@ -277,8 +283,8 @@ double LoopCloser::optimize(std::vector<Keyframe>& kfs)
 	for (std::size_t i = 0; i < kfs.size(); i++)
 	{
 		const auto p = graph_.nodes.at(i).asTPose();
-		max_correction =
-			std::max(max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
+		max_correction = std::max(
+			max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
 		kfs[i].pose = p;
 	}
 	return max_correction;

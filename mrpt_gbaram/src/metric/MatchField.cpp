@@ -29,8 +29,7 @@ void MatchField::buildKernel()
 			const double d2 = (dx * dx + dy * dy) * res_ * res_;
 			if (d2 > 9.0 * sigma_ * sigma_ * (1.0 + 1e-9)) continue;
 			kernel_.push_back(
-				{dx, dy,
-				 static_cast<float>(std::exp(-0.5 * d2 / (sigma_ * sigma_)))});
+				{dx, dy, static_cast<float>(std::exp(-0.5 * d2 / (sigma_ * sigma_)))});
 		}
 }
 
@@ -40,8 +39,7 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 	const int nsy = static_cast<int>(grid.getSizeY());
 	const double nres = grid.getResolution();
 	const double nx0 = grid.getXMin(), ny0 = grid.getYMin();
-	if (nsx == sx_ && nsy == sy_ && nres == res_ && nx0 == x0_ && ny0 == y0_)
-		return;
+	if (nsx == sx_ && nsy == sy_ && nres == res_ && nx0 == x0_ && ny0 == y0_) return;
 	std::vector<float> nd(static_cast<std::size_t>(nsx) * nsy, 0.0f);
 	std::vector<uint8_t> ns(nd.size(), 0);
 	if (res_ == nres && !data_.empty())
@@ -98,8 +96,7 @@ void MatchField::stamp(int cx, int cy, float weight)
 	}
 }
 
-void MatchField::rebuildFrom(
-	const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value)
+void MatchField::rebuildFrom(const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value)
 {
 	syncGeometry(grid);
 	std::fill(data_.begin(), data_.end(), 0.0f);

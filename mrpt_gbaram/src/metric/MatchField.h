@@ -39,8 +39,7 @@ class MatchField
 
 	/** Clears and re-stamps every cell of `grid` whose paper value is at
 	 * least `min_paper_value` (e.g. 0.5: partially occupied or occupied). */
-	void rebuildFrom(
-		const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value);
+	void rebuildFrom(const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value);
 
 	/** Field value at cell (cx, cy); 0 outside. */
 	float at(int cx, int cy) const

@@ -31,8 +31,7 @@ mrpt::math::TPose2D MotionPrior::predict(
 }
 
 void MotionPrior::update(
-	double t, const mrpt::math::TPose2D& pose,
-	const std::optional<mrpt::poses::CPose2D>& odo)
+	double t, const mrpt::math::TPose2D& pose, const std::optional<mrpt::poses::CPose2D>& odo)
 {
 	last_ = pose;
 	t_last_ = t;
@@ -43,8 +42,7 @@ void MotionPrior::update(
 	}
 	else if (t - t_ref_ >= kMinDt)
 	{
-		const mrpt::poses::CPose2D inc =
-			mrpt::poses::CPose2D(pose) - mrpt::poses::CPose2D(ref_);
+		const mrpt::poses::CPose2D inc = mrpt::poses::CPose2D(pose) - mrpt::poses::CPose2D(ref_);
 		const double dt = t - t_ref_;
 		vel_[0] = inc.x() / dt;
 		vel_[1] = inc.y() / dt;

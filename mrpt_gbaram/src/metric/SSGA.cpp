@@ -8,12 +8,11 @@
 
 namespace mrpt_gbaram
 {
-void TSSGAOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
+void TSSGAOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	population = c.read_uint64_t(s, "population", population);
-	offspring_per_generation =
-		c.read_uint64_t(s, "offspring_per_generation", offspring_per_generation);
+	offspring_per_generation = c.read_uint64_t(
+		s, "offspring_per_generation", offspring_per_generation);
 	max_offspring = c.read_uint64_t(s, "max_offspring", max_offspring);
 	stall_generations = c.read_uint64_t(s, "stall_generations", stall_generations);
 	init_sigma_xy = c.read_double(s, "init_sigma_xy", init_sigma_xy);
@@ -21,51 +20,50 @@ void TSSGAOptions::loadFromConfigFile(
 		c.read_double(s, "init_sigma_phi_deg", mrpt::RAD2DEG(init_sigma_phi)));
 	alpha_xy = c.read_double(s, "alpha_xy", alpha_xy);
 	beta_xy = c.read_double(s, "beta_xy", beta_xy);
-	alpha_phi =
-		mrpt::DEG2RAD(c.read_double(s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi)));
-	beta_phi =
-		mrpt::DEG2RAD(c.read_double(s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi)));
-	crossover_best_prob =
-		c.read_double(s, "crossover_best_prob", crossover_best_prob);
+	alpha_phi = mrpt::DEG2RAD(c.read_double(s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi)));
+	beta_phi = mrpt::DEG2RAD(c.read_double(s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi)));
+	crossover_best_prob = c.read_double(s, "crossover_best_prob", crossover_best_prob);
 	validate();
 }
 
-void TSSGAOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TSSGAOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
-	c.write(s, "population", population, np, vp,
-			"Population size (paper: mu = 1000 parent candidates)");
-	c.write(s, "offspring_per_generation", offspring_per_generation, np, vp,
-			"Offspring made per generation (steady state)");
-	c.write(s, "max_offspring", max_offspring, np, vp,
-			"Offspring budget per scan (paper: lambda = 500)");
-	c.write(s, "stall_generations", stall_generations, np, vp,
-			"Stop after this many generations without improvement (0: never)");
-	c.write(s, "init_sigma_xy", init_sigma_xy, np, vp,
-			"Initial population spread, translation [m]");
-	c.write(s, "init_sigma_phi_deg", mrpt::RAD2DEG(init_sigma_phi), np, vp,
-			"Initial population spread, rotation [deg]");
+	c.write(
+		s, "population", population, np, vp,
+		"Population size (paper: mu = 1000 parent candidates)");
+	c.write(
+		s, "offspring_per_generation", offspring_per_generation, np, vp,
+		"Offspring made per generation (steady state)");
+	c.write(
+		s, "max_offspring", max_offspring, np, vp,
+		"Offspring budget per scan (paper: lambda = 500)");
+	c.write(
+		s, "stall_generations", stall_generations, np, vp,
+		"Stop after this many generations without improvement (0: never)");
+	c.write(
+		s, "init_sigma_xy", init_sigma_xy, np, vp, "Initial population spread, translation [m]");
+	c.write(
+		s, "init_sigma_phi_deg", mrpt::RAD2DEG(init_sigma_phi), np, vp,
+		"Initial population spread, rotation [deg]");
 	c.write(s, "alpha_xy", alpha_xy, np, vp, "Eq. 5 coefficient, translation [m]");
 	c.write(s, "beta_xy", beta_xy, np, vp, "Eq. 5 offset, translation [m]");
-	c.write(s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi), np, vp,
-			"Eq. 5 coefficient, rotation [deg]");
-	c.write(s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi), np, vp,
-			"Eq. 5 offset, rotation [deg]");
-	c.write(s, "crossover_best_prob", crossover_best_prob, np, vp,
-			"Elitist crossover: probability a gene comes from the best [0,1]");
+	c.write(
+		s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi), np, vp, "Eq. 5 coefficient, rotation [deg]");
+	c.write(s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi), np, vp, "Eq. 5 offset, rotation [deg]");
+	c.write(
+		s, "crossover_best_prob", crossover_best_prob, np, vp,
+		"Elitist crossover: probability a gene comes from the best [0,1]");
 }
 
 void TSSGAOptions::validate() const
 {
 	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(
-			std::string("[SSGA] ") + key + ": " + why);
+		throw std::invalid_argument(std::string("[SSGA] ") + key + ": " + why);
 	};
 	if (population < 2) bad("population", "must be at least 2");
-	if (offspring_per_generation < 1)
-		bad("offspring_per_generation", "must be at least 1");
+	if (offspring_per_generation < 1) bad("offspring_per_generation", "must be at least 1");
 	if (max_offspring < offspring_per_generation)
 		bad("max_offspring", "must be >= offspring_per_generation");
 	if (!(init_sigma_xy >= 0)) bad("init_sigma_xy", "must be >= 0");
@@ -92,7 +90,10 @@ namespace
 {
 using Population = std::vector<SSGAIndividual>;
 
-bool lessFit(const SSGAIndividual& a, const SSGAIndividual& b) { return a.fitness < b.fitness; }
+bool lessFit(const SSGAIndividual& a, const SSGAIndividual& b)
+{
+	return a.fitness < b.fitness;
+}
 
 /** The working state of one run: the population, its best and the
  * fitness range of eq. 5. */
@@ -107,8 +108,8 @@ struct GaState
  * seeds, then random genes around the prediction (sxy, sphi). */
 void initialPopulation(
 	GaState& st, const TSSGAOptions& o, const GeneFitness& fitness,
-	const std::vector<std::array<double, 3>>& seeds, double sxy, double sphi,
-	std::mt19937_64& rng, std::normal_distribution<double>& N01, SSGAResult& res)
+	const std::vector<std::array<double, 3>>& seeds, double sxy, double sphi, std::mt19937_64& rng,
+	std::normal_distribution<double>& N01, SSGAResult& res)
 {
 	st.pop.resize(o.population);
 	for (unsigned k = 0; k < o.population; k++)
@@ -142,7 +143,8 @@ SSGAIndividual makeChild(
 	SSGAIndividual child;
 	for (int h = 0; h < 3; h++)
 		child.g[h] = (U01(rng) < o.crossover_best_prob) ? st.pop[st.best].g[h] : st.pop[k].g[h];
-	const double rel = (st.fmax > st.fmin) ? (st.fmax - st.pop[k].fitness) / (st.fmax - st.fmin) : 1.0;
+	const double rel = (st.fmax > st.fmin) ? (st.fmax - st.pop[k].fitness) / (st.fmax - st.fmin)
+										   : 1.0;
 	for (int h = 0; h < 3; h++) child.g[h] += (alpha[h] * rel + beta[h]) * N01(rng);
 	return child;
 }
@@ -183,8 +185,8 @@ mrpt::math::CMatrixDouble33 betterHalfCovariance(const Population& pop, const TS
 	for (std::size_t i = 0; i < half; i++)
 		for (int a = 0; a < 3; a++)
 			for (int b = 0; b < 3; b++)
-				cov(a, b) += (pop[idx[i]].g[a] - mean[a]) *
-					(pop[idx[i]].g[b] - mean[b]) / (half - 1);
+				cov(a, b) += (pop[idx[i]].g[a] - mean[a]) * (pop[idx[i]].g[b] - mean[b]) /
+					(half - 1);
 	const double floorVar[3] = {
 		std::max(1e-6, o.beta_xy * o.beta_xy), std::max(1e-6, o.beta_xy * o.beta_xy),
 		std::max(1e-8, o.beta_phi * o.beta_phi)};
@@ -195,8 +197,7 @@ mrpt::math::CMatrixDouble33 betterHalfCovariance(const Population& pop, const TS
 
 SSGAResult SSGA::run(
 	const GeneFitness& fitness, std::mt19937_64& rng,
-	const std::vector<std::array<double, 3>>& seeds, double spread_xy,
-	double spread_phi) const
+	const std::vector<std::array<double, 3>>& seeds, double spread_xy, double spread_phi) const
 {
 	const auto& o = opts_;
 	std::normal_distribution<double> N01(0.0, 1.0);
@@ -206,8 +207,8 @@ SSGAResult SSGA::run(
 	SSGAResult res;
 	GaState st;
 	initialPopulation(
-		st, o, fitness, seeds, o.init_sigma_xy * spread_xy, o.init_sigma_phi * spread_phi, rng,
-		N01, res);
+		st, o, fitness, seeds, o.init_sigma_xy * spread_xy, o.init_sigma_phi * spread_phi, rng, N01,
+		res);
 
 	unsigned offspring = 0, stall = 0;
 	while (offspring + o.offspring_per_generation <= o.max_offspring)

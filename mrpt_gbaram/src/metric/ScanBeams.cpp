@@ -34,8 +34,7 @@ ScanBeams ScanBeams::decimated(std::size_t step) const
 	return out;
 }
 
-ScanBeams makeScanBeams(
-	const mrpt::obs::CObservation2DRangeScan& scan, float min_range)
+ScanBeams makeScanBeams(const mrpt::obs::CObservation2DRangeScan& scan, float min_range)
 {
 	ScanBeams b;
 	const std::size_t n = scan.getScanSize();

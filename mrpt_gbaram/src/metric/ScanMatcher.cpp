@@ -18,16 +18,15 @@ void TMatcherOptions::loadFromConfigFile(
 	refine_iterations = c.read_uint64_t(s, "refine_iterations", refine_iterations);
 	recovery_score = c.read_double(s, "recovery_score", recovery_score);
 	recovery_spread_xy = c.read_double(s, "recovery_spread_xy", recovery_spread_xy);
-	recovery_spread_phi =
-		c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
+	recovery_spread_phi = c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
 	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
 	ga_max_beams = c.read_uint64_t(s, "ga_max_beams", ga_max_beams);
 	prior_weight_xy = c.read_double(s, "prior_weight_xy", prior_weight_xy);
 	prior_weight_phi = c.read_double(s, "prior_weight_phi", prior_weight_phi);
-	odometry_prior_weight_xy =
-		c.read_double(s, "odometry_prior_weight_xy", odometry_prior_weight_xy);
-	odometry_prior_weight_phi =
-		c.read_double(s, "odometry_prior_weight_phi", odometry_prior_weight_phi);
+	odometry_prior_weight_xy = c.read_double(
+		s, "odometry_prior_weight_xy", odometry_prior_weight_xy);
+	odometry_prior_weight_phi = c.read_double(
+		s, "odometry_prior_weight_phi", odometry_prior_weight_phi);
 	seed_rotation_span = mrpt::DEG2RAD(
 		c.read_double(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
 	seed_rotation_step = mrpt::DEG2RAD(
@@ -35,37 +34,44 @@ void TMatcherOptions::loadFromConfigFile(
 	validate();
 }
 
-void TMatcherOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TMatcherOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
-	c.write(s, "refine", refine, np, vp,
-			"Gauss-Newton polish of the SSGA best on the bilinear field");
-	c.write(s, "refine_iterations", refine_iterations, np, vp,
-			"Maximum Gauss-Newton iterations");
-	c.write(s, "recovery_score", recovery_score, np, vp,
-			"Re-run the SSGA wider when fitness/beams is below this (0: never)");
-	c.write(s, "recovery_spread_xy", recovery_spread_xy, np, vp,
-			"Wide search: factor on init_sigma_xy");
-	c.write(s, "recovery_spread_phi", recovery_spread_phi, np, vp,
-			"Wide search: factor on init_sigma_phi_deg");
-	c.write(s, "ga_decimation", ga_decimation, np, vp,
-			"The SSGA scores every n-th beam (1: all)");
-	c.write(s, "ga_max_beams", ga_max_beams, np, vp,
-			"... and thins denser scans to about this many beams (0: no limit)");
-	c.write(s, "prior_weight_xy", prior_weight_xy, np, vp,
-			"Per-beam cost of straying from the prediction [1/m^2] (0: none)");
-	c.write(s, "prior_weight_phi", prior_weight_phi, np, vp,
-			"Per-beam cost of turning from the prediction [1/rad^2] (0: none)");
-	c.write(s, "odometry_prior_weight_xy", odometry_prior_weight_xy, np, vp,
-			"The same, when the prediction comes from odometry [1/m^2]");
-	c.write(s, "odometry_prior_weight_phi", odometry_prior_weight_phi, np, vp,
-			"The same, when the prediction comes from odometry [1/rad^2]");
-	c.write(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span), np, vp,
-			"Seed the population with rotations up to +-this [deg] (0: none)");
-	c.write(s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step), np, vp,
-			"... in steps of this [deg]");
+	c.write(
+		s, "refine", refine, np, vp, "Gauss-Newton polish of the SSGA best on the bilinear field");
+	c.write(s, "refine_iterations", refine_iterations, np, vp, "Maximum Gauss-Newton iterations");
+	c.write(
+		s, "recovery_score", recovery_score, np, vp,
+		"Re-run the SSGA wider when fitness/beams is below this (0: never)");
+	c.write(
+		s, "recovery_spread_xy", recovery_spread_xy, np, vp,
+		"Wide search: factor on init_sigma_xy");
+	c.write(
+		s, "recovery_spread_phi", recovery_spread_phi, np, vp,
+		"Wide search: factor on init_sigma_phi_deg");
+	c.write(s, "ga_decimation", ga_decimation, np, vp, "The SSGA scores every n-th beam (1: all)");
+	c.write(
+		s, "ga_max_beams", ga_max_beams, np, vp,
+		"... and thins denser scans to about this many beams (0: no limit)");
+	c.write(
+		s, "prior_weight_xy", prior_weight_xy, np, vp,
+		"Per-beam cost of straying from the prediction [1/m^2] (0: none)");
+	c.write(
+		s, "prior_weight_phi", prior_weight_phi, np, vp,
+		"Per-beam cost of turning from the prediction [1/rad^2] (0: none)");
+	c.write(
+		s, "odometry_prior_weight_xy", odometry_prior_weight_xy, np, vp,
+		"The same, when the prediction comes from odometry [1/m^2]");
+	c.write(
+		s, "odometry_prior_weight_phi", odometry_prior_weight_phi, np, vp,
+		"The same, when the prediction comes from odometry [1/rad^2]");
+	c.write(
+		s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span), np, vp,
+		"Seed the population with rotations up to +-this [deg] (0: none)");
+	c.write(
+		s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step), np, vp,
+		"... in steps of this [deg]");
 }
 
 void TMatcherOptions::validate() const
@@ -73,8 +79,7 @@ void TMatcherOptions::validate() const
 	auto bad = [](const char* key, const std::string& why) {
 		throw std::invalid_argument(std::string("[MATCHER] ") + key + ": " + why);
 	};
-	if (!(recovery_score >= 0 && recovery_score <= 1))
-		bad("recovery_score", "must be in [0, 1]");
+	if (!(recovery_score >= 0 && recovery_score <= 1)) bad("recovery_score", "must be in [0, 1]");
 	if (!(recovery_spread_xy >= 1)) bad("recovery_spread_xy", "must be >= 1");
 	if (!(recovery_spread_phi >= 1)) bad("recovery_spread_phi", "must be >= 1");
 	if (ga_decimation < 1) bad("ga_decimation", "must be >= 1");
@@ -90,8 +95,7 @@ void TMatcherOptions::validate() const
 
 namespace
 {
-mrpt::math::TPose2D applyGene(
-	const mrpt::math::TPose2D& p, const std::array<double, 3>& g)
+mrpt::math::TPose2D applyGene(const mrpt::math::TPose2D& p, const std::array<double, 3>& g)
 {
 	return {p.x + g[0], p.y + g[1], mrpt::math::wrapToPi(p.phi + g[2])};
 }
@@ -105,8 +109,7 @@ std::vector<std::array<double, 3>> seedGenesFor(
 	std::vector<std::array<double, 3>> seedGenes;
 	for (const auto& s : seeds)
 		seedGenes.push_back(
-			{s.x - predicted.x, s.y - predicted.y,
-			 mrpt::math::wrapToPi(s.phi - predicted.phi)});
+			{s.x - predicted.x, s.y - predicted.y, mrpt::math::wrapToPi(s.phi - predicted.phi)});
 	if (o.seed_rotation_span > 0)
 	{
 		const std::size_t base = seedGenes.size();
@@ -142,8 +145,7 @@ void gaussNewtonSystem(
 		const double wy = p.y + s * lx + c * ly;
 		double fx, fy;
 		const double f = field.bilinear(wx, wy, fx, fy);
-		const double J[3] = {
-			fx, fy, fx * (-s * lx - c * ly) + fy * (c * lx - s * ly)};
+		const double J[3] = {fx, fy, fx * (-s * lx - c * ly) + fy * (c * lx - s * ly)};
 		const double res = 1.0 - f;
 		for (int a = 0; a < 3; a++)
 		{
@@ -152,8 +154,7 @@ void gaussNewtonSystem(
 		}
 	}
 	const double wd[3] = {n * wxy, n * wxy, n * wphi};
-	const double dp[3] = {
-		p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
+	const double dp[3] = {p.x - pred.x, p.y - pred.y, mrpt::math::wrapToPi(p.phi - pred.phi)};
 	for (int a = 0; a < 3; a++)
 	{
 		H(a, a) += wd[a];
@@ -164,9 +165,9 @@ void gaussNewtonSystem(
 }  // namespace
 
 MatchResult ScanMatcher::match(
-	const GridMapper& map, const ScanBeams& beams,
-	const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
-	const std::vector<mrpt::math::TPose2D>& seeds, bool odometryPrediction) const
+	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& predicted,
+	std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds,
+	bool odometryPrediction) const
 {
 	MatchResult r;
 	r.pose = predicted;
@@ -175,13 +176,13 @@ MatchResult ScanMatcher::match(
 
 	std::size_t step = opts_.ga_decimation;
 	if (opts_.ga_max_beams > 0)
-		step = std::max<std::size_t>(step, (beams.size() + opts_.ga_max_beams - 1) / opts_.ga_max_beams);
+		step = std::max<std::size_t>(
+			step, (beams.size() + opts_.ga_max_beams - 1) / opts_.ga_max_beams);
 	const ScanBeams gaBeams = beams.decimated(step);
 	const double nGa = static_cast<double>(gaBeams.size());
-	const double wxy =
-		odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy;
-	const double wphi =
-		odometryPrediction ? opts_.odometry_prior_weight_phi : opts_.prior_weight_phi;
+	const double wxy = odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy;
+	const double wphi = odometryPrediction ? opts_.odometry_prior_weight_phi
+										   : opts_.prior_weight_phi;
 	const GeneFitness fit = [&](const std::array<double, 3>& g) {
 		return map.fitness(gaBeams, applyGene(predicted, g)) -
 			nGa * (wxy * (g[0] * g[0] + g[1] * g[1]) + wphi * g[2] * g[2]);
@@ -197,8 +198,7 @@ MatchResult ScanMatcher::match(
 		// Poor fit: search again, wider, keeping the better of the two.
 		seedGenes.push_back(ga.best.g);
 		SSGAResult wide = ga_.run(
-			fit, rng, seedGenes, opts_.recovery_spread_xy,
-			opts_.recovery_spread_phi);
+			fit, rng, seedGenes, opts_.recovery_spread_xy, opts_.recovery_spread_phi);
 		r.evaluations += wide.evaluations;
 		r.generations += wide.generations;
 		r.recovered = true;
@@ -256,8 +256,7 @@ mrpt::math::TPose2D ScanMatcher::refine(
 	double gradDummy[3];
 	const double n = static_cast<double>(b.size());
 	auto objective = [&](const mrpt::math::TPose2D& q) {
-		return fitnessFieldWithGradient(field, b, q, gradDummy) -
-			n * priorCost(q, pred, wxy, wphi);
+		return fitnessFieldWithGradient(field, b, q, gradDummy) - n * priorCost(q, pred, wxy, wphi);
 	};
 	double best = objective(p);
 	for (unsigned it = 0; it < opts_.refine_iterations; it++)
@@ -268,8 +267,7 @@ mrpt::math::TPose2D ScanMatcher::refine(
 		if (std::abs(H.det()) < 1e-18) break;
 		const auto Hi = H.inverse_LLt();
 		double d[3];
-		for (int a = 0; a < 3; a++)
-			d[a] = Hi(a, 0) * g[0] + Hi(a, 1) * g[1] + Hi(a, 2) * g[2];
+		for (int a = 0; a < 3; a++) d[a] = Hi(a, 0) * g[0] + Hi(a, 1) * g[1] + Hi(a, 2) * g[2];
 		// Step halving: the bilinear field is only piecewise smooth, and a
 		// full Gauss-Newton step can overshoot a peak it should reach.
 		bool improved = false;
@@ -287,8 +285,7 @@ mrpt::math::TPose2D ScanMatcher::refine(
 		}
 		if (!improved) break;
 		p = cand;
-		if (std::abs(d[0]) + std::abs(d[1]) < 1e-4 && std::abs(d[2]) < 1e-4)
-			break;
+		if (std::abs(d[0]) + std::abs(d[1]) < 1e-4 && std::abs(d[2]) < 1e-4) break;
 	}
 	return p;
 }

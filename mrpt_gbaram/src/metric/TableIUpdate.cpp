@@ -6,8 +6,8 @@
 namespace mrpt_gbaram
 {
 void growGridToFit(
-	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams,
-	const mrpt::math::TPose2D& p, double margin)
+	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams, const mrpt::math::TPose2D& p,
+	double margin)
 {
 	const double c = std::cos(p.phi), s = std::sin(p.phi);
 	double x0 = p.x, x1 = p.x, y0 = p.y, y1 = p.y;
@@ -24,21 +24,19 @@ void growGridToFit(
 	y0 -= margin;
 	x1 += margin;
 	y1 += margin;
-	if (x0 < grid.getXMin() || x1 > grid.getXMax() || y0 < grid.getYMin() ||
-		y1 > grid.getYMax())
+	if (x0 < grid.getXMin() || x1 > grid.getXMax() || y0 < grid.getYMin() || y1 > grid.getYMax())
 	{
 		grid.resizeGrid(
 			static_cast<float>(std::min<double>(x0, grid.getXMin())),
 			static_cast<float>(std::max<double>(x1, grid.getXMax())),
 			static_cast<float>(std::min<double>(y0, grid.getYMin())),
-			static_cast<float>(std::max<double>(y1, grid.getYMax())), 0.5f,
-			true);
+			static_cast<float>(std::max<double>(y1, grid.getYMax())), 0.5f, true);
 	}
 }
 
 std::size_t insertScanTableI(
-	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams,
-	const mrpt::math::TPose2D& p, double alpha_res)
+	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams, const mrpt::math::TPose2D& p,
+	double alpha_res)
 {
 	if (beams.empty()) return 0;
 	growGridToFit(grid, beams, p, 2.0 * grid.getResolution());

@@ -28,11 +28,9 @@ ARAMChannelSpec poseChannelSpec(double alpha, double s_max, double sigma2_init)
 }
 
 std::vector<double> encodeScan(
-	const mrpt::obs::CObservation2DRangeScan& scan, std::size_t sectors,
-	double max_range)
+	const mrpt::obs::CObservation2DRangeScan& scan, std::size_t sectors, double max_range)
 {
-	if (sectors == 0)
-		throw std::invalid_argument("encodeScan: sectors must be >= 1");
+	if (sectors == 0) throw std::invalid_argument("encodeScan: sectors must be >= 1");
 	const double R = max_range > 0 ? max_range : double(scan.maxRange);
 	if (!(R > 0) || !std::isfinite(R))
 		throw std::invalid_argument("encodeScan: no positive max range");
@@ -50,8 +48,7 @@ std::vector<double> encodeScan(
 		double u = 0.5;
 		if (n > 1 && ap > 0) u = (scan.getScanAngle(i) + 0.5 * ap) / ap;
 		const auto s = std::min<std::size_t>(
-			sectors - 1,
-			std::size_t(std::max(0.0, std::floor(u * double(sectors)))));
+			sectors - 1, std::size_t(std::max(0.0, std::floor(u * double(sectors)))));
 		out[s] = std::min(out[s], std::min(1.0, r / R));  // min pooling
 	}
 	return out;

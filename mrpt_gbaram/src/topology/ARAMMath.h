@@ -35,8 +35,7 @@ inline double logSumExp(const std::vector<double>& v, const std::vector<char>* a
  * (inactive get -1). Returns the argmax (eq. 12). */
 inline std::size_t mixPosteriors(
 	const std::vector<std::vector<double>>& lp, const std::vector<double>& log_z,
-	const std::vector<ARAMChannelSpec>& ch, const std::vector<char>* active,
-	std::vector<double>& M)
+	const std::vector<ARAMChannelSpec>& ch, const std::vector<char>* active, std::vector<double>& M)
 {
 	const std::size_t n = lp.empty() ? 0 : lp[0].size();
 	M.assign(n, 0.0);

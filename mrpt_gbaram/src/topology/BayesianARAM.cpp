@@ -15,7 +15,10 @@ namespace mrpt_gbaram
 {
 using aram_detail::kLog2Pi;
 
-BayesianARAM::BayesianARAM(const TARAMOptions& o) { setOptions(o); }
+BayesianARAM::BayesianARAM(const TARAMOptions& o)
+{
+	setOptions(o);
+}
 
 void BayesianARAM::setOptions(const TARAMOptions& o)
 {
@@ -114,20 +117,18 @@ void BayesianARAM::checkInput(const ARAMInput& x) const
 		throw std::logic_error("BayesianARAM: no channels (setOptions() was not called)");
 	if (x.size() != ch.size())
 		throw std::invalid_argument(
-			"BayesianARAM: input has " + std::to_string(x.size()) +
-			" channels, expected " + std::to_string(ch.size()));
+			"BayesianARAM: input has " + std::to_string(x.size()) + " channels, expected " +
+			std::to_string(ch.size()));
 	for (std::size_t k = 0; k < ch.size(); k++)
 	{
 		if (x[k].size() != ch[k].dim)
 			throw std::invalid_argument(
-				"BayesianARAM: channel '" + ch[k].name + "' has " +
-				std::to_string(x[k].size()) + " values, expected " +
-				std::to_string(ch[k].dim));
+				"BayesianARAM: channel '" + ch[k].name + "' has " + std::to_string(x[k].size()) +
+				" values, expected " + std::to_string(ch[k].dim));
 		for (double v : x[k])
 			if (!std::isfinite(v))
 				throw std::invalid_argument(
-					"BayesianARAM: channel '" + ch[k].name +
-					"' has a non-finite value");
+					"BayesianARAM: channel '" + ch[k].name + "' has a non-finite value");
 	}
 }
 
@@ -150,8 +151,7 @@ std::size_t BayesianARAM::createNode(const ARAMInput& x)
 	return nodes_.size() - 1;
 }
 
-void BayesianARAM::setNodes(
-	std::vector<ARAMNode> nodes, std::optional<std::size_t> previous)
+void BayesianARAM::setNodes(std::vector<ARAMNode> nodes, std::optional<std::size_t> previous)
 {
 	const auto& ch = opts_.channels;
 	for (std::size_t j = 0; j < nodes.size(); j++)
@@ -166,23 +166,19 @@ void BayesianARAM::setNodes(
 		{
 			auto& g = n.channels[k];
 			if (g.mean.size() != ch[k].dim || g.var.size() != ch[k].dim)
-				throw std::invalid_argument(
-					where + ", channel '" + ch[k].name + "': wrong length");
+				throw std::invalid_argument(where + ", channel '" + ch[k].name + "': wrong length");
 			for (std::size_t i = 0; i < ch[k].dim; i++)
 			{
-				if (!std::isfinite(g.mean[i]) ||
-					!(g.var[i] > 0 && std::isfinite(g.var[i])))
+				if (!std::isfinite(g.mean[i]) || !(g.var[i] > 0 && std::isfinite(g.var[i])))
 					throw std::invalid_argument(
-						where + ", channel '" + ch[k].name +
-						"': non-finite mean or variance <= 0");
+						where + ", channel '" + ch[k].name + "': non-finite mean or variance <= 0");
 				if (i < ch[k].circular.size() && ch[k].circular[i])
 					g.mean[i] = wrapAngle(g.mean[i]);
 			}
 		}
 	}
 	if (previous && *previous >= nodes.size())
-		throw std::invalid_argument(
-			"BayesianARAM::setNodes: previous winner out of range");
+		throw std::invalid_argument("BayesianARAM::setNodes: previous winner out of range");
 	nodes_ = std::move(nodes);
 	prev_ = previous;
 	rebuildCaches();

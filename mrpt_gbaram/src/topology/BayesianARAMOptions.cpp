@@ -13,7 +13,10 @@ namespace mrpt_gbaram
 {
 namespace
 {
-std::string fmtDouble(double v) { return mrpt::format("%.17g", v); }
+std::string fmtDouble(double v)
+{
+	return mrpt::format("%.17g", v);
+}
 
 std::vector<std::string> splitWords(const std::string& s)
 {
@@ -37,8 +40,7 @@ std::vector<bool> parseCircular(const std::string& key, const std::string& value
 		else if (w == "0" || w == "false")
 			out.push_back(false);
 		else
-			throw std::invalid_argument(
-				"[ARAM] " + key + ": '" + w + "' is not 0/1/true/false");
+			throw std::invalid_argument("[ARAM] " + key + ": '" + w + "' is not 0/1/true/false");
 	}
 	return out;
 }
@@ -46,21 +48,18 @@ std::vector<bool> parseCircular(const std::string& key, const std::string& value
 
 bool ARAMChannelSpec::operator==(const ARAMChannelSpec& o) const
 {
-	return name == o.name && dim == o.dim && alpha == o.alpha &&
-		s_max == o.s_max && sigma2_init == o.sigma2_init &&
-		circular == o.circular;
+	return name == o.name && dim == o.dim && alpha == o.alpha && s_max == o.s_max &&
+		sigma2_init == o.sigma2_init && circular == o.circular;
 }
 
-std::optional<std::size_t> TARAMOptions::channelIndex(
-	const std::string& name) const
+std::optional<std::size_t> TARAMOptions::channelIndex(const std::string& name) const
 {
 	for (std::size_t k = 0; k < channels.size(); k++)
 		if (channels[k].name == name) return k;
 	return std::nullopt;
 }
 
-void TARAMOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
+void TARAMOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	prior_init = c.read_double(s, "prior_init", prior_init);
 	var_floor_ratio = c.read_double(s, "var_floor_ratio", var_floor_ratio);
@@ -91,38 +90,44 @@ void TARAMOptions::loadFromConfigFile(
 	validate();
 }
 
-void TARAMOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TARAMOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
 	std::string list;
 	for (const auto& ch : channels) list += (list.empty() ? "" : " ") + ch.name;
-	c.write(s, "channels", list, np, vp,
-			"Channel names, in input order (paper: pose laser)");
-	c.write(s, "prior_init", fmtDouble(prior_init), np, vp,
-			"Prior weight of a new node (paper: P_init = 1 -> P(w_j) = N_j/sum N)");
-	c.write(s, "var_floor_ratio", fmtDouble(var_floor_ratio), np, vp,
-			"Variance floor after eq. 16, times sigma2_init of the channel (0,1]");
-	c.write(s, "scan_max_range", fmtDouble(scan_max_range), np, vp,
-			"Laser encoding: range [m] that maps to 1 (0: the scan's maxRange)");
+	c.write(s, "channels", list, np, vp, "Channel names, in input order (paper: pose laser)");
+	c.write(
+		s, "prior_init", fmtDouble(prior_init), np, vp,
+		"Prior weight of a new node (paper: P_init = 1 -> P(w_j) = N_j/sum N)");
+	c.write(
+		s, "var_floor_ratio", fmtDouble(var_floor_ratio), np, vp,
+		"Variance floor after eq. 16, times sigma2_init of the channel (0,1]");
+	c.write(
+		s, "scan_max_range", fmtDouble(scan_max_range), np, vp,
+		"Laser encoding: range [m] that maps to 1 (0: the scan's maxRange)");
 	for (const auto& ch : channels)
 	{
 		const std::string p = ch.name + ".";
-		c.write(s, p + "dim", uint64_t(ch.dim), np, vp,
-				"Length of the channel's vector (laser: angular sectors)");
-		c.write(s, p + "alpha", fmtDouble(ch.alpha), np, vp,
-				"Influence factor alpha_k, eq. 9 (paper: pose 0.2, laser 0.8; sum 1)");
-		c.write(s, p + "s_max", fmtDouble(ch.s_max), np, vp,
-				"Vigilance S_MAX,k, eq. 13: max det(Sigma) of a node (paper: 1)");
-		c.write(s, p + "sigma2_init", fmtDouble(ch.sigma2_init), np, vp,
-				"Variance per dimension of a new node (paper: 0.01)");
+		c.write(
+			s, p + "dim", uint64_t(ch.dim), np, vp,
+			"Length of the channel's vector (laser: angular sectors)");
+		c.write(
+			s, p + "alpha", fmtDouble(ch.alpha), np, vp,
+			"Influence factor alpha_k, eq. 9 (paper: pose 0.2, laser 0.8; sum 1)");
+		c.write(
+			s, p + "s_max", fmtDouble(ch.s_max), np, vp,
+			"Vigilance S_MAX,k, eq. 13: max det(Sigma) of a node (paper: 1)");
+		c.write(
+			s, p + "sigma2_init", fmtDouble(ch.sigma2_init), np, vp,
+			"Variance per dimension of a new node (paper: 0.01)");
 		std::string circ;
 		for (std::size_t d = 0; d < ch.circular.size(); d++)
 			circ += (d ? " " : "") + std::string(ch.circular[d] ? "1" : "0");
 		if (!circ.empty())
-			c.write(s, p + "circular", circ, np, vp,
-					"Per dimension: 1 = angle [rad], compared circularly");
+			c.write(
+				s, p + "circular", circ, np, vp,
+				"Per dimension: 1 = angle [rad], compared circularly");
 	}
 }
 
@@ -139,12 +144,10 @@ void TARAMOptions::validate() const
 		if (ch.name.empty()) bad("channels", "a channel has an empty name");
 		if (ch.name.find_first_of(" \t,;[]=.") != std::string::npos)
 			bad("channels", "name '" + ch.name + "' has a separator character");
-		if (!seen.insert(ch.name).second)
-			bad("channels", "name '" + ch.name + "' is used twice");
+		if (!seen.insert(ch.name).second) bad("channels", "name '" + ch.name + "' is used twice");
 		const std::string p = ch.name + ".";
 		if (ch.dim < 1) bad(p + "dim", "must be >= 1");
-		if (!(ch.alpha >= 0 && ch.alpha <= 1))
-			bad(p + "alpha", "must be in [0, 1]");
+		if (!(ch.alpha >= 0 && ch.alpha <= 1)) bad(p + "alpha", "must be in [0, 1]");
 		if (!(ch.s_max > 0)) bad(p + "s_max", "must be > 0 (inf: no test)");
 		if (!(ch.sigma2_init > 0 && std::isfinite(ch.sigma2_init)))
 			bad(p + "sigma2_init", "must be > 0 and finite");
@@ -156,12 +159,9 @@ void TARAMOptions::validate() const
 	}
 	if (std::abs(sum_alpha - 1.0) > 1e-6)
 		bad("alpha",
-			"the channel weights alpha_k must sum to 1 (eq. 9), sum = " +
-				fmtDouble(sum_alpha));
-	if (!(prior_init > 0 && std::isfinite(prior_init)))
-		bad("prior_init", "must be > 0 and finite");
-	if (!(var_floor_ratio > 0 && var_floor_ratio <= 1))
-		bad("var_floor_ratio", "must be in (0, 1]");
+			"the channel weights alpha_k must sum to 1 (eq. 9), sum = " + fmtDouble(sum_alpha));
+	if (!(prior_init > 0 && std::isfinite(prior_init))) bad("prior_init", "must be > 0 and finite");
+	if (!(var_floor_ratio > 0 && var_floor_ratio <= 1)) bad("var_floor_ratio", "must be in (0, 1]");
 	if (!(scan_max_range >= 0 && std::isfinite(scan_max_range)))
 		bad("scan_max_range", "must be >= 0 and finite");
 }

@@ -13,8 +13,7 @@ namespace mrpt_gbaram
 using aram_detail::logSumExp;
 using aram_detail::mixPosteriors;
 
-void BayesianARAM::computeLogTerms(
-	const ARAMInput& x, std::vector<std::vector<double>>& lp) const
+void BayesianARAM::computeLogTerms(const ARAMInput& x, std::vector<std::vector<double>>& lp) const
 {
 	const std::size_t n = nodes_.size();
 	const std::size_t K = cache_.size();
@@ -41,8 +40,7 @@ void BayesianARAM::computeLogTerms(
 				for (; i + 4 <= D; i += 4)
 				{
 					const double d0 = xk[i] - mu[i], d1 = xk[i + 1] - mu[i + 1];
-					const double d2 = xk[i + 2] - mu[i + 2],
-								 d3 = xk[i + 3] - mu[i + 3];
+					const double d2 = xk[i + 2] - mu[i + 2], d3 = xk[i + 3] - mu[i + 3];
 					q0 += d0 * d0 * iv[i];
 					q1 += d1 * d1 * iv[i + 1];
 					q2 += d2 * d2 * iv[i + 2];
@@ -65,8 +63,7 @@ void BayesianARAM::computeLogTerms(
 				}
 			}
 			// eq. 11 in the log domain, plus log P(w_j) (eq. 17)
-			out[j] = -0.5 * (c.log_norm + c.sum_log_var[j] + q) + log_w_[j] -
-				log_sum_w;
+			out[j] = -0.5 * (c.log_norm + c.sum_log_var[j] + q) + log_w_[j] - log_sum_w;
 		}
 	}
 }
@@ -80,8 +77,7 @@ ARAMCompetition BayesianARAM::compete(const ARAMInput& x) const
 	if (nodes_.empty()) return r;
 	computeLogTerms(x, r.log_posterior);
 	std::vector<double> lz(K);
-	for (std::size_t k = 0; k < K; k++)
-		lz[k] = logSumExp(r.log_posterior[k], nullptr);
+	for (std::size_t k = 0; k < K; k++) lz[k] = logSumExp(r.log_posterior[k], nullptr);
 	r.map = mixPosteriors(r.log_posterior, lz, opts_.channels, nullptr, r.M);
 	for (std::size_t k = 0; k < K; k++)	 // eq. 10, log domain
 		for (double& l : r.log_posterior[k]) l -= lz[k];
@@ -90,8 +86,7 @@ ARAMCompetition BayesianARAM::compete(const ARAMInput& x) const
 
 std::size_t BayesianARAM::recognize(const ARAMInput& x) const
 {
-	if (nodes_.empty())
-		throw std::logic_error("BayesianARAM::recognize: there are no nodes");
+	if (nodes_.empty()) throw std::logic_error("BayesianARAM::recognize: there are no nodes");
 	return compete(x).map;
 }
 

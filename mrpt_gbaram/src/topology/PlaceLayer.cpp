@@ -8,8 +8,7 @@
 
 namespace mrpt_gbaram
 {
-void TPlaceOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
+void TPlaceOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	enabled = c.read_bool(s, "enabled", enabled);
 	feed_lin_distance = c.read_double(s, "feed_lin_distance", feed_lin_distance);
@@ -18,16 +17,17 @@ void TPlaceOptions::loadFromConfigFile(
 	validate();
 }
 
-void TPlaceOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
+void TPlaceOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
 {
 	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
 	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
 	c.write(s, "enabled", enabled, np, vp, "Build the topological map of places");
-	c.write(s, "feed_lin_distance", feed_lin_distance, np, vp,
-			"Feed the ARAM after moving this far [m] (0 and 0: every scan)");
-	c.write(s, "feed_ang_distance_deg", mrpt::RAD2DEG(feed_ang_distance), np, vp,
-			"... or turning this much [deg]");
+	c.write(
+		s, "feed_lin_distance", feed_lin_distance, np, vp,
+		"Feed the ARAM after moving this far [m] (0 and 0: every scan)");
+	c.write(
+		s, "feed_ang_distance_deg", mrpt::RAD2DEG(feed_ang_distance), np, vp,
+		"... or turning this much [deg]");
 }
 
 void TPlaceOptions::validate() const
@@ -136,8 +136,7 @@ void PlaceLayer::syncPlace(std::size_t j, double t, bool created)
 	if (created)
 	{
 		const std::size_t id = topo_.addPlace(p);
-		if (id != j)
-			throw std::logic_error("PlaceLayer: ARAM node and place ids out of step");
+		if (id != j) throw std::logic_error("PlaceLayer: ARAM node and place ids out of step");
 	}
 	else
 		topo_.updatePlace(j, p);

@@ -68,15 +68,15 @@ class EuclideanHeuristic : public boost::astar_heuristic<TopologyGraph, double>
 bool PlaceNode::operator==(const PlaceNode& o) const
 {
 	return id == o.id && channels == o.channels && channel_names == o.channel_names &&
-		   count == o.count && prior == o.prior && x == o.x && y == o.y &&
-		   theta == o.theta && first_seen == o.first_seen && last_seen == o.last_seen;
+		count == o.count && prior == o.prior && x == o.x && y == o.y && theta == o.theta &&
+		first_seen == o.first_seen && last_seen == o.last_seen;
 }
 
 bool PlaceEdge::operator==(const PlaceEdge& o) const
 {
-	return bearing == o.bearing && length == o.length &&
-		   heading_change == o.heading_change && count == o.count &&
-		   first_traversed == o.first_traversed && last_traversed == o.last_traversed;
+	return bearing == o.bearing && length == o.length && heading_change == o.heading_change &&
+		count == o.count && first_traversed == o.first_traversed &&
+		last_traversed == o.last_traversed;
 }
 
 bool TopologicalMap::operator==(const TopologicalMap& o) const
@@ -86,8 +86,7 @@ bool TopologicalMap::operator==(const TopologicalMap& o) const
 		if (graph_[i] != o.graph_[i]) return false;
 	const auto a = edges(), b = o.edges();
 	for (std::size_t i = 0; i < a.size(); ++i)
-		if (a[i].source != b[i].source || a[i].target != b[i].target ||
-			a[i].edge != b[i].edge)
+		if (a[i].source != b[i].source || a[i].target != b[i].target || a[i].edge != b[i].edge)
 			return false;
 	return true;
 }
@@ -104,8 +103,8 @@ void TopologicalMap::validatePlace(const PlaceNode& node)
 				std::to_string(node.channels[k].var.size()));
 	if (!node.channel_names.empty() && node.channel_names.size() != node.channels.size())
 		throw std::invalid_argument(
-			"place has " + std::to_string(node.channel_names.size()) +
-			" channel names for " + std::to_string(node.channels.size()) + " channels");
+			"place has " + std::to_string(node.channel_names.size()) + " channel names for " +
+			std::to_string(node.channels.size()) + " channels");
 	for (const auto& n : node.channel_names)
 	{
 		const bool bad = n.empty() || std::any_of(n.begin(), n.end(), [](char c) {
@@ -138,8 +137,7 @@ void TopologicalMap::updatePlace(std::size_t id, PlaceNode node)
 	validatePlace(node);
 	node.id = id;
 	graph_[id] = std::move(node);
-	for (auto [it, end] = boost::out_edges(id, graph_); it != end; ++it)
-		refreshGeometry(*it);
+	for (auto [it, end] = boost::out_edges(id, graph_); it != end; ++it) refreshGeometry(*it);
 }
 
 void TopologicalMap::refreshGeometry(Edge e)
@@ -181,8 +179,14 @@ void TopologicalMap::linkOrTraverse(std::size_t from, std::size_t to, double t)
 
 // ------------------------------------------------------------ queries
 
-std::size_t TopologicalMap::numPlaces() const { return boost::num_vertices(graph_); }
-std::size_t TopologicalMap::numEdges() const { return boost::num_edges(graph_); }
+std::size_t TopologicalMap::numPlaces() const
+{
+	return boost::num_vertices(graph_);
+}
+std::size_t TopologicalMap::numEdges() const
+{
+	return boost::num_edges(graph_);
+}
 
 const PlaceNode& TopologicalMap::place(std::size_t id) const
 {
@@ -213,8 +217,7 @@ std::vector<std::size_t> TopologicalMap::neighbours(std::size_t id) const
 {
 	checkId(id, "neighbours");
 	std::vector<std::size_t> out;
-	for (auto [it, end] = boost::adjacent_vertices(id, graph_); it != end; ++it)
-		out.push_back(*it);
+	for (auto [it, end] = boost::adjacent_vertices(id, graph_); it != end; ++it) out.push_back(*it);
 	return out;
 }
 
@@ -243,9 +246,9 @@ PlanResult TopologicalMap::shortestPath(std::size_t from, std::size_t to) const
 	for (const std::size_t id : {from, to})
 		if (id >= numPlaces())
 		{
-			r.message = "no route from " + placeName(from) + " to " + placeName(to) +
-						": " + placeName(id) + " does not exist (the map has " +
-						std::to_string(numPlaces()) + " places)";
+			r.message = "no route from " + placeName(from) + " to " + placeName(to) + ": " +
+				placeName(id) + " does not exist (the map has " + std::to_string(numPlaces()) +
+				" places)";
 			return r;
 		}
 
@@ -267,17 +270,17 @@ PlanResult TopologicalMap::shortestPath(std::size_t from, std::size_t to) const
 	{
 		reached = true;
 	}
-	catch (const std::exception& e)  // e.g. boost::negative_edge
+	catch (const std::exception& e)	 // e.g. boost::negative_edge
 	{
 		r.message = "no route from " + placeName(from) + " to " + placeName(to) +
-					": A* failed: " + oneLine(e.what());
+			": A* failed: " + oneLine(e.what());
 		return r;
 	}
 	if (!reached)
 	{
 		r.message = "no route from " + placeName(from) + " to " + placeName(to) +
-					": they are not connected (different components of the "
-					"topological map)";
+			": they are not connected (different components of the "
+			"topological map)";
 		return r;
 	}
 

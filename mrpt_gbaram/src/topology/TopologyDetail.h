@@ -13,7 +13,10 @@
 namespace mrpt_gbaram::topology_detail
 {
 /** "place <id>", as messages name a place. */
-inline std::string placeName(std::size_t id) { return "place " + std::to_string(id); }
+inline std::string placeName(std::size_t id)
+{
+	return "place " + std::to_string(id);
+}
 
 /** Messages go on one line (Boost/ptree messages may hold newlines). */
 inline std::string oneLine(std::string s)

@@ -50,8 +50,7 @@ double parseDouble(const std::string& tok, const char* what)
 	char* end = nullptr;
 	const double v = std::strtod(tok.c_str(), &end);
 	if (end != tok.c_str() + tok.size())
-		throw std::runtime_error(
-			std::string("bad number \"") + tok + "\" in " + what);
+		throw std::runtime_error(std::string("bad number \"") + tok + "\" in " + what);
 	return v;
 }
 
@@ -109,8 +108,7 @@ std::vector<ChannelGaussian> decodeChannels(const std::string& s)
 	{
 		const auto parts = split(c, ';');
 		if (parts.size() != 2)
-			throw std::runtime_error(
-				"bad channel \"" + c + "\" (expected \"means;variances\")");
+			throw std::runtime_error("bad channel \"" + c + "\" (expected \"means;variances\")");
 		chans.push_back({decodeNumbers(parts[0]), decodeNumbers(parts[1])});
 	}
 	return chans;
@@ -171,9 +169,10 @@ void addNodeProperties(boost::dynamic_properties& dp, TopologyGraph* pg)
 {
 	auto nodeDouble = [&](const char* name, double PlaceNode::*f) {
 		dp.property(
-			name, AttrMap<Vertex, double, Precise>{
-					  [pg, f](const Vertex& v) { return Precise{(*pg)[v].*f}; },
-					  [pg, f](const Vertex& v, const double& d) { (*pg)[v].*f = d; }});
+			name,
+			AttrMap<Vertex, double, Precise>{
+				[pg, f](const Vertex& v) { return Precise{(*pg)[v].*f}; },
+				[pg, f](const Vertex& v, const double& d) { (*pg)[v].*f = d; }});
 	};
 	nodeDouble("x", &PlaceNode::x);
 	nodeDouble("y", &PlaceNode::y);
@@ -187,14 +186,14 @@ void addNodeProperties(boost::dynamic_properties& dp, TopologyGraph* pg)
 		AttrMap<Vertex, std::string, std::string>{
 			[pg](const Vertex& v) { return encodeChannels((*pg)[v].channels); },
 			[pg](const Vertex& v, const std::string& s) {
-				(*pg)[v].channels = decodeChannels(s);
+		(*pg)[v].channels = decodeChannels(s);
 			}});
 	dp.property(
 		"channel_names",
 		AttrMap<Vertex, std::string, std::string>{
 			[pg](const Vertex& v) { return encodeNames((*pg)[v].channel_names); },
 			[pg](const Vertex& v, const std::string& s) {
-				(*pg)[v].channel_names = decodeNames(s);
+		(*pg)[v].channel_names = decodeNames(s);
 			}});
 }
 
@@ -203,9 +202,10 @@ void addEdgeProperties(boost::dynamic_properties& dp, TopologyGraph* pg)
 {
 	auto edgeDouble = [&](const char* name, double PlaceEdge::*f) {
 		dp.property(
-			name, AttrMap<Edge, double, Precise>{
-					  [pg, f](const Edge& e) { return Precise{(*pg)[e].*f}; },
-					  [pg, f](const Edge& e, const double& d) { (*pg)[e].*f = d; }});
+			name,
+			AttrMap<Edge, double, Precise>{
+				[pg, f](const Edge& e) { return Precise{(*pg)[e].*f}; },
+				[pg, f](const Edge& e, const double& d) { (*pg)[e].*f = d; }});
 	};
 	edgeDouble("bearing", &PlaceEdge::bearing);
 	edgeDouble("length", &PlaceEdge::length);
@@ -214,14 +214,13 @@ void addEdgeProperties(boost::dynamic_properties& dp, TopologyGraph* pg)
 	edgeDouble("last_traversed", &PlaceEdge::last_traversed);
 	// GraphML has no unsigned type: "long" on the wire.
 	dp.property(
-		"count", AttrMap<Edge, long, long>{
-					 [pg](const Edge& e) { return static_cast<long>((*pg)[e].count); },
-					 [pg](const Edge& e, const long& c) {
-						 if (c < 0)
-							 throw std::runtime_error(
-								 "negative edge count " + std::to_string(c));
-						 (*pg)[e].count = static_cast<std::size_t>(c);
-					 }});
+		"count",
+		AttrMap<Edge, long, long>{
+			[pg](const Edge& e) { return static_cast<long>((*pg)[e].count); },
+			[pg](const Edge& e, const long& c) {
+		if (c < 0) throw std::runtime_error("negative edge count " + std::to_string(c));
+		(*pg)[e].count = static_cast<std::size_t>(c);
+			}});
 }
 
 /** The one list of GraphML keys, used by both the writer and the reader so
@@ -273,9 +272,8 @@ void canonicalizeEdges(TopologyGraph& graph)
 	std::vector<PlaceLink> links;
 	for (auto [it, end] = boost::edges(graph); it != end; ++it)
 		links.push_back({boost::source(*it, graph), boost::target(*it, graph), graph[*it]});
-	if (std::none_of(links.begin(), links.end(), [](const PlaceLink& l) {
-			return l.source > l.target;
-		}))
+	if (std::none_of(
+			links.begin(), links.end(), [](const PlaceLink& l) { return l.source > l.target; }))
 		return;
 	TopologyGraph g;
 	for (std::size_t i = 0; i < boost::num_vertices(graph); ++i) boost::add_vertex(graph[i], g);
@@ -292,8 +290,8 @@ void checkEdges(const TopologicalMap& m)
 	std::set<std::pair<std::size_t, std::size_t>> seen;
 	for (const auto& l : m.edges())
 	{
-		const std::string name =
-			"edge " + std::to_string(l.source) + "-" + std::to_string(l.target);
+		const std::string name = "edge " + std::to_string(l.source) + "-" +
+			std::to_string(l.target);
 		if (l.source == l.target) fail(name + ": self loop");
 		if (!seen.insert(std::minmax(l.source, l.target)).second)
 			fail(name + ": more than one edge joins these places");
@@ -329,8 +327,7 @@ TopologicalMap readGraphML(std::istream& in)
 	}
 	if (!format.empty() && format != kFormat)
 		fail(
-			"unknown mrpt_gbaram_format \"" + format + "\" (this build reads \"" +
-			kFormat + "\")");
+			"unknown mrpt_gbaram_format \"" + format + "\" (this build reads \"" + kFormat + "\")");
 	checkPlaces(m.graph_);
 	canonicalizeEdges(m.graph_);
 	checkEdges(m);
@@ -350,12 +347,12 @@ void writeDot(const TopologicalMap& map, std::ostream& out)
 	boost::write_graphviz(
 		out, g,
 		[&](std::ostream& o, Vertex v) {
-			o << "[label=\"" << v << " (" << fmt("%g", g[v].count) << ")\", pos=\""
-			  << fmt("%.3f", g[v].x) << "," << fmt("%.3f", g[v].y) << "!\"]";
+		o << "[label=\"" << v << " (" << fmt("%g", g[v].count) << ")\", pos=\""
+		  << fmt("%.3f", g[v].x) << "," << fmt("%.3f", g[v].y) << "!\"]";
 		},
 		[&](std::ostream& o, Edge e) {
-			o << "[label=\"" << fmt("%.2f", g[e].length) << " m x" << g[e].count << "\"]";
-		},
+		o << "[label=\"" << fmt("%.2f", g[e].length) << " m x" << g[e].count << "\"]";
+	},
 		[](std::ostream& o) { o << "node [shape=circle];\n"; });
 }
 
@@ -371,6 +368,9 @@ TopologicalMap TopologicalMap::readGraphML(std::istream& in)
 	return mrpt_gbaram::readGraphML(in);
 }
 
-void TopologicalMap::writeDot(std::ostream& out) const { mrpt_gbaram::writeDot(*this, out); }
+void TopologicalMap::writeDot(std::ostream& out) const
+{
+	mrpt_gbaram::writeDot(*this, out);
+}
 
 }  // namespace mrpt_gbaram

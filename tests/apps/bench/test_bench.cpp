@@ -24,7 +24,8 @@ using namespace gbaram_apps;
 
 namespace
 {
-const std::string kSimDir = "/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/";
+const std::string kSimDir =
+	"/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/";
 const std::string kIcpDir = "/usr/share/mrpt/config_files/icp-slam/";
 
 struct TempDir
@@ -123,20 +124,26 @@ TEST(BenchSuite, BadSuitesNameTheSectionAndKey)
 	TempDir t;
 	t.write("a.clf", "x");
 	t.write("g.ini", "");
-	const std::string log = "[LOG_a]\nfile = a.clf\nground_truth = a.clf\n[GBARAM_g]\nconfig = g.ini\n";
+	const std::string log =
+		"[LOG_a]\nfile = a.clf\nground_truth = a.clf\n[GBARAM_g]\nconfig = g.ini\n";
 	const std::string head = "[BENCH]\nlogs = a\ngbaram = g\n";
-	EXPECT_NE(loadError(t.write("1.ini", head + "odometry = maybe\n" + log)).find("[BENCH] odometry"),
-			  std::string::npos);
-	EXPECT_NE(loadError(t.write("2.ini", head + "odometery = on\n" + log)).find("unknown key"),
-			  std::string::npos);
-	EXPECT_NE(loadError(t.write("3.ini", "[BENCH]\nlogs = a b\ngbaram = g\n" + log))
-				  .find("[LOG_b]: section missing"),
-			  std::string::npos);
-	EXPECT_NE(loadError(t.write("4.ini", head + log + "[LOG_a]\nrelations = nope.rel\n"))
-				  .find("relations: cannot read"),
-			  std::string::npos);
-	EXPECT_NE(loadError(t.write("5.ini", head + "jobs = 0\n" + log)).find("[BENCH] jobs"),
-			  std::string::npos);
+	EXPECT_NE(
+		loadError(t.write("1.ini", head + "odometry = maybe\n" + log)).find("[BENCH] odometry"),
+		std::string::npos);
+	EXPECT_NE(
+		loadError(t.write("2.ini", head + "odometery = on\n" + log)).find("unknown key"),
+		std::string::npos);
+	EXPECT_NE(
+		loadError(t.write("3.ini", "[BENCH]\nlogs = a b\ngbaram = g\n" + log))
+			.find("[LOG_b]: section missing"),
+		std::string::npos);
+	EXPECT_NE(
+		loadError(t.write("4.ini", head + log + "[LOG_a]\nrelations = nope.rel\n"))
+			.find("relations: cannot read"),
+		std::string::npos);
+	EXPECT_NE(
+		loadError(t.write("5.ini", head + "jobs = 0\n" + log)).find("[BENCH] jobs"),
+		std::string::npos);
 	const std::string e = loadError(t.write("6.ini", "[BENCH]\nlogs = a\ngbaram = h\n" + log));
 	EXPECT_NE(e.find("6.ini: [GBARAM_h]"), std::string::npos) << e;
 	EXPECT_NE(loadError(t.path("none.ini")).find("no such file"), std::string::npos);
@@ -145,9 +152,10 @@ TEST(BenchSuite, BadSuitesNameTheSectionAndKey)
 TEST(BenchReport, CsvHasTheIssueColumnsFirstAndEmptyFieldsForWhatIsMissing)
 {
 	const std::vector<std::string> required = {
-		"log", "method", "config", "odometry", "relations", "missing", "trans_mean_m",
-		"trans_std_m", "rot_mean_deg", "rot_std_deg", "wall_s", "scan_median_ms",
-		"scan_p95_ms", "realtime_factor", "peak_rss_mb", "nodes"};
+		"log",			"method",		   "config",	   "odometry",
+		"relations",	"missing",		   "trans_mean_m", "trans_std_m",
+		"rot_mean_deg", "rot_std_deg",	   "wall_s",	   "scan_median_ms",
+		"scan_p95_ms",	"realtime_factor", "peak_rss_mb",  "nodes"};
 	const auto& cols = benchCsvColumns();
 	ASSERT_GE(cols.size(), required.size());
 	for (std::size_t i = 0; i < required.size(); i++) EXPECT_EQ(cols[i], required[i]);
@@ -216,14 +224,18 @@ TEST(BenchApp, UsageErrors)
 		return "(no usage error)";
 	};
 	EXPECT_EQ(usageError({"gbaram-bench", "--out"}), "--out: missing value");
-	EXPECT_EQ(usageError({"gbaram-bench", "--jobs", "x", "s.ini"}),
+	EXPECT_EQ(
+		usageError({"gbaram-bench", "--jobs", "x", "s.ini"}),
 		"--jobs: expected a non-negative integer, got 'x'");
-	EXPECT_EQ(usageError({"gbaram-bench", "--jobs=65", "s.ini"}),
+	EXPECT_EQ(
+		usageError({"gbaram-bench", "--jobs=65", "s.ini"}),
 		"--jobs: expected an integer 1..64, got '65'");
-	EXPECT_EQ(usageError({"gbaram-bench", "--frobnicate", "s.ini"}),
+	EXPECT_EQ(
+		usageError({"gbaram-bench", "--frobnicate", "s.ini"}),
 		"unknown option --frobnicate (see --help)");
 	EXPECT_EQ(usageError({"gbaram-bench", "--quick"}), "missing SUITE.ini (see --help)");
-	EXPECT_EQ(usageError({"gbaram-bench", "a.ini", "b.ini"}), "unexpected argument 'b.ini' (see --help)");
+	EXPECT_EQ(
+		usageError({"gbaram-bench", "a.ini", "b.ini"}), "unexpected argument 'b.ini' (see --help)");
 	// A missing suite file is bad input (exit 1), not a usage error.
 	BenchApp app;
 	const char* missing[] = {"gbaram-bench", "--out=o", "/nonexistent/s.ini"};
@@ -252,9 +264,11 @@ TEST(BenchApp, UsageErrors)
 
 TEST(BenchApp, SimulatedLogBothMethodsBothOdometryModes)
 {
-	if (!haveSimData()) GTEST_SKIP() << "MRPT's simulated rawlog or icp-slam configs missing (mrpt-common)";
+	if (!haveSimData())
+		GTEST_SKIP() << "MRPT's simulated rawlog or icp-slam configs missing (mrpt-common)";
 	TempDir t;
-	const std::string suite = t.write("s.ini", simSuite(gbaram_test::configDir() + "/gbaram-slam.ini"));
+	const std::string suite = t.write(
+		"s.ini", simSuite(gbaram_test::configDir() + "/gbaram-slam.ini"));
 	const std::string out = t.path("out");
 	BenchApp app;
 	const char* argv[] = {"gbaram-bench", "--quick", "--out", out.c_str(), suite.c_str()};
@@ -286,8 +300,10 @@ TEST(BenchApp, SimulatedLogBothMethodsBothOdometryModes)
 		ASSERT_EQ(traj.size(), 400u);
 		EXPECT_NEAR(traj.front().t, gt.front().t, 1.0);
 	}
-	EXPECT_EQ(seen, (std::map<std::string, int>{
-						{"gbaram/off", 1}, {"gbaram/on", 1}, {"icp-slam/off", 1}, {"icp-slam/on", 1}}));
+	EXPECT_EQ(
+		seen,
+		(std::map<std::string, int>{
+			{"gbaram/off", 1}, {"gbaram/on", 1}, {"icp-slam/off", 1}, {"icp-slam/on", 1}}));
 	for (const char* f : {"results.md", "sim-trajectories.png"})
 		EXPECT_TRUE(fs::is_regular_file(fs::path(out) / f)) << f;
 	// No relations in this suite, hence no error-over-time plot.
@@ -296,7 +312,8 @@ TEST(BenchApp, SimulatedLogBothMethodsBothOdometryModes)
 
 TEST(BenchApp, AFailingRunIsReportedAndTheOthersStillRun)
 {
-	if (!haveSimData()) GTEST_SKIP() << "MRPT's simulated rawlog or icp-slam configs missing (mrpt-common)";
+	if (!haveSimData())
+		GTEST_SKIP() << "MRPT's simulated rawlog or icp-slam configs missing (mrpt-common)";
 	TempDir t;
 	const std::string bad = t.write("bad.ini", "[SSGA]\npopulation = 1\n");
 	const std::string suite = t.write("s.ini", simSuite(bad, "quick_max_scans = 50\n"));

@@ -51,8 +51,7 @@ const char* kRobotLaserLine =
 TEST(CarmenReader, RobotLaser1Fields)
 {
 	TempDir tmp("carmen");
-	const std::string file =
-		tmp.write("a.clf", std::string("# comment\n") + kRobotLaserLine);
+	const std::string file = tmp.write("a.clf", std::string("# comment\n") + kRobotLaserLine);
 	CarmenLogReader r(file);
 	EXPECT_EQ(r.sizeHint(), 1u);
 	ScanRecord rec;
@@ -81,10 +80,7 @@ TEST(CarmenReader, RobotLaser1Fields)
 	// Beam i must point at start_angle + i*res in the laser frame, i.e. at
 	// 0.2 + 0 + i*0.25 in the robot frame.
 	for (size_t i = 0; i < 5; ++i)
-		EXPECT_NEAR(
-			s.sensorPose.yaw() + s.getScanAngle(i), 0.2 + 0.25 * double(i),
-			1e-6)
-			<< i;
+		EXPECT_NEAR(s.sensorPose.yaw() + s.getScanAngle(i), 0.2 + 0.25 * double(i), 1e-6) << i;
 	ASSERT_TRUE(rec.odometry.has_value());
 	EXPECT_NEAR(rec.odometry->x(), 1.0, 1e-12);
 	EXPECT_NEAR(rec.odometry->y(), 2.0, 1e-12);
@@ -92,7 +88,7 @@ TEST(CarmenReader, RobotLaser1Fields)
 	EXPECT_EQ(rec.where, file + ":2");
 	EXPECT_FALSE(r.next(rec));
 	EXPECT_EQ(r.stats().records_read, 1u);
-	EXPECT_EQ(r.stats().skipped_records, 1u);	// the comment
+	EXPECT_EQ(r.stats().skipped_records, 1u);  // the comment
 	EXPECT_FALSE(r.stats().truncated);
 	EXPECT_EQ(r.stats().invalid_ranges, 0u);
 }
@@ -128,8 +124,7 @@ TEST(CarmenReader, RobotLaser1ClockwiseResolution)
 	EXPECT_FALSE(rec.scan->rightToLeft);
 	for (size_t i = 0; i < 3; ++i)
 		EXPECT_NEAR(
-			rec.scan->sensorPose.yaw() + rec.scan->getScanAngle(i),
-			0.5 - 0.5 * double(i), 1e-6);
+			rec.scan->sensorPose.yaw() + rec.scan->getScanAngle(i), 0.5 - 0.5 * double(i), 1e-6);
 }
 
 TEST(CarmenReader, RobotLaser1WithRemissions)
@@ -152,8 +147,7 @@ TEST(CarmenReader, FLaserFields)
 	TempDir tmp("carmen");
 	// 3 readings over 180 degrees: -90, 0, +90. The last is >= 80 m.
 	const std::string file = tmp.write(
-		"e.clf",
-		"FLASER 3 1.25 2.5 81.9 5 6 0.1 4 5 0.3 100.25 host 100.5\n");
+		"e.clf", "FLASER 3 1.25 2.5 81.9 5 6 0.1 4 5 0.3 100.25 host 100.5\n");
 	CarmenLogReader r(file);
 	ScanRecord rec;
 	ASSERT_TRUE(r.next(rec));
@@ -267,8 +261,7 @@ TEST(CarmenReader, GzAndPlainGiveTheSameScans)
 	TempDir tmp("carmen");
 	std::string text;
 	for (int k = 0; k < 50; ++k)
-		text += "ODOM 0 0 0 0 0 0 " + std::to_string(k) + ".5 h 0\n" +
-				std::string(kRobotLaserLine);
+		text += "ODOM 0 0 0 0 0 0 " + std::to_string(k) + ".5 h 0\n" + std::string(kRobotLaserLine);
 	const std::string plain = tmp.write("h.clf", text);
 	const std::string gz = writeGz(tmp, "h.clf.gz", text);
 	ASSERT_LT(fs::file_size(gz), fs::file_size(plain));	 // really compressed
@@ -334,8 +327,7 @@ TEST(CarmenReader, TruncatedLastLine)
 	EXPECT_TRUE(r.stats().truncated);
 	EXPECT_EQ(r.stats().records_read, 2u);
 	ASSERT_EQ(r.stats().warnings.size(), 1u);
-	EXPECT_NE(r.stats().warnings[0].find(file + ":3:"), std::string::npos)
-		<< r.stats().warnings[0];
+	EXPECT_NE(r.stats().warnings[0].find(file + ":3:"), std::string::npos) << r.stats().warnings[0];
 }
 
 TEST(CarmenReader, TruncatedGzFile)
@@ -407,8 +399,7 @@ TEST(CarmenReader, IntelWholeLog)
 
 TEST(CarmenReader, Fr079LaserOffset)
 {
-	const std::string fr079 =
-		std::string(GBARAM_SHARED_DIR) + "/datasets/radish/fr079.clf.gz";
+	const std::string fr079 = std::string(GBARAM_SHARED_DIR) + "/datasets/radish/fr079.clf.gz";
 	if (!fs::exists(fr079)) GTEST_SKIP() << "missing " << fr079;
 	CarmenReaderOptions o;
 	o.precount = false;

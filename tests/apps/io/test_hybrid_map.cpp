@@ -108,9 +108,11 @@ TEST(HybridMap, PartialPlaceColumnRoundTrips)
 	TempDir tmp("hybrid");
 	saveHybridMap(tmp.path("m"), m);
 	const std::string traj = readFile(tmp.path("m/trajectory.txt"));
-	EXPECT_EQ(traj, "0.000000 0.000000 0.000000 0.000000 0\n"
-					"1.000000 1.500000 0.000000 0.000000 1\n"
-					"2.000000 3.000000 0.000000 0.500000\n");
+	EXPECT_EQ(
+		traj,
+		"0.000000 0.000000 0.000000 0.000000 0\n"
+		"1.000000 1.500000 0.000000 0.000000 1\n"
+		"2.000000 3.000000 0.000000 0.500000\n");
 	const HybridMap back = loadHybridMap(tmp.path("m"));
 	expectSameGrid(back.grid, m.grid);
 	EXPECT_NEAR(back.grid.getCell(3, 4), 0.0, 0.01);
@@ -149,9 +151,7 @@ TEST(HybridMap, LoadErrorsNameFileAndLine)
 	const std::string traj = d + "/trajectory.txt";
 	const std::string good = readFile(traj);
 
-	auto loadMsg = [&](const std::string& dir) {
-		return errorOf([&] { loadHybridMap(dir); });
-	};
+	auto loadMsg = [&](const std::string& dir) { return errorOf([&] { loadHybridMap(dir); }); };
 	auto expectOneLine = [](const std::string& msg, const std::string& part) {
 		EXPECT_NE(msg.find(part), std::string::npos) << "message: " << msg;
 		EXPECT_EQ(msg.find('\n'), std::string::npos) << "message: " << msg;
@@ -167,12 +167,12 @@ TEST(HybridMap, LoadErrorsNameFileAndLine)
 	for (const Case& c : std::initializer_list<Case>{
 			 {"0 0 0 0 0\n1 1 x 0 1\n", "trajectory.txt:2:"},
 			 {"0 0 0 0 0\n1 1 0 0 1.5\n", "trajectory.txt:2:"},
-			 {"0 0 0 0 7\n", "trajectory.txt:1:"},	 // no place 7
+			 {"0 0 0 0 7\n", "trajectory.txt:1:"},	// no place 7
 			 {"0 0 0 0 -2\n", "trajectory.txt:1:"},
 			 {"0 0 0\n", "trajectory.txt:1:"},
 			 {"0 0 0 0 0 0\n", "trajectory.txt:1:"},
 			 {"# c\n0 0 0 0\n1 0 0 0 1\n", "trajectory.txt:3:"},  // places must come first
-			 {"1 0 0 0 0\n0 0 0 0 1\n", "trajectory.txt:2:"},	  // time backwards
+			 {"1 0 0 0 0\n0 0 0 0 1\n", "trajectory.txt:2:"},  // time backwards
 			 {"0 nan 0 0 0\n", "trajectory.txt:1:"}})
 	{
 		writeFile(traj, c.text);

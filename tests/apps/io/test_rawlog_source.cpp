@@ -42,8 +42,7 @@ mrpt::obs::CObservationOdometry::Ptr odom(double x, double y, double phi)
 }
 
 CObservation2DRangeScan::Ptr scan(
-	const std::string& label, const std::vector<float>& ranges,
-	double t)
+	const std::string& label, const std::vector<float>& ranges, double t)
 {
 	auto s = CObservation2DRangeScan::Create();
 	s->sensorLabel = label;
@@ -109,8 +108,7 @@ TEST(RawlogSource, ObservationFormat)
 	EXPECT_NEAR(r.odometry->phi(), 0.5, 1e-12);
 	EXPECT_EQ(r.scan->timestamp, mrpt::Clock::fromDouble(2.0));
 	ASSERT_EQ(r.scan->getScanSize(), 6u);
-	for (size_t i = 0; i < 5; ++i)
-		EXPECT_FALSE(r.scan->getScanRangeValidity(i)) << i;
+	for (size_t i = 0; i < 5; ++i) EXPECT_FALSE(r.scan->getScanRangeValidity(i)) << i;
 	EXPECT_TRUE(r.scan->getScanRangeValidity(5));
 	EXPECT_EQ(src.stats().invalid_ranges, 5u);
 
@@ -273,8 +271,6 @@ TEST(RawlogSource, SimulWithLabel)
 	}
 	catch (const std::runtime_error& e)
 	{
-		EXPECT_EQ(
-			std::string(e.what()),
-			kSimul + ": no 2D laser scans (label 'NO_SUCH_LASER')");
+		EXPECT_EQ(std::string(e.what()), kSimul + ": no 2D laser scans (label 'NO_SUCH_LASER')");
 	}
 }

@@ -84,7 +84,8 @@ std::string liveIni(uint16_t port, const std::string& extra)
 {
 	std::ostringstream o;
 	o << "[LIDAR_SENSOR]\ndriver = CHokuyoURG\nsensorLabel = LIDAR\nIP_DIR = 127.0.0.1\nPORT_DIR = "
-	  << port << "\nprocess_rate = 200\n\n[LIVE]\nstatus_period_s = 0\n" << extra << "\n";
+	  << port << "\nprocess_rate = 200\n\n[LIVE]\nstatus_period_s = 0\n"
+	  << extra << "\n";
 	return o.str();
 }
 
@@ -99,7 +100,10 @@ bool waitFor(const std::function<bool()>& pred, std::chrono::milliseconds deadli
 	return pred();
 }
 
-std::string binary(const std::string& rel) { return std::string(GBARAM_BINARY_DIR) + "/" + rel; }
+std::string binary(const std::string& rel)
+{
+	return std::string(GBARAM_BINARY_DIR) + "/" + rel;
+}
 
 int spawn(const std::vector<std::string>& argv, const std::string& logFile)
 {
@@ -128,8 +132,7 @@ int waitChild(int pid, std::chrono::milliseconds deadline)
 	while (std::chrono::steady_clock::now() < end)
 	{
 		const pid_t r = ::waitpid(pid, &status, WNOHANG);
-		if (r == pid)
-			return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+		if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 		std::this_thread::sleep_for(std::chrono::milliseconds(20));
 	}
 	::kill(pid, SIGKILL);

@@ -50,7 +50,10 @@ struct Client
 	{
 		if (fd >= 0) ::close(fd);
 	}
-	void send(const std::string& s) const { ASSERT_EQ(::send(fd, s.data(), s.size(), 0), static_cast<ssize_t>(s.size())); }
+	void send(const std::string& s) const
+	{
+		ASSERT_EQ(::send(fd, s.data(), s.size(), 0), static_cast<ssize_t>(s.size()));
+	}
 	/** Reads for `t` (or until EOF); eof set when the peer closed. */
 	std::string read(std::chrono::milliseconds t, bool* eof = nullptr) const
 	{
@@ -141,7 +144,8 @@ TEST(ScipEmulator, FaultsOnTheWire)
 		const std::string s = c.read(60ms);
 		const auto a = s.find(good);
 		const auto b = s.find("\n\n", a);
-		return (a == std::string::npos || b == std::string::npos) ? std::string() : s.substr(a, b + 2 - a);
+		return (a == std::string::npos || b == std::string::npos) ? std::string()
+																  : s.substr(a, b + 2 - a);
 	};
 	const std::string normal = oneScan();
 	ASSERT_FALSE(normal.empty());
@@ -205,16 +209,20 @@ TEST(ScipEmulator, MrptCHokuyoURGReadsItsScans)
 	sensor->loadConfig(ini, "L");
 	sensor->initialize();
 	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> got;
-	gbaram_test::waitFor([&] {
+	gbaram_test::waitFor(
+		[&] {
 		sensor->doProcess();
 		for (auto& kv : sensor->getObservations())
-			if (auto s = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(kv.second)) got.push_back(s);
+			if (auto s = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(kv.second))
+				got.push_back(s);
 		return got.size() >= 20;
-	}, 5000ms);
+		},
+		5000ms);
 	ASSERT_GE(got.size(), 20u);
 	const auto& log = emu.stats().command_log;
 	// The driver's start-up sequence (MRPT 2.5 CHokuyoURG::turnOn over TCP)
-	const std::vector<std::string> expected = {"QT", "QT", "SCIP2.0", "BM", "HS0", "PP", "VV", "MD0000018001000"};
+	const std::vector<std::string> expected = {"QT",  "QT", "SCIP2.0", "BM",
+											   "HS0", "PP", "VV",	   "MD0000018001000"};
 	ASSERT_GE(log.size(), expected.size());
 	EXPECT_EQ(std::vector<std::string>(log.begin(), log.begin() + 8), expected);
 	const auto& s = *got[5];
@@ -224,7 +232,8 @@ TEST(ScipEmulator, MrptCHokuyoURGReadsItsScans)
 	EXPECT_NEAR(s.maxRange, 30.0, 1e-5);
 	EXPECT_FALSE(s.getScanRangeValidity(7));  // error code 1 -> invalid
 	// scan k (0-based, in order) has ranges 1000 + 10 i + k mm
-	for (std::size_t i : {0, 50, 180}) EXPECT_NEAR(s.getScanRange(i), (1000 + 10 * i + 5) * 0.001, 1e-6);
+	for (std::size_t i : {0, 50, 180})
+		EXPECT_NEAR(s.getScanRange(i), (1000 + 10 * i + 5) * 0.001, 1e-6);
 }
 
 // A finding about MRPT 2.5's driver, kept as a test so that a change in
@@ -237,7 +246,8 @@ TEST(ScipEmulator, MrptCHokuyoURGDoesNotCheckChecksums)
 	EmulatorOptions o;
 	o.device = d;
 	o.rate_hz = 40;
-	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(400, std::vector<uint32_t>(d.steps(), 2000)));
+	ScipEmulator emu(
+		o, std::vector<std::vector<uint32_t>>(400, std::vector<uint32_t>(d.steps(), 2000)));
 	emu.start();
 	mrpt::config::CConfigFileMemory ini;
 	ini.write("L", "IP_DIR", "127.0.0.1");
@@ -248,7 +258,8 @@ TEST(ScipEmulator, MrptCHokuyoURGDoesNotCheckChecksums)
 	sensor->initialize();
 	std::size_t n = 0, corrupted = 0;
 	bool injected = false;
-	gbaram_test::waitFor([&] {
+	gbaram_test::waitFor(
+		[&] {
 		sensor->doProcess();
 		for (auto& kv : sensor->getObservations())
 			if (auto s = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(kv.second))
@@ -263,7 +274,8 @@ TEST(ScipEmulator, MrptCHokuyoURGDoesNotCheckChecksums)
 			injected = true;
 		}
 		return n >= 30;
-	}, 5000ms);
+		},
+		5000ms);
 	EXPECT_GE(n, 30u);
 	EXPECT_EQ(corrupted, 1u) << "the corrupted scan was delivered as valid data";
 }

@@ -39,7 +39,7 @@ TEST(ScipCodec, ThreeCharacterEncoding)
 	EXPECT_EQ(encode(5432, 3), "1Dh");
 	EXPECT_EQ(decode("1Dh"), 5432u);
 	EXPECT_EQ(encode(0, 3), "000");
-	EXPECT_EQ(encode(262143, 3), "ooo");	// 63 = 0x3F -> 'o'
+	EXPECT_EQ(encode(262143, 3), "ooo");  // 63 = 0x3F -> 'o'
 	EXPECT_EQ(encode(1234, 2), "CB");  // the SCIP 2.0 example: 19*64 + 18 -> 0x43 0x42
 	EXPECT_EQ(encode(16777215, 4), "oooo");
 	for (uint32_t v : {1u, 20u, 999u, 30000u, 65533u, 262143u}) EXPECT_EQ(decode(encode(v, 3)), v);
@@ -85,8 +85,8 @@ TEST(ScipResponder, PPReportsTheDeviceWithLineChecksums)
 	ASSERT_EQ(ls.size(), 11u);	// echo, status, 8 lines, empty
 	EXPECT_EQ(ls[0], "PP");
 	EXPECT_EQ(ls[1], "00P");
-	const char* expected[] = {"MODL:UTM-30LX", "DMIN:23", "DMAX:30000", "ARES:1440",
-		"AMIN:0", "AMAX:1080", "AFRT:540", "SCAN:2400"};
+	const char* expected[] = {"MODL:UTM-30LX", "DMIN:23",	"DMAX:30000", "ARES:1440",
+							  "AMIN:0",		   "AMAX:1080", "AFRT:540",	  "SCAN:2400"};
 	for (int i = 0; i < 8; i++)
 	{
 		const std::string& l = ls[static_cast<std::size_t>(i + 2)];
@@ -145,7 +145,7 @@ TEST(ScipResponder, GDReturnsOneScanInThreeCharacters)
 	// bad arguments
 	EXPECT_EQ(lines(r.handle("GD0030002401", s))[1].substr(0, 2), "0B");  // start > AMAX
 	EXPECT_EQ(lines(r.handle("GD0000003001", s))[1].substr(0, 2), "0C");  // end > AMAX
-	EXPECT_EQ(lines(r.handle("GD00000024", s))[1].substr(0, 2), "0A");  // too short
+	EXPECT_EQ(lines(r.handle("GD00000024", s))[1].substr(0, 2), "0A");	// too short
 }
 
 TEST(ScipResponder, MDStreamsScansWithStatus99AndCountdown)
@@ -195,7 +195,8 @@ TEST(ScanFeed, RangesForTheDriverAndErrorCodes)
 	}
 	s.setScanRangeValidity(1, false);
 	const auto v = toScipRanges(s, d);
-	EXPECT_EQ(v, (std::vector<uint32_t>{4235, 1, 1, 1, 1000}));	// 10 mm < DMIN, 35 m > DMAX: no echo
+	EXPECT_EQ(
+		v, (std::vector<uint32_t>{4235, 1, 1, 1, 1000}));  // 10 mm < DMIN, 35 m > DMAX: no echo
 	mrpt::obs::CObservation2DRangeScan big;
 	big.resizeScan(6);
 	EXPECT_THROW(toScipRanges(big, d), std::invalid_argument);
@@ -210,7 +211,7 @@ TEST(ScanFeed, ServesTheScansOfARawlog)
 		for (int k = 0; k < 3; k++)
 		{
 			mrpt::obs::CObservation2DRangeScan s;
-			s.aperture = static_cast<float>(M_PI);  // 181 beams over 180 deg
+			s.aperture = static_cast<float>(M_PI);	// 181 beams over 180 deg
 			s.maxRange = 20;
 			s.rightToLeft = true;
 			s.resizeScan(181);

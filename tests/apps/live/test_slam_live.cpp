@@ -64,7 +64,8 @@ struct LiveRun
 	std::unique_ptr<LiveSlamApp> app = std::make_unique<LiveSlamApp>();
 };
 
-void runLive(LiveRun& r, ScipEmulator& emu, const std::vector<std::string>& args,
+void runLive(
+	LiveRun& r, ScipEmulator& emu, const std::vector<std::string>& args,
 	const std::function<void()>& during = {}, std::chrono::milliseconds deadline = 60s)
 {
 	std::vector<const char*> argv{"gbaram-slam-live"};
@@ -72,11 +73,13 @@ void runLive(LiveRun& r, ScipEmulator& emu, const std::vector<std::string>& args
 	ASSERT_TRUE(r.app->initialize(static_cast<int>(argv.size()), argv.data()));
 	std::thread th([&] { r.rc = r.app->run(); });
 	if (during) during();
-	const bool done = gbaram_test::waitFor([&] {
+	const bool done = gbaram_test::waitFor(
+		[&] {
 		const auto st = emu.stats();
 		return st.finished && r.app->scansProcessed() >= r.app->scansReceived() &&
-			   r.app->scansReceived() + 5 >= st.scans_sent;
-	}, deadline);
+			r.app->scansReceived() + 5 >= st.scans_sent;
+		},
+		deadline);
 	std::this_thread::sleep_for(200ms);	 // the last scans in flight
 	r.app->requestStop();
 	th.join();
@@ -86,7 +89,7 @@ void runLive(LiveRun& r, ScipEmulator& emu, const std::vector<std::string>& args
 
 double eventTime(const std::string& e)
 {
-	return std::stod(e.substr(2, e.find(' ') - 2));	// "t=12.34 s: ..."
+	return std::stod(e.substr(2, e.find(' ') - 2));	 // "t=12.34 s: ..."
 }
 
 std::string allEvents(const gbaram_apps::LiveStats& s)
@@ -100,7 +103,8 @@ std::string allEvents(const gbaram_apps::LiveStats& s)
 TEST(LiveSlam, BacklogPolicies)
 {
 	using gbaram_apps::BacklogPolicy;
-	gbaram_apps::ScanQueue keep(BacklogPolicy::ProcessAll, 1000), drop(BacklogPolicy::DropOldest, 2);
+	gbaram_apps::ScanQueue keep(BacklogPolicy::ProcessAll, 1000),
+		drop(BacklogPolicy::DropOldest, 2);
 	for (std::size_t i = 0; i < 5; i++)
 	{
 		gbaram_apps::LiveScan s;
@@ -122,7 +126,7 @@ TEST(LiveSlam, LinkWatchdogDownAfterTimeoutUpAtNextScan)
 {
 	gbaram_apps::LinkWatchdog w(1.0);
 	const auto t0 = std::chrono::steady_clock::time_point{} + 100s;
-	EXPECT_FALSE(w.update(t0 + 900ms, t0, "L"));	// 0.9 s quiet: still up
+	EXPECT_FALSE(w.update(t0 + 900ms, t0, "L"));  // 0.9 s quiet: still up
 	const auto down = w.update(t0 + 1010ms, t0, "L");
 	ASSERT_TRUE(down);
 	EXPECT_NE(down->find("no scan from L for 1.0 s: link down"), std::string::npos) << *down;
@@ -154,14 +158,20 @@ TEST(LiveSlam, ConfigErrorsAreOneLineWithFileAndSection)
 	};
 	const std::string ini = (t.dir / "bad.ini").string();
 	EXPECT_EQ(init("[GBARAM]\nseed=1\n"), ini + ": no [LIDAR_SENSOR] section");
-	EXPECT_EQ(init("[LIDAR_SENSOR]\nIP_DIR=127.0.0.1\n"),
+	EXPECT_EQ(
+		init("[LIDAR_SENSOR]\nIP_DIR=127.0.0.1\n"),
 		ini + ": [LIDAR_SENSOR] driver: missing (e.g. driver = CHokuyoURG)");
-	EXPECT_NE(init("[LIDAR_SENSOR]\ndriver=CFooLaser\n").find(": [LIDAR_SENSOR] driver: 'CFooLaser' is not a sensor class"), std::string::npos);
+	EXPECT_NE(
+		init("[LIDAR_SENSOR]\ndriver=CFooLaser\n")
+			.find(": [LIDAR_SENSOR] driver: 'CFooLaser' is not a sensor class"),
+		std::string::npos);
 	const std::string noPort = init("[LIDAR_SENSOR]\ndriver=CHokuyoURG\n");
 	EXPECT_EQ(noPort.rfind(ini + ": [LIDAR_SENSOR] ", 0), 0u) << noPort;
 	EXPECT_NE(noPort.find("COM_port or IP_DIR"), std::string::npos) << noPort;
 	EXPECT_EQ(noPort.find('\n'), std::string::npos) << noPort;
-	EXPECT_NE(init(gbaram_test::liveIni(1, "backlog_policy = newest\n")).find("[LIVE] backlog_policy: expected process_all or drop_oldest"),
+	EXPECT_NE(
+		init(gbaram_test::liveIni(1, "backlog_policy = newest\n"))
+			.find("[LIVE] backlog_policy: expected process_all or drop_oldest"),
 		std::string::npos);
 	// The shipped configurations load (the driver checks them; no connection).
 	for (const char* f : {"gbaram-slam-live-hokuyo.ini", "gbaram-slam-live-hokuyo-usb.ini"})
@@ -198,7 +208,8 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	emu.start();
 	TempDir t;
 	const std::string ini = writeFile(
-		t.dir / "live.ini", slamIni.getContent() + "\n" + gbaram_test::liveIni(emu.port(), "save_period_s = 2\n"));
+		t.dir / "live.ini",
+		slamIni.getContent() + "\n" + gbaram_test::liveIni(emu.port(), "save_period_s = 2\n"));
 	const fs::path out = t.dir / "out";
 	LiveRun r;
 	runLive(r, emu, {ini, "--out", out.string(), "--quiet"});
@@ -214,7 +225,8 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	const auto est = gbaram_apps::loadTrajectoryTxt((out / "trajectory.txt").string());
 	ASSERT_EQ(est.size(), log.scans.size());
 	for (std::size_t i = 1; i < est.size(); i++) EXPECT_GT(est[i].t, est[i - 1].t);
-	EXPECT_NEAR(est.front().t, mrpt::Clock::toDouble(mrpt::Clock::now()), 120.0) << "driver (PC) time";
+	EXPECT_NEAR(est.front().t, mrpt::Clock::toDouble(mrpt::Clock::now()), 120.0)
+		<< "driver (PC) time";
 
 	// Offline on the same scans: the simulated ranges as CHokuyoURG decodes
 	// them, stamped as the driver stamped them (read from session.rawlog).
@@ -250,14 +262,18 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 		p.builder.seed = seed;
 		mrpt_gbaram::CMetricMapBuilderGBARAM b(p);
 		for (std::size_t i = 0; i < log.scans.size(); i++)
-			b.processScan(*gbaram_test::driverScan(log.scans[i], dev, static_cast<double>(i) / 80.0), std::nullopt);
+			b.processScan(
+				*gbaram_test::driverScan(log.scans[i], dev, static_cast<double>(i) / 80.0),
+				std::nullopt);
 		char buf[32];
 		std::snprintf(buf, sizeof buf, " %.4f", byIndex(b.trajectory()).rmse_m);
 		spread += buf;
 	}
-	std::printf("[ live     ] ATE rmse: live %.4f m, offline same scans+stamps %.4f m; offline nominal stamps, "
-				"seeds 1-4:%s m (%zu scans, lag median %.2f ms)\n",
-		ateLive.rmse_m, ateOff.rmse_m, spread.c_str(), est.size(), gbaram_apps::percentile(live.lag_ms, 0.5));
+	std::printf(
+		"[ live     ] ATE rmse: live %.4f m, offline same scans+stamps %.4f m; offline nominal stamps, "
+		"seeds 1-4:%s m (%zu scans, lag median %.2f ms)\n",
+		ateLive.rmse_m, ateOff.rmse_m, spread.c_str(), est.size(),
+		gbaram_apps::percentile(live.lag_ms, 0.5));
 	EXPECT_LT(ateOff.rmse_m, 0.30) << "the offline run itself must be good";
 	EXPECT_LE(ateLive.rmse_m, 1.10 * ateOff.rmse_m) << "within 10% of offline";
 	const auto& a = r.app->builder().trajectory();
@@ -265,7 +281,9 @@ TEST(LiveSlam, LoopMatchesOfflineAndReplaysIdentically)
 	ASSERT_EQ(a.size(), b.size());
 	std::size_t differ = 0;
 	for (std::size_t i = 0; i < a.size(); i++)
-		if (a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y || a[i].pose.phi != b[i].pose.phi) differ++;
+		if (a[i].pose.x != b[i].pose.x || a[i].pose.y != b[i].pose.y ||
+			a[i].pose.phi != b[i].pose.phi)
+			differ++;
 	EXPECT_EQ(differ, 0u) << "live and offline on identical input must agree exactly";
 
 	// Replay: gbaram-slam on session.rawlog with the folder's config (same seed).
@@ -327,7 +345,9 @@ TEST_P(LiveFault, ReportedAndMappingContinues)
 	ASSERT_EQ(r.rc, 0);
 	const auto& live = r.app->liveStats();
 	const std::string events = allEvents(live);
-	std::printf("[ live     ] fault %s: %zu events\n%s", gbaram_scip::faultName(fc.fault), live.events.size(), events.c_str());
+	std::printf(
+		"[ live     ] fault %s: %zu events\n%s", gbaram_scip::faultName(fc.fault),
+		live.events.size(), events.c_str());
 	const double tInj = std::chrono::duration<double>(injected - r.app->runStart()).count();
 	if (*fc.message)
 	{
@@ -349,7 +369,9 @@ TEST_P(LiveFault, ReportedAndMappingContinues)
 	for (const auto& p : est)
 	{
 		if (p.t < injectedStamp) before++;
-		if (p.t > injectedStamp + 0.5 + (fc.fault == Fault::Disconnect || fc.fault == Fault::Stall ? fc.value : 0)) after++;
+		if (p.t > injectedStamp + 0.5 +
+				(fc.fault == Fault::Disconnect || fc.fault == Fault::Stall ? fc.value : 0))
+			after++;
 	}
 	EXPECT_GE(before, 80u);
 	EXPECT_GE(after, 100u);
@@ -357,15 +379,19 @@ TEST_P(LiveFault, ReportedAndMappingContinues)
 	const mrpt::poses::CPose2D g0(log.gt.front().pose), gN(log.gt.back().pose);
 	const mrpt::poses::CPose2D truth = gN - g0, last(r.app->builder().currentPose());
 	const double err = std::hypot(truth.x() - last.x(), truth.y() - last.y());
-	std::printf("[ live     ] fault %s: final position error %.3f m over %.1f m\n",
+	std::printf(
+		"[ live     ] fault %s: final position error %.3f m over %.1f m\n",
 		gbaram_scip::faultName(fc.fault), err, truth.norm());
 	EXPECT_LT(err, 0.25);
 	EXPECT_TRUE(gbaram_apps::loadHybridMap(out.string()).trajectory.size() == est.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Faults, LiveFault,
-	::testing::Values(FaultCase{Fault::Disconnect, 1.5, "link down"}, FaultCase{Fault::Stall, 1.5, "link down"},
-		FaultCase{Fault::Garbage, 60, "bad scan from"}, FaultCase{Fault::ShortScan, 3, "bad scan from"},
+INSTANTIATE_TEST_SUITE_P(
+	Faults, LiveFault,
+	::testing::Values(
+		FaultCase{Fault::Disconnect, 1.5, "link down"}, FaultCase{Fault::Stall, 1.5, "link down"},
+		FaultCase{Fault::Garbage, 60, "bad scan from"},
+		FaultCase{Fault::ShortScan, 3, "bad scan from"},
 		// CHokuyoURG does not check SCIP checksums: a corrupted byte with a
 		// stale checksum is accepted silently (one wrong range), so no
 		// program using MRPT's driver can report it.
@@ -392,11 +418,13 @@ void startProcess(ProcessRun& p, const std::string& liveExtra)
 	o.rate_hz = 40;
 	p.emu = std::make_unique<ScipEmulator>(o, log.scans);
 	p.emu->start();
-	const std::string ini = writeFile(p.t.dir / "live.ini", gbaram_test::liveIni(p.emu->port(), liveExtra));
+	const std::string ini = writeFile(
+		p.t.dir / "live.ini", gbaram_test::liveIni(p.emu->port(), liveExtra));
 	p.out = p.t.dir / "out";
 	const std::string bin = gbaram_test::binary("apps/gbaram-slam-live");
 	ASSERT_TRUE(fs::exists(bin)) << bin;
-	p.pid = gbaram_test::spawn({bin, ini, "--out", p.out.string(), "--quiet"}, (p.t.dir / "log.txt").string());
+	p.pid = gbaram_test::spawn(
+		{bin, ini, "--out", p.out.string(), "--quiet"}, (p.t.dir / "log.txt").string());
 	ASSERT_GT(p.pid, 0);
 }
 
@@ -425,12 +453,14 @@ TEST_P(LiveSlamStop, WritesTheCompleteMapAndExitsZero)
 {
 	ProcessRun p;
 	startProcess(p, "save_period_s = 0\n");
-	ASSERT_TRUE(gbaram_test::waitFor([&] { return p.emu->stats().scans_sent >= 100; }, 20s)) << slurp(p.t.dir / "log.txt");
+	ASSERT_TRUE(gbaram_test::waitFor([&] { return p.emu->stats().scans_sent >= 100; }, 20s))
+		<< slurp(p.t.dir / "log.txt");
 	::kill(p.pid, GetParam());
 	const int rc = gbaram_test::waitChild(p.pid, 20s);
 	EXPECT_EQ(rc, 0) << slurp(p.t.dir / "log.txt");
-	for (const char* f : {"trajectory.txt", "grid.gridmap.gz", "topology.graphml", "hybrid.png", "map.simplemap",
-			 "summary.json", "config.ini", "live.json", "session.rawlog"})
+	for (const char* f :
+		 {"trajectory.txt", "grid.gridmap.gz", "topology.graphml", "hybrid.png", "map.simplemap",
+		  "summary.json", "config.ini", "live.json", "session.rawlog"})
 		EXPECT_TRUE(fs::exists(p.out / f)) << f;
 	const auto map = gbaram_apps::loadHybridMap(p.out.string());
 	bool truncated = true;
@@ -441,16 +471,18 @@ TEST_P(LiveSlamStop, WritesTheCompleteMapAndExitsZero)
 	EXPECT_NE(slurp(p.out / "live.json").find("\"stopped_by_signal\": true"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, LiveSlamStop, ::testing::Values(SIGINT, SIGTERM),
+INSTANTIATE_TEST_SUITE_P(
+	Signals, LiveSlamStop, ::testing::Values(SIGINT, SIGTERM),
 	[](const auto& tpi) { return std::string(tpi.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
 TEST(LiveSlamProcess, SigkillLeavesTheLastPeriodicMapAndTheRawlog)
 {
 	ProcessRun p;
 	startProcess(p, "save_period_s = 0.5\n");
-	ASSERT_TRUE(gbaram_test::waitFor([&] {
-		return p.emu->stats().scans_sent >= 120 && fs::exists(p.out / "trajectory.txt");
-	}, 20s)) << slurp(p.t.dir / "log.txt");
+	ASSERT_TRUE(gbaram_test::waitFor(
+		[&] { return p.emu->stats().scans_sent >= 120 && fs::exists(p.out / "trajectory.txt"); },
+		20s))
+		<< slurp(p.t.dir / "log.txt");
 	std::this_thread::sleep_for(300ms);
 	::kill(p.pid, SIGKILL);
 	const std::size_t sent = p.emu->stats().scans_sent;

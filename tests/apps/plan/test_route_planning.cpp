@@ -48,7 +48,8 @@ std::vector<double> arcLength(const Trajectory& gt)
 }
 
 /** Arc length (on the first lap) of the ground-truth point nearest (x, y). */
-double arcOfNearest(const Trajectory& gt, const std::vector<double>& s, double lap, double x, double y)
+double arcOfNearest(
+	const Trajectory& gt, const std::vector<double>& s, double lap, double x, double y)
 {
 	double best = 1e300, at = 0;
 	for (std::size_t i = 0; i < gt.size() && s[i] < lap; i++)
@@ -165,10 +166,9 @@ TEST(HybridMapRoute, LengthMatchesTheGroundTruthRoute)
 		const double truth = std::min(d, run.lapLength - d);
 		ASSERT_GT(truth, 10.0);
 		const double ratio = r.length / truth;
-		std::cout << "[ route    ] (" << ga.x << "," << ga.y << ") -> (" << gb.x << ","
-				  << gb.y << "): places " << a << " -> " << b << ", " << r.places.size()
-				  << " places, A* " << r.length << " m, truth " << truth
-				  << " m, ratio " << ratio << "\n";
+		std::cout << "[ route    ] (" << ga.x << "," << ga.y << ") -> (" << gb.x << "," << gb.y
+				  << "): places " << a << " -> " << b << ", " << r.places.size() << " places, A* "
+				  << r.length << " m, truth " << truth << " m, ratio " << ratio << "\n";
 		EXPECT_GE(ratio, 0.8);
 		EXPECT_LE(ratio, 1.2);
 	}
@@ -244,7 +244,8 @@ TEST(PlanApp, ByPlaceIdsWithOut)
 	saveHybridMap(d, run.map);
 	const std::size_t goal = topo.numPlaces() / 2;
 	const std::string out = tmp.path("r.png");
-	const auto p = plan({"--from-place", "0", d, "--to-place=" + std::to_string(goal), "--out", out});
+	const auto p = plan(
+		{"--from-place", "0", d, "--to-place=" + std::to_string(goal), "--out", out});
 	ASSERT_TRUE(p->initialized);
 	ASSERT_EQ(p->rc, 0) << p->err.str();
 	const auto expect = topo.shortestPath(0, goal);
@@ -312,17 +313,24 @@ TEST(PlanApp, BadInputThrows)
 		const std::string msg = msgOf({d, "--from", bad, "--to", "1,1"});
 		EXPECT_NE(msg.find("--from"), std::string::npos) << "'" << bad << "': " << msg;
 	}
-	EXPECT_NE(msgOf({d, "--from-place", "x1", "--to-place", "1"}).find("--from-place"), std::string::npos);
+	EXPECT_NE(
+		msgOf({d, "--from-place", "x1", "--to-place", "1"}).find("--from-place"),
+		std::string::npos);
 	EXPECT_NE(msgOf({d, "--from", "1,1"}).find("goal"), std::string::npos);
 	EXPECT_NE(msgOf({d, "--to", "1,1"}).find("start"), std::string::npos);
-	EXPECT_NE(msgOf({d, "--from", "1,1", "--from-place", "1", "--to", "1,1"}).find("not both"),
-			  std::string::npos);
+	EXPECT_NE(
+		msgOf({d, "--from", "1,1", "--from-place", "1", "--to", "1,1"}).find("not both"),
+		std::string::npos);
 	EXPECT_NE(msgOf({"--from", "1,1", "--to", "1,1"}).find("MAPDIR"), std::string::npos);
-	EXPECT_NE(msgOf({d, "--from", "1,1", "--to", "1,1", "--bogus"}).find("--bogus"), std::string::npos);
+	EXPECT_NE(
+		msgOf({d, "--from", "1,1", "--to", "1,1", "--bogus"}).find("--bogus"), std::string::npos);
 	EXPECT_NE(msgOf({d, "--from", "1,1", "--to"}).find("missing value"), std::string::npos);
 	EXPECT_EQ(msgOf({d, "--from=1,1", "--to=1,1", "--out="}), "--out: missing value");
 	const std::string missing = tmp.path("nowhere");
-	EXPECT_NE(errorOf([&] { plan({missing, "--from", "1,1", "--to", "1,1"}); }).find(missing),
+	EXPECT_NE(
+		errorOf([&] {
+			plan({missing, "--from", "1,1", "--to", "1,1"});
+		}).find(missing),
 		std::string::npos);
 
 	// the small map by coordinates: 0 -> 1 -> 2, negative coordinates parse
@@ -346,8 +354,8 @@ TEST(PlanApp, BinaryExitCodes)
 	const std::string d = tmp.path("m");
 	saveHybridMap(d, smallHybridMap());
 	auto runBin = [&](const std::string& args, std::string& out, std::string& err) {
-		const std::string cmd = "'" + bin + "' " + args + " > '" + tmp.path("o.txt") +
-			"' 2> '" + tmp.path("e.txt") + "'";
+		const std::string cmd = "'" + bin + "' " + args + " > '" + tmp.path("o.txt") + "' 2> '" +
+			tmp.path("e.txt") + "'";
 		const int rc = std::system(cmd.c_str());
 		out = readFile(tmp.path("o.txt"));
 		err = readFile(tmp.path("e.txt"));

@@ -37,12 +37,16 @@ const std::vector<std::pair<std::string, std::string>> kPrograms = {
 ProgramResult run(const TempDir& tmp, const std::string& name, const std::vector<std::string>& args)
 {
 	for (const auto& [n, rel] : kPrograms)
-		if (n == name) return gbaram_test::runProgram(gbaram_test::programPath(rel), args, tmp.dir.string());
+		if (n == name)
+			return gbaram_test::runProgram(gbaram_test::programPath(rel), args, tmp.dir.string());
 	ADD_FAILURE() << "unknown program " << name;
 	return {};
 }
 
-bool built(const std::string& rel) { return gbaram_test::fileExists(gbaram_test::programPath(rel)); }
+bool built(const std::string& rel)
+{
+	return gbaram_test::fileExists(gbaram_test::programPath(rel));
+}
 }  // namespace
 
 TEST(AppCli, EveryProgramAnswersHelpAndVersion)
@@ -91,17 +95,26 @@ TEST(AppCli, BadOptionValuesExit2InEitherForm)
 		std::string error;
 	};
 	const std::vector<Case> cases = {
-		{"gbaram-slam", {"--odometry=maybe", "c.ini"}, "--odometry: expected 'on' or 'off', got 'maybe'"},
-		{"gbaram-slam", {"c.ini", "--max-scans", "-2"},
-			"--max-scans: expected a non-negative integer, got '-2'"},
-		{"gbaram-slam-live", {"c.ini", "--duration=0"}, "--duration: expected seconds > 0, got '0'"},
-		{"gbaram-slam-live", {"c.ini", "--seed", "x"}, "--seed: expected a non-negative integer, got 'x'"},
-		{"gbaram-plan", {"m", "--from-place=x", "--to-place=1"},
-			"--from-place: expected a place id (integer), got 'x'"},
+		{"gbaram-slam",
+		 {"--odometry=maybe", "c.ini"},
+		 "--odometry: expected 'on' or 'off', got 'maybe'"},
+		{"gbaram-slam",
+		 {"c.ini", "--max-scans", "-2"},
+		 "--max-scans: expected a non-negative integer, got '-2'"},
+		{"gbaram-slam-live",
+		 {"c.ini", "--duration=0"},
+		 "--duration: expected seconds > 0, got '0'"},
+		{"gbaram-slam-live",
+		 {"c.ini", "--seed", "x"},
+		 "--seed: expected a non-negative integer, got 'x'"},
+		{"gbaram-plan",
+		 {"m", "--from-place=x", "--to-place=1"},
+		 "--from-place: expected a place id (integer), got 'x'"},
 		{"gbaram-bench", {"--jobs=0", "s.ini"}, "--jobs: expected an integer 1..64, got '0'"},
 		{"scip-emulator", {"--port=70000"}, "--port: expected an integer 0..65535, got '70000'"},
-		{"scip-emulator", {"--fault", "1:zap:2"},
-			"--fault: unknown fault 'zap' (disconnect, stall, garbage, checksum, short)"},
+		{"scip-emulator",
+		 {"--fault", "1:zap:2"},
+		 "--fault: unknown fault 'zap' (disconnect, stall, garbage, checksum, short)"},
 		{"gbaram-live-lag", {"--beams=5"}, "--beams: expected an integer 10..9999, got '5'"},
 		{"gbaram-live-lag", {"--out"}, "--out: missing value"},
 	};
@@ -144,7 +157,8 @@ TEST(AppCli, EvalNeedsBothArgumentsAndScores)
 	EXPECT_EQ(r.code, 1);
 	EXPECT_NE(r.err.find(tmp.path("none.relations")), std::string::npos) << r.err;
 	// The same path as ground truth: an ATE of zero.
-	r = run(tmp, "gbaram-eval", {traj, tmp.write("gt.txt", "1 0 0 0\n2 1 0 0\n3 2 0 0\n4 3 0 0\n")});
+	r = run(
+		tmp, "gbaram-eval", {traj, tmp.write("gt.txt", "1 0 0 0\n2 1 0 0\n3 2 0 0\n4 3 0 0\n")});
 	EXPECT_EQ(r.code, 0) << r.err;
 	EXPECT_EQ(r.out.rfind("ATE rmse 0.0000 m", 0), 0u) << r.out;
 }
@@ -191,23 +205,34 @@ TEST(AppBase, RunAppExitCodesAndOneLineErrors)
 	EXPECT_EQ(runToy({"--help"}), std::make_pair(0, std::string()));
 	EXPECT_EQ(runToy({"--fail=stop"}), std::make_pair(130, std::string()));
 	// The name once, also when the message already starts with it.
-	EXPECT_EQ(runToy({"--fail", "input"}), std::make_pair(1, std::string("gbaram-toy: error: bad input\n")));
-	EXPECT_EQ(runToy({"--fail=usage"}), std::make_pair(2, std::string("gbaram-toy: error: bad usage\n")));
-	EXPECT_EQ(runToy({"--fail"}), std::make_pair(2, std::string("gbaram-toy: error: --fail: missing value\n")));
-	EXPECT_EQ(runToy({"extra"}),
-		std::make_pair(2, std::string("gbaram-toy: error: unexpected argument 'extra' (see --help)\n")));
+	EXPECT_EQ(
+		runToy({"--fail", "input"}),
+		std::make_pair(1, std::string("gbaram-toy: error: bad input\n")));
+	EXPECT_EQ(
+		runToy({"--fail=usage"}), std::make_pair(2, std::string("gbaram-toy: error: bad usage\n")));
+	EXPECT_EQ(
+		runToy({"--fail"}),
+		std::make_pair(2, std::string("gbaram-toy: error: --fail: missing value\n")));
+	EXPECT_EQ(
+		runToy({"extra"}),
+		std::make_pair(
+			2, std::string("gbaram-toy: error: unexpected argument 'extra' (see --help)\n")));
 }
 
 TEST(AppBase, UnknownKeysOfTheAppsOwnSections)
 {
 	mrpt::config::CConfigFileMemory ini;
-	ini.setContent(std::string("[LIVE]\nsave_period_s = 1\nsave_perod_s = 2\n"
-							   "[SSGA]\npopulation = 10\n[MappingApplication]\nLOG_FREQUENCY = 5\n"
-							   "rawlog_fle = x\n[OTHER]\nanything = 1\n"));
+	ini.setContent(
+		std::string("[LIVE]\nsave_period_s = 1\nsave_perod_s = 2\n"
+					"[SSGA]\npopulation = 10\n[MappingApplication]\nLOG_FREQUENCY = 5\n"
+					"rawlog_fle = x\n[OTHER]\nanything = 1\n"));
 	const auto w = gbaram_apps::warnUnknownKeys(ini, "a.ini", {{"LIVE", {"save_period_s"}}});
-	EXPECT_EQ(w, (std::vector<std::string>{
-					 "a.ini: [MappingApplication] unknown key 'rawlog_fle' (ignored)",
-					 "a.ini: [LIVE] unknown key 'save_perod_s' (ignored)"}));
-	EXPECT_TRUE(gbaram_apps::warnUnknownKeys(ini, "a.ini", {{"LIVE", {"save_period_s", "save_perod_s"}}})
-					.size() == 1);
+	EXPECT_EQ(
+		w,
+		(std::vector<std::string>{
+			"a.ini: [MappingApplication] unknown key 'rawlog_fle' (ignored)",
+			"a.ini: [LIVE] unknown key 'save_perod_s' (ignored)"}));
+	EXPECT_TRUE(
+		gbaram_apps::warnUnknownKeys(ini, "a.ini", {{"LIVE", {"save_period_s", "save_perod_s"}}})
+			.size() == 1);
 }

@@ -28,8 +28,7 @@ struct TempDir
 	{
 		const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
 		dir = fs::temp_directory_path() /
-			  ("gbaram_bad_" + std::string(info->name()) + "_" +
-			   std::to_string(::getpid()));
+			("gbaram_bad_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
 		fs::remove_all(dir);
 		fs::create_directories(dir);
 	}
@@ -90,9 +89,7 @@ TEST(BadInput, MissingFile)
 	for (const std::string name : {"nope.clf", "nope.rawlog", "nope.dat"})
 	{
 		const std::string p = (tmp.dir / name).string();
-		EXPECT_EQ(
-			errorOf([&] { readAll(p); }),
-			"cannot open '" + p + "': no such file");
+		EXPECT_EQ(errorOf([&] { readAll(p); }), "cannot open '" + p + "': no such file");
 	}
 	const std::string p = (tmp.dir / "x").string();
 	EXPECT_EQ(
@@ -115,8 +112,7 @@ TEST(BadInput, GarbageIsNotALog)
 	{
 		const std::string p = tmp.write(name, bytes);
 		const std::string msg = errorOf([&] { readAll(p); });
-		EXPECT_EQ(msg.rfind(p + ": not a CARMEN log or rawlog", 0), 0u)
-			<< msg;
+		EXPECT_EQ(msg.rfind(p + ": not a CARMEN log or rawlog", 0), 0u) << msg;
 		EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 	}
 	// Text that is not CARMEN.
@@ -124,8 +120,7 @@ TEST(BadInput, GarbageIsNotALog)
 	{
 		const std::string p = tmp.write(name, "hello world\nthis is text\n");
 		const std::string msg = errorOf([&] { readAll(p); });
-		EXPECT_EQ(msg.rfind(p + ": not a CARMEN log or rawlog", 0), 0u)
-			<< msg;
+		EXPECT_EQ(msg.rfind(p + ": not a CARMEN log or rawlog", 0), 0u) << msg;
 		EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 	}
 }
@@ -169,14 +164,11 @@ TEST(BadInput, RawlogWithoutScans)
 			a << *o;
 		}
 	}
-	EXPECT_EQ(
-		errorOf([&] { readAll(p); }), p + ": no 2D laser scans (label '')");
+	EXPECT_EQ(errorOf([&] { readAll(p); }), p + ": no 2D laser scans (label '')");
 	const std::string ro = "/usr/share/mrpt/datasets/RO-SLAM_demo.rawlog";
 	if (fs::exists(ro))	 // beacon ranges only
 	{
-		EXPECT_EQ(
-			errorOf([&] { readAll(ro); }),
-			ro + ": no 2D laser scans (label '')");
+		EXPECT_EQ(errorOf([&] { readAll(ro); }), ro + ": no 2D laser scans (label '')");
 	}
 }
 
@@ -186,8 +178,7 @@ TEST(BadInput, MalformedMiddleLineNamesFileAndLine)
 	// Line 3: a range that is not a number.
 	std::string bad = kScanLine;
 	bad.replace(bad.find(" 1 2 3 "), 7, " 1 x 3 ");
-	const std::string p1 = tmp.write(
-		"nan.clf", std::string("# c\n") + kScanLine + bad + kScanLine);
+	const std::string p1 = tmp.write("nan.clf", std::string("# c\n") + kScanLine + bad + kScanLine);
 	EXPECT_EQ(
 		errorOf([&] { readAll(p1); }),
 		p1 + ":3: ROBOTLASER1: field 10 (range 1) is not a number: 'x'");
@@ -195,26 +186,19 @@ TEST(BadInput, MalformedMiddleLineNamesFileAndLine)
 	// Line 2: a missing field (wrong count).
 	std::string shortLine = kScanLine;
 	shortLine.replace(shortLine.find(" 8.5 h"), 4, "");
-	const std::string p2 =
-		tmp.write("short.clf", kScanLine + shortLine + kScanLine);
+	const std::string p2 = tmp.write("short.clf", kScanLine + shortLine + kScanLine);
 	const std::string m2 = errorOf([&] { readAll(p2); });
-	EXPECT_EQ(m2.rfind(p2 + ":2: ROBOTLASER1: expected 27 fields", 0), 0u)
-		<< m2;
+	EXPECT_EQ(m2.rfind(p2 + ":2: ROBOTLASER1: expected 27 fields", 0), 0u) << m2;
 
 	// A malformed ODOM in the middle.
 	const std::string p3 = tmp.write(
-		"odom.clf", std::string(kScanLine) + "ODOM 0 0 zz 0 0 0 1 h 1\n" +
-						kScanLine);
+		"odom.clf", std::string(kScanLine) + "ODOM 0 0 zz 0 0 0 1 h 1\n" + kScanLine);
 	EXPECT_EQ(
-		errorOf([&] { readAll(p3); }),
-		p3 + ":2: ODOM: field 3 (theta) is not a number: 'zz'");
+		errorOf([&] { readAll(p3); }), p3 + ":2: ODOM: field 3 (theta) is not a number: 'zz'");
 
 	// Not a message at all, in the middle.
-	const std::string p4 = tmp.write(
-		"junk.clf", std::string(kScanLine) + "12 34 56\n" + kScanLine);
-	EXPECT_EQ(
-		errorOf([&] { readAll(p4); }),
-		p4 + ":2: not a CARMEN message: '12'");
+	const std::string p4 = tmp.write("junk.clf", std::string(kScanLine) + "12 34 56\n" + kScanLine);
+	EXPECT_EQ(errorOf([&] { readAll(p4); }), p4 + ":2: not a CARMEN message: '12'");
 
 	// The same malformed line as the LAST line is a truncated file.
 	const std::string p5 = tmp.write("last.clf", kScanLine + bad);

@@ -91,8 +91,8 @@ RunResult runLog(const std::string& path, const TGBARAMParams& p)
 
 /** Runs `log` with `p` and checks the relation metric against `bound`. */
 void checkRelations(
-	const std::string& log, const std::string& relations, const TGBARAMParams& p,
-	double bound, const char* name)
+	const std::string& log, const std::string& relations, const TGBARAMParams& p, double bound,
+	const char* name)
 {
 	const std::string logPath = gbaram_test::radishFile(log);
 	const std::string relPath = gbaram_test::radishFile(relations);
@@ -107,8 +107,8 @@ void checkRelations(
 	std::printf(
 		"[ dataset  ] %s: %zu scans in %.1f s; relations %zu, missing %zu; "
 		"trans %.4f +- %.4f m (max %.3f), rot %.3f +- %.3f deg; bound %.4f\n",
-		name, run.scans, run.seconds, rep.relations, rep.missing, rep.trans_m.mean,
-		rep.trans_m.std, rep.trans_m.max, rep.rot_deg.mean, rep.rot_deg.std, bound);
+		name, run.scans, run.seconds, rep.relations, rep.missing, rep.trans_m.mean, rep.trans_m.std,
+		rep.trans_m.max, rep.rot_deg.mean, rep.rot_deg.std, bound);
 	EXPECT_EQ(rep.missing, 0u);
 	EXPECT_EQ(rep.relations, rels.size());
 	EXPECT_LT(rep.trans_m.mean, bound) << name;
@@ -136,9 +136,8 @@ TEST(Datasets, SenaLoopCloses)
 	std::printf(
 		"[ dataset  ] SENA: %zu scans in %.1f s; odometry path %.2f m, first-last %.3f m "
 		"(dphi %.2f deg); estimate first-last %.3f m (dphi %.2f deg)\n",
-		run.scans, run.seconds, odoLen, dOdo,
-		mrpt::RAD2DEG(mrpt::math::wrapToPi(ob.phi - oa.phi)), dEst,
-		mrpt::RAD2DEG(mrpt::math::wrapToPi(b.phi - a.phi)));
+		run.scans, run.seconds, odoLen, dOdo, mrpt::RAD2DEG(mrpt::math::wrapToPi(ob.phi - oa.phi)),
+		dEst, mrpt::RAD2DEG(mrpt::math::wrapToPi(b.phi - a.phi)));
 	EXPECT_LT(std::abs(dEst - dOdo), kSenaLoopBoundM);
 }
 
@@ -178,7 +177,8 @@ TGBARAMParams loopsParams()
 
 TEST(Datasets, IntelRelationsWithLoopClosure)
 {
-	checkRelations("intel.clf.gz", "intel.relations", loopsParams(), kIntelLoopsBoundM, "Intel+loops");
+	checkRelations(
+		"intel.clf.gz", "intel.relations", loopsParams(), kIntelLoopsBoundM, "Intel+loops");
 }
 
 TEST(Datasets, AcesRelationsWithLoopClosure)

@@ -38,10 +38,9 @@ using gbaram_test::TempDir;
 
 namespace
 {
-const char* const kOutputs[] = {"trajectory.txt", "grid.gridmap.gz", "grid.png",
-								 "trajectory.png", "map.simplemap",	 "config.ini",
-								 "summary.json",   "topology.graphml", "topology.dot",
-								 "hybrid.png"};
+const char* const kOutputs[] = {
+	"trajectory.txt", "grid.gridmap.gz", "grid.png",		 "trajectory.png", "map.simplemap",
+	"config.ini",	  "summary.json",	 "topology.graphml", "topology.dot",   "hybrid.png"};
 
 constexpr double kMaxRange = 30.0;	// maximum_range written on the lines
 
@@ -105,14 +104,13 @@ Log makeLog(const LogOptions& o = LogOptions())
 		log.scanTimes.push_back(std::stod(ts));
 		std::ostringstream odo;
 		odo.precision(9);
-		odo << "ODOM " << ox << " " << oy << " " << oth << " 0.5 0 0 " << ts
-			<< " simhost " << ts;
+		odo << "ODOM " << ox << " " << oy << " " << oth << " 0.5 0 0 " << ts << " simhost " << ts;
 		log.lines.push_back(odo.str());
 
 		std::ostringstream l;
 		l.precision(9);
-		l << "ROBOTLASER1 0 " << -M_PI / 2 << " " << M_PI << " " << M_PI / 179 << " "
-		  << kMaxRange << " 0.01 0 180";
+		l << "ROBOTLASER1 0 " << -M_PI / 2 << " " << M_PI << " " << M_PI / 179 << " " << kMaxRange
+		  << " 0.01 0 180";
 		const auto& s = *scans[k];
 		for (std::size_t i = 0; i < 180; i++)
 		{
@@ -138,8 +136,8 @@ Log makeLog(const LogOptions& o = LogOptions())
 		}
 		l << " 0";	// no remissions
 		// laser pose = robot pose = odometry (no mounting offset)
-		l << " " << ox << " " << oy << " " << oth << " " << ox << " " << oy << " "
-		  << oth << " 0.5 0 0.5 0.3 1 " << ts << " simhost " << ts;
+		l << " " << ox << " " << oy << " " << oth << " " << ox << " " << oy << " " << oth
+		  << " 0.5 0 0.5 0.3 1 " << ts << " simhost " << ts;
 		log.lines.push_back(l.str());
 	}
 	for (const auto& l : log.lines) out << l << "\n";
@@ -237,7 +235,8 @@ TEST(SlamApp, EndToEndOutputs)
 			n++;
 		}
 		EXPECT_EQ(n, log.scanTimes.size());
-		const auto traj = gbaram_apps::loadTrajectoryTxt((fs::path(out) / "trajectory.txt").string());
+		const auto traj = gbaram_apps::loadTrajectoryTxt(
+			(fs::path(out) / "trajectory.txt").string());
 		ASSERT_EQ(traj.size(), log.scanTimes.size());
 		// 15 s at 0.5 m/s along a straight corridor: the robot went ~7 m.
 		const auto& a = traj.front().pose;
@@ -252,7 +251,7 @@ TEST(SlamApp, EndToEndOutputs)
 			 {"scans", "data_duration_s", "wall_s", "realtime_factor", "seed", "version"})
 			EXPECT_FALSE(jsonValue(js, k).empty()) << "missing key " << k << " in\n" << js;
 		EXPECT_EQ(jsonNumber(js, "scans"), static_cast<double>(log.scanTimes.size()));
-		EXPECT_EQ(jsonNumber(js, "seed"), 5.0);  // from the INI
+		EXPECT_EQ(jsonNumber(js, "seed"), 5.0);	 // from the INI
 		const double dur = log.scanTimes.back() - log.scanTimes.front();
 		EXPECT_NEAR(jsonNumber(js, "data_duration_s"), dur, 1e-4 * dur);
 		EXPECT_GE(jsonNumber(js, "wall_s"), 0.0);
@@ -329,14 +328,13 @@ TEST(SlamApp, UnknownKeyWarns)
 {
 	TempDir tmp("slamapp");
 	const std::string clf = tmp.write("sim.clf", makeLog({20, false, 0.02}).text);
-	const std::string ini =
-		tmp.write("run.ini", std::string(kIni) + "[SSGA]\npopulaton = 30\n");
+	const std::string ini = tmp.write("run.ini", std::string(kIni) + "[SSGA]\npopulaton = 30\n");
 	SlamApp app;
 	ASSERT_TRUE(init(app, {"--quiet", "--out", tmp.path("out"), ini, clf}));
 	bool found = false;
 	for (const auto& w : app.configWarnings())
-		found = found || (w.find("populaton") != std::string::npos &&
-						  w.find("SSGA") != std::string::npos);
+		found = found ||
+			(w.find("populaton") != std::string::npos && w.find("SSGA") != std::string::npos);
 	EXPECT_TRUE(found) << "no warning naming [SSGA] populaton";
 	EXPECT_EQ(app.configWarnings().size(), 1u);
 }
@@ -428,7 +426,8 @@ TEST(SlamApp, BadRangesCountedNoCrash)
 	EXPECT_GE(jsonNumber(js, "skipped_ranges"), static_cast<double>(log.badRanges));
 	// Every pose is finite.
 	for (const auto& p : app.builder().trajectory())
-		ASSERT_TRUE(std::isfinite(p.pose.x) && std::isfinite(p.pose.y) && std::isfinite(p.pose.phi));
+		ASSERT_TRUE(
+			std::isfinite(p.pose.x) && std::isfinite(p.pose.y) && std::isfinite(p.pose.phi));
 	EXPECT_EQ(app.builder().trajectory().size(), log.scanTimes.size());
 }
 

@@ -59,10 +59,12 @@ TEST(SlamAppCli, HelpShowsOptionsSectionsOutputsAndExitCodes)
 		const auto [run, text] = printed({h});
 		EXPECT_FALSE(run);
 		EXPECT_EQ(text.rfind("Usage: gbaram-slam [options] CONFIG.ini [DATASET]\n", 0), 0u) << text;
-		for (const char* part : {"--out DIR", "--seed N", "--odometry on|off", "--max-scans N",
-				 "--quiet", "--verbose", "--version", "[MappingApplication]", "[GBARAM]",
-				 "[LOOP_CLOSURE]", "trajectory.txt", "summary.json", "Exit code: 0 done, 1 bad "
-				 "input, 2 bad command line, 130 interrupted"})
+		for (const char* part :
+			 {"--out DIR", "--seed N", "--odometry on|off", "--max-scans N", "--quiet", "--verbose",
+			  "--version", "[MappingApplication]", "[GBARAM]", "[LOOP_CLOSURE]", "trajectory.txt",
+			  "summary.json",
+			  "Exit code: 0 done, 1 bad "
+			  "input, 2 bad command line, 130 interrupted"})
 			EXPECT_NE(text.find(part), std::string::npos) << "no '" << part << "' in\n" << text;
 	}
 }
@@ -83,10 +85,15 @@ TEST(SlamAppCli, OptionValueWithOrWithoutEquals)
 		SCOPED_TRACE(equals ? "--opt=value" : "--opt value");
 		const std::string out = tmp.path(equals ? "eq" : "sep");
 		const std::vector<std::string> args = equals
-			? std::vector<std::string>{"--quiet", "--out=" + out, "--seed=42", "--odometry=on",
-				  "--max-scans=7", ini, clf}
-			: std::vector<std::string>{"--quiet", "--out", out, "--seed", "42", "--odometry", "on",
-				  "--max-scans", "7", ini, clf};
+			? std::vector<std::string>{"--quiet",
+									   "--out=" + out,
+									   "--seed=42",
+									   "--odometry=on",
+									   "--max-scans=7",
+									   ini,
+									   clf}
+			: std::vector<std::string>{"--quiet", "--out",		 out, "--seed", "42", "--odometry",
+									   "on",	  "--max-scans", "7", ini,		clf};
 		SlamApp app;
 		ASSERT_TRUE(init(app, args));
 		EXPECT_EQ(app.outDir(), out);
@@ -113,7 +120,7 @@ TEST(SlamAppCli, QuietAndVerboseSetTheLogLevel)
 	ASSERT_TRUE(init(both, {"--verbose", "--quiet", ini, "x.clf"}));
 	EXPECT_EQ(quiet.getMinLoggingLevel(), mrpt::system::LVL_WARN);
 	EXPECT_EQ(verbose.getMinLoggingLevel(), mrpt::system::LVL_DEBUG);
-	EXPECT_EQ(both.getMinLoggingLevel(), mrpt::system::LVL_DEBUG);  // --verbose wins
+	EXPECT_EQ(both.getMinLoggingLevel(), mrpt::system::LVL_DEBUG);	// --verbose wins
 	EXPECT_EQ(both.builder().getMinLoggingLevel(), mrpt::system::LVL_DEBUG);
 }
 
@@ -131,12 +138,14 @@ TEST(SlamAppCli, UsageErrorsAreOneLineNamingTheOption)
 	EXPECT_EQ(usageError({ini, "--out="}), "--out: missing value");
 	EXPECT_EQ(usageError({"--seed", "x", ini}), "--seed: expected a non-negative integer, got 'x'");
 	EXPECT_EQ(usageError({"--seed=-1", ini}), "--seed: expected a non-negative integer, got '-1'");
-	EXPECT_EQ(usageError({"--seed=99999999999999999999", ini}),
+	EXPECT_EQ(
+		usageError({"--seed=99999999999999999999", ini}),
 		"--seed: integer out of range, got '99999999999999999999'");
-	EXPECT_EQ(usageError({"--max-scans", "2.5", ini}),
+	EXPECT_EQ(
+		usageError({"--max-scans", "2.5", ini}),
 		"--max-scans: expected a non-negative integer, got '2.5'");
-	EXPECT_EQ(usageError({"--odometry=maybe", ini}),
-		"--odometry: expected 'on' or 'off', got 'maybe'");
+	EXPECT_EQ(
+		usageError({"--odometry=maybe", ini}), "--odometry: expected 'on' or 'off', got 'maybe'");
 	// Bad input is not a usage error.
 	SlamApp app;
 	const std::string missing = tmp.path("nope.ini");
@@ -162,13 +171,15 @@ TEST(SlamAppCli, BinaryErrorsAreOneLineWithTheNameOnce)
 	const std::string missing = tmp.path("missing.clf");
 	auto once = [](const std::string& text) {
 		std::size_t n = 0;
-		for (auto p = text.find("gbaram-slam"); p != std::string::npos; p = text.find("gbaram-slam", p + 1))
+		for (auto p = text.find("gbaram-slam"); p != std::string::npos;
+			 p = text.find("gbaram-slam", p + 1))
 			n++;
 		return n == 1;
 	};
 
 	// Bad input: exit 1, one line naming the file.
-	auto r = gbaram_test::runProgram(bin, {"--quiet", ini, missing, "--out", tmp.path("out")}, tmp.dir.string());
+	auto r = gbaram_test::runProgram(
+		bin, {"--quiet", ini, missing, "--out", tmp.path("out")}, tmp.dir.string());
 	EXPECT_EQ(r.code, 1);
 	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 	EXPECT_EQ(r.err.rfind("gbaram-slam: error: ", 0), 0u) << r.err;

@@ -29,9 +29,9 @@ int main()
 	rel.delta = {1.0, 0.0, 0.3};  // 1 m ahead, turned 0.3 rad
 
 	const auto report = mrpt_gbaram::evaluateRelations(est, {rel});
-	std::printf("mrpt_gbaram %s: %zu relation(s), mean trans error %g m\n",
-				version.c_str(), report.relations, report.trans_m.mean);
-	if (report.relations != 1 || !(std::abs(report.trans_m.mean) < 1e-9))
-		return 2;
+	std::printf(
+		"mrpt_gbaram %s: %zu relation(s), mean trans error %g m\n", version.c_str(),
+		report.relations, report.trans_m.mean);
+	if (report.relations != 1 || !(std::abs(report.trans_m.mean) < 1e-9)) return 2;
 	return 0;
 }

@@ -51,36 +51,44 @@ uint64_t unsignedAtMost(const std::string& v, const std::string& opt, uint64_t m
 }
 }  // namespace
 
-EmulatorApp::EmulatorApp() : AppBase("scip-emulator", emulatorHelp()) { opts_.port = 10940; }
+EmulatorApp::EmulatorApp() : AppBase("scip-emulator", emulatorHelp())
+{
+	opts_.port = 10940;
+}
 
 void EmulatorApp::addOptions(CLI::App& cli)
 {
 	using namespace gbaram_apps;
-	addParsedOption(cli, "--port", opts_.port, "N",
-		"TCP port (default 10940; 0: any free port, printed)", [](const std::string& v) {
-			return static_cast<uint16_t>(unsignedAtMost(v, "--port", 65535));
+	addParsedOption(
+		cli, "--port", opts_.port, "N", "TCP port (default 10940; 0: any free port, printed)",
+		[](const std::string& v) {
+		return static_cast<uint16_t>(unsignedAtMost(v, "--port", 65535));
 		});
-	addTextOption(cli, "--rawlog", rawlog_, "FILE",
+	addTextOption(
+		cli, "--rawlog", rawlog_, "FILE",
 		"serve the 2D scans of FILE (.rawlog, .clf, .clf.gz); default: the\n"
 		"built-in simulated room, as a UTM-30LX (1081 steps, 270 deg, 40 Hz)");
-	addParsedOption(cli, "--laps", laps_, "N",
-		"built-in room: laps round the room (default 3)", [](const std::string& v) {
-			return static_cast<unsigned>(unsignedAtMost(v, "--laps", 1000000));
+	addParsedOption(
+		cli, "--laps", laps_, "N", "built-in room: laps round the room (default 3)",
+		[](const std::string& v) {
+		return static_cast<unsigned>(unsignedAtMost(v, "--laps", 1000000));
 		});
-	addPositiveOption(cli, "--speed", speed_, "V", "a speed",
-		"built-in room: robot speed [m/s] (default 0.5)");
-	addParsedOption(cli, "--rate", opts_.rate_hz, "HZ",
-		"scans per second (default: the device's, 40)",
+	addPositiveOption(
+		cli, "--speed", speed_, "V", "a speed", "built-in room: robot speed [m/s] (default 0.5)");
+	addParsedOption(
+		cli, "--rate", opts_.rate_hz, "HZ", "scans per second (default: the device's, 40)",
 		[](const std::string& v) { return parseNonNegativeArg(v, "--rate"); });
 	cli.add_flag("--loop", opts_.loop, "start again at the end (default: stop sending)");
-	cli.add_flag_callback("--keep-running", [this] { opts_.pause_while_down = false; },
+	cli.add_flag_callback(
+		"--keep-running", [this] { opts_.pause_while_down = false; },
 		"scans keep running while the link is down (default: they pause,\n"
 		"as a robot that stops without its laser)");
 	cli.add_option("--fault", fault_texts_, "at T s inject KIND (see below); repeatable")
 		->type_name("T:KIND:V")
 		->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
 		->allow_extra_args(false);
-	addParsedOption(cli, "--duration", duration_s_, "S",
+	addParsedOption(
+		cli, "--duration", duration_s_, "S",
 		"stop after S seconds (default: until Ctrl-C / the end)",
 		[](const std::string& v) { return parseNonNegativeArg(v, "--duration"); });
 }
@@ -96,7 +104,8 @@ void EmulatorApp::configure()
 		catch (const std::invalid_argument& e)
 		{
 			const std::string what = e.what();
-			throw gbaram_apps::UsageError(what.rfind("--fault", 0) == 0 ? what : "--fault: " + what);
+			throw gbaram_apps::UsageError(
+				what.rfind("--fault", 0) == 0 ? what : "--fault: " + what);
 		}
 	}
 	if (!rawlog_.empty())
@@ -107,7 +116,8 @@ void EmulatorApp::configure()
 	else
 	{
 		const double hz = opts_.rate_hz > 0 ? opts_.rate_hz : opts_.device.scan_rpm / 60.0;
-		scans_ = simulateScans(builtinRoom(), builtinRoomPath(speed_, hz, laps_), opts_.device, 0.01, 1);
+		scans_ = simulateScans(
+			builtinRoom(), builtinRoomPath(speed_, hz, laps_), opts_.device, 0.01, 1);
 		source_ = "built-in room, " + std::to_string(laps_) + " laps";
 	}
 }
@@ -116,8 +126,9 @@ int EmulatorApp::run()
 {
 	ScipEmulator emu(opts_, scans_);
 	emu.start();
-	std::printf("scip-emulator: %s on 127.0.0.1:%u, %zu scans of %u steps\n", source_.c_str(),
-		emu.port(), scans_.size(), opts_.device.steps());
+	std::printf(
+		"scip-emulator: %s on 127.0.0.1:%u, %zu scans of %u steps\n", source_.c_str(), emu.port(),
+		scans_.size(), opts_.device.steps());
 	std::fflush(stdout);
 	gbaram_apps::StopSignals stopSignals;
 	const auto t0 = std::chrono::steady_clock::now();
@@ -125,13 +136,15 @@ int EmulatorApp::run()
 	while (!stopRequested())
 	{
 		std::this_thread::sleep_for(std::chrono::milliseconds(20));
-		const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		const double t =
+			std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 		for (; nextFault < faults_.size(); nextFault++)
 		{
 			if (faults_[nextFault].at_s > t) break;
 			emu.inject(faults_[nextFault].fault, faults_[nextFault].value);
-			std::printf("scip-emulator: t=%.1f s: fault %s %.1f\n", t,
-				faultName(faults_[nextFault].fault), faults_[nextFault].value);
+			std::printf(
+				"scip-emulator: t=%.1f s: fault %s %.1f\n", t, faultName(faults_[nextFault].fault),
+				faults_[nextFault].value);
 			std::fflush(stdout);
 		}
 		if (duration_s_ > 0 && t >= duration_s_) break;
@@ -139,7 +152,8 @@ int EmulatorApp::run()
 	}
 	emu.stop();
 	const auto st = emu.stats();
-	std::printf("scip-emulator: sent %zu scans over %zu connections (%zu commands, %zu faults)\n",
+	std::printf(
+		"scip-emulator: sent %zu scans over %zu connections (%zu commands, %zu faults)\n",
 		st.scans_sent, st.connections, st.commands, st.faults_injected);
 	return 0;
 }

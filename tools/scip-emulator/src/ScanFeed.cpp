@@ -111,7 +111,9 @@ std::vector<mrpt::math::TPose2D> builtinRoomPath(double speed, double rateHz, un
 	for (std::size_t i = 0; i < n; i++)
 	{
 		const double t = 2 * M_PI * laps * static_cast<double>(i) / static_cast<double>(n);
-		out.emplace_back(cx + a * std::cos(t), cy + b * std::sin(t), std::atan2(b * std::cos(t), -a * std::sin(t)));
+		out.emplace_back(
+			cx + a * std::cos(t), cy + b * std::sin(t),
+			std::atan2(b * std::cos(t), -a * std::sin(t)));
 	}
 	return out;
 }

@@ -14,7 +14,8 @@ char checksum(std::string_view bytes)
 std::string encode(uint32_t value, int chars)
 {
 	if (chars < 2 || chars > 4)
-		throw std::invalid_argument("SCIP encode: width must be 2, 3 or 4, got " + std::to_string(chars));
+		throw std::invalid_argument(
+			"SCIP encode: width must be 2, 3 or 4, got " + std::to_string(chars));
 	if (value >= (1u << (6 * chars)))
 		throw std::out_of_range(
 			"SCIP encode: " + std::to_string(value) + " does not fit in " + std::to_string(chars) +

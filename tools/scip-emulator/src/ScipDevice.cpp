@@ -5,7 +5,10 @@
 
 namespace gbaram_scip
 {
-double ScipDeviceInfo::driverAperture() const { return steps() * 2.0 * M_PI / ares; }
+double ScipDeviceInfo::driverAperture() const
+{
+	return steps() * 2.0 * M_PI / ares;
+}
 
 ScipDeviceInfo ScipDeviceInfo::ofSteps(uint32_t steps)
 {
@@ -21,7 +24,8 @@ void ScipDeviceInfo::validate() const
 {
 	if (ares == 0) throw std::invalid_argument("ScipDeviceInfo: ares must be > 0");
 	if (amin > amax) throw std::invalid_argument("ScipDeviceInfo: amin must be <= amax");
-	if (amax >= 10000) throw std::invalid_argument("ScipDeviceInfo: amax must be < 10000 (4 digits)");
+	if (amax >= 10000)
+		throw std::invalid_argument("ScipDeviceInfo: amax must be < 10000 (4 digits)");
 	if (afrt < amin || afrt > amax)
 		throw std::invalid_argument("ScipDeviceInfo: afrt must be within amin..amax");
 	if (dmax_mm <= dmin_mm || dmax_mm >= (1u << 18))

@@ -31,25 +31,32 @@ const char* faultName(Fault f)
 
 Fault parseFault(const std::string& name)
 {
-	for (Fault f : {Fault::Disconnect, Fault::Stall, Fault::Garbage, Fault::ChecksumError, Fault::ShortScan})
+	for (Fault f :
+		 {Fault::Disconnect, Fault::Stall, Fault::Garbage, Fault::ChecksumError, Fault::ShortScan})
 		if (name == faultName(f)) return f;
 	throw std::invalid_argument(
 		"unknown fault '" + name + "' (disconnect, stall, garbage, checksum, short)");
 }
 
 ScipEmulator::ScipEmulator(EmulatorOptions opts, std::vector<std::vector<uint32_t>> scans)
-	: opts_(std::move(opts)), scans_(std::move(scans)), rng_(opts_.seed * 6364136223846793005ULL + 1)
+	: opts_(std::move(opts)),
+	  scans_(std::move(scans)),
+	  rng_(opts_.seed * 6364136223846793005ULL + 1)
 {
 	opts_.device.validate();
 	if (opts_.rate_hz <= 0) opts_.rate_hz = opts_.device.scan_rpm / 60.0;
 	for (std::size_t i = 0; i < scans_.size(); i++)
 		if (scans_[i].size() != opts_.device.steps())
 			throw std::invalid_argument(
-				"ScipEmulator: scan " + std::to_string(i) + " has " + std::to_string(scans_[i].size()) +
-				" ranges, the device has " + std::to_string(opts_.device.steps()) + " steps");
+				"ScipEmulator: scan " + std::to_string(i) + " has " +
+				std::to_string(scans_[i].size()) + " ranges, the device has " +
+				std::to_string(opts_.device.steps()) + " steps");
 }
 
-ScipEmulator::~ScipEmulator() { stop(); }
+ScipEmulator::~ScipEmulator()
+{
+	stop();
+}
 
 namespace
 {
@@ -107,8 +114,9 @@ void ScipEmulator::inject(Fault f, double value)
 {
 	std::lock_guard<std::mutex> lk(mtx_);
 	stats_.faults_injected++;
-	const auto until = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(
-											   std::chrono::duration<double>(std::max(0.0, value)));
+	const auto until = clock_type::now() +
+		std::chrono::duration_cast<clock_type::duration>(
+						   std::chrono::duration<double>(std::max(0.0, value)));
 	const std::size_t n = static_cast<std::size_t>(std::max(0.0, std::round(value)));
 	switch (f)
 	{
@@ -327,7 +335,8 @@ bool ScipEmulator::sendNextScan(int fd, ScipResponder& r, clock_type::time_point
 	const std::string msg = scanBytes(r, s);
 	if (msg.empty()) return true;
 	if (!sendAll(fd, msg)) return false;
-	const double sentAt = std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
+	const double sentAt =
+		std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();
 	std::lock_guard<std::mutex> lk(mtx_);
 	next_++;
 	stats_.scans_sent++;
@@ -358,7 +367,8 @@ void ScipEmulator::session(int fd)
 		int timeoutMs = 20;
 		if (r.streaming())
 			timeoutMs = static_cast<int>(std::clamp<long>(
-				std::chrono::duration_cast<std::chrono::milliseconds>(nextDue - now).count(), 0, 20));
+				std::chrono::duration_cast<std::chrono::milliseconds>(nextDue - now).count(), 0,
+				20));
 		if (!serveCommands(fd, r, in, timeoutMs)) return;
 		now = clock_type::now();
 		if (!r.streaming())

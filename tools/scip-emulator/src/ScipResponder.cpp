@@ -12,7 +12,8 @@ namespace
 bool allDigits(const std::string& s, std::size_t from, std::size_t n)
 {
 	if (s.size() < from + n) return false;
-	return std::all_of(s.begin() + static_cast<long>(from), s.begin() + static_cast<long>(from + n),
+	return std::all_of(
+		s.begin() + static_cast<long>(from), s.begin() + static_cast<long>(from + n),
 		[](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
@@ -36,9 +37,15 @@ std::string infoLine(const std::string& label, const std::string& value)
 }
 }  // namespace
 
-std::string statusLine(const std::string& status) { return line(status); }
+std::string statusLine(const std::string& status)
+{
+	return line(status);
+}
 
-ScipResponder::ScipResponder(ScipDeviceInfo dev) : dev_(std::move(dev)) { dev_.validate(); }
+ScipResponder::ScipResponder(ScipDeviceInfo dev) : dev_(std::move(dev))
+{
+	dev_.validate();
+}
 
 std::string ScipResponder::encodeRanges(
 	const ScipScan& scan, uint32_t start, uint32_t end, uint32_t cluster, int chars) const
@@ -102,8 +109,11 @@ std::optional<std::string> ScipResponder::modeCommand(const std::string& cmd)
 std::string ScipResponder::settingCommand(const std::string& cmd)
 {
 	const std::string op = cmd.substr(0, 2);
-	if (op == "HS") return (cmd.size() == 3 && (cmd[2] == '0' || cmd[2] == '1')) ? reply(cmd, "00") : reply(cmd, "01");
-	if (op == "CR") return allDigits(cmd, 2, 2) && cmd.size() == 4 ? reply(cmd, "00") : reply(cmd, "01");
+	if (op == "HS")
+		return (cmd.size() == 3 && (cmd[2] == '0' || cmd[2] == '1')) ? reply(cmd, "00")
+																	 : reply(cmd, "01");
+	if (op == "CR")
+		return allDigits(cmd, 2, 2) && cmd.size() == 4 ? reply(cmd, "00") : reply(cmd, "01");
 	return allDigits(cmd, 2, 6) && cmd.size() == 8 ? reply(cmd, "00") : reply(cmd, "01");  // SS
 }
 
@@ -130,12 +140,14 @@ std::string ScipResponder::timeCommand(const std::string& cmd, const ScipScan& n
 std::string ScipResponder::infoCommand(const std::string& cmd, const ScipScan& now) const
 {
 	if (cmd == "VV")
-		return reply(cmd, "00",
+		return reply(
+			cmd, "00",
 			infoLine("VEND", dev_.vendor) + infoLine("PROD", dev_.product) +
 				infoLine("FIRM", dev_.firmware) + infoLine("PROT", "SCIP 2.0") +
 				infoLine("SERI", dev_.serial));
 	if (cmd == "PP")
-		return reply(cmd, "00",
+		return reply(
+			cmd, "00",
 			infoLine("MODL", dev_.model) + infoLine("DMIN", std::to_string(dev_.dmin_mm)) +
 				infoLine("DMAX", std::to_string(dev_.dmax_mm)) +
 				infoLine("ARES", std::to_string(dev_.ares)) +
@@ -143,9 +155,10 @@ std::string ScipResponder::infoCommand(const std::string& cmd, const ScipScan& n
 				infoLine("AMAX", std::to_string(dev_.amax)) +
 				infoLine("AFRT", std::to_string(dev_.afrt)) +
 				infoLine("SCAN", std::to_string(dev_.scan_rpm)));
-	char t[16];  // II
+	char t[16];	 // II
 	std::snprintf(t, sizeof t, "%06X", now.timestamp_ms & 0xFFFFFFu);
-	return reply(cmd, "00",
+	return reply(
+		cmd, "00",
 		infoLine("MODL", dev_.model) + infoLine("LASR", laser_on_ ? "ON" : "OFF") +
 			infoLine("SCSP", "Initial(" + std::to_string(dev_.scan_rpm) + "[rpm])") +
 			infoLine("MESM", stream_ ? "Measuring by Sensitive Mode" : "Idle") +
@@ -168,8 +181,10 @@ std::string ScipResponder::measurement(const std::string& cmd, const ScipScan& n
 	if (!continuous)
 	{
 		if (!laser_on_) return reply(cmd, "10");
-		return reply(cmd, "00", line(encode(now.timestamp_ms & 0xFFFFFFu, 4)) +
-									 encodeRanges(now, start, end, cluster, chars));
+		return reply(
+			cmd, "00",
+			line(encode(now.timestamp_ms & 0xFFFFFFu, 4)) +
+				encodeRanges(now, start, end, cluster, chars));
 	}
 	Stream s;
 	s.head = cmd.substr(0, 13);
@@ -179,7 +194,7 @@ std::string ScipResponder::measurement(const std::string& cmd, const ScipScan& n
 	s.chars = chars;
 	s.skip = num(cmd, 12, 1);
 	s.remaining = num(cmd, 13, 2);
-	s.skipped = s.skip;  // the first scan is sent, then `skip` are skipped
+	s.skipped = s.skip;	 // the first scan is sent, then `skip` are skipped
 	stream_ = s;
 	laser_on_ = true;
 	return reply(cmd, "00");
@@ -200,8 +215,9 @@ std::string ScipResponder::nextScanMessage(const ScipScan& scan)
 	char cnt[3];
 	std::snprintf(cnt, sizeof cnt, "%02u", left % 100);
 	const std::string echo = s.head + cnt;
-	std::string msg = echo + "\n" + statusLine("99") + line(encode(scan.timestamp_ms & 0xFFFFFFu, 4)) +
-					  encodeRanges(scan, s.start, s.end, s.cluster, s.chars) + "\n";
+	std::string msg = echo + "\n" + statusLine("99") +
+		line(encode(scan.timestamp_ms & 0xFFFFFFu, 4)) +
+		encodeRanges(scan, s.start, s.end, s.cluster, s.chars) + "\n";
 	if (s.remaining > 0 && --s.remaining == 0) stream_.reset();
 	return msg;
 }

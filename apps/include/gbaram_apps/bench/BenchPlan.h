@@ -18,7 +18,7 @@ struct PlannedRun
 {
 	BenchMethodConfig config;
 	bool odometry = false;
-	std::string dir;	//!< OUT/runs/<log>_<method>_<config>_odo-<on|off>
+	std::string dir;  //!< OUT/runs/<log>_<method>_<config>_odo-<on|off>
 	std::string label;	//!< "<method> <config> odo <on|off>"
 };
 

@@ -56,5 +56,4 @@ void killBenchChild(const BenchChild& child);
 /** Seconds of the steady clock (the time base of BenchChild::started_s). */
 double steadySeconds();
 
-
 }  // namespace gbaram_apps

@@ -45,8 +45,7 @@ namespace gbaram_apps
 class RawlogScanSource : public ScanSource
 {
    public:
-	explicit RawlogScanSource(
-		const std::string& path, const std::string& sensorLabel = {});
+	explicit RawlogScanSource(const std::string& path, const std::string& sensorLabel = {});
 	~RawlogScanSource() override;
 
 	RawlogScanSource(const RawlogScanSource&) = delete;

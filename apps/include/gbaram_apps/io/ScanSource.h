@@ -31,7 +31,7 @@ struct ScanRecord
 /** Counters a source fills while reading; shown in the run summary. */
 struct ScanSourceStats
 {
-	std::size_t records_read = 0;	 //!< scans returned by next()
+	std::size_t records_read = 0;  //!< scans returned by next()
 	std::size_t skipped_records = 0;  //!< lines/entries skipped (other sensors, comments)
 	bool truncated = false;	 //!< input ended in the middle of a record
 	/** Beams of the returned scans that are marked invalid (no return,

@@ -18,7 +18,8 @@ class LinkWatchdog
 
 	/** `lastScan`: when the last scan arrived (or when the sensor started).
 	 * Returns the message to show when the state changes, naming `sensor`. */
-	std::optional<std::string> update(time_point now, time_point lastScan, const std::string& sensor);
+	std::optional<std::string> update(
+		time_point now, time_point lastScan, const std::string& sensor);
 
 	bool up() const { return up_; }
 	std::size_t outages() const { return outages_; }

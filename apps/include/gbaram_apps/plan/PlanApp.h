@@ -42,7 +42,7 @@ mrpt::math::TPoint2D parsePoint(const std::string& text, const std::string& opt)
 /** One end of the route. */
 struct RouteEnd
 {
-	std::optional<mrpt::math::TPoint2D> query;  //!< X,Y asked for (none: by id)
+	std::optional<mrpt::math::TPoint2D> query;	//!< X,Y asked for (none: by id)
 	long place = -1;  //!< the place (snapped, or as given)
 	double snap_distance = 0;  //!< |query - place| [m] (0 when by id)
 };

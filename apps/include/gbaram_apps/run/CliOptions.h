@@ -37,14 +37,14 @@ CLI::Option* addParsedOption(
 	auto* opt = app.add_option_function<std::string>(
 		name,
 		[&target, parse](const std::string& v) {
-			try
-			{
-				target = parse(v);
-			}
-			catch (const std::invalid_argument& e)
-			{
-				throw CLI::ValidationError(e.what());
-			}
+		try
+		{
+			target = parse(v);
+		}
+		catch (const std::invalid_argument& e)
+		{
+			throw CLI::ValidationError(e.what());
+		}
 		},
 		help);
 	return opt->type_name(typeName);

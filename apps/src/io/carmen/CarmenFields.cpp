@@ -22,12 +22,10 @@ void split(std::string_view s, Tokens& tok)
 bool isKnownCarmenMessage(std::string_view name)
 {
 	static constexpr std::array<std::string_view, 24> kNames = {
-		"ODOM",		 "ROBOTLASER1", "ROBOTLASER2",	 "FLASER",
-		"RLASER",	 "LASER3",		"LASER4",		 "RAWLASER1",
-		"RAWLASER2", "RAWLASER3",	"RAWLASER4",	 "PARAM",
-		"SYNC",		 "TRUEPOS",		"NMEAGGA",		 "NMEARMC",
-		"SONAR",	 "BUMPER",		"SCANMARK",		 "POSITIONLASER",
-		"IMU",		 "VECTORMOVE",	"ROBOTVELOCITY", "BASEVELOCITY"};
+		"ODOM",		"ROBOTLASER1",	 "ROBOTLASER2", "FLASER",	  "RLASER",		   "LASER3",
+		"LASER4",	"RAWLASER1",	 "RAWLASER2",	"RAWLASER3",  "RAWLASER4",	   "PARAM",
+		"SYNC",		"TRUEPOS",		 "NMEAGGA",		"NMEARMC",	  "SONAR",		   "BUMPER",
+		"SCANMARK", "POSITIONLASER", "IMU",			"VECTORMOVE", "ROBOTVELOCITY", "BASEVELOCITY"};
 	for (const auto& n : kNames)
 		if (n == name) return true;
 	return false;
@@ -37,8 +35,7 @@ bool looksLikeMessageName(std::string_view name)
 {
 	if (name.empty() || !(name[0] >= 'A' && name[0] <= 'Z')) return false;
 	for (char c : name)
-		if (!((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-			  c == '-'))
+		if (!((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-'))
 			return false;
 	return true;
 }
@@ -83,8 +80,7 @@ std::size_t count(const Tokens& t, std::size_t i, const char* msg, const std::st
 	if (!(v >= 0 && v <= 1e5) || v != std::floor(v))
 		throw LineError(
 			std::string(msg) + ": field " + std::to_string(i) + " (" + name +
-			") is not a valid count: '" + std::string(t[i].substr(0, 32)) +
-			"'");
+			") is not a valid count: '" + std::string(t[i].substr(0, 32)) + "'");
 	return static_cast<std::size_t>(v);
 }
 
@@ -92,8 +88,8 @@ void requireFields(const Tokens& t, std::size_t expected, const char* msg, const
 {
 	if (t.size() != expected)
 		throw LineError(
-			std::string(msg) + ": expected " + std::to_string(expected) +
-			" fields" + why + ", found " + std::to_string(t.size()));
+			std::string(msg) + ": expected " + std::to_string(expected) + " fields" + why +
+			", found " + std::to_string(t.size()));
 }
 
 std::size_t fillRanges(

@@ -26,14 +26,12 @@ struct LinePlace
  * or false for a line of fewer than 2 readings (skipped, with a warning).
  * `warnedFov` is set by the first field_of_view mismatch warning. */
 bool parseRobotLaser1(
-	const Tokens& tok, const LinePlace& at, bool& warnedFov, ScanRecord& out,
-	ScanSourceStats& st);
+	const Tokens& tok, const LinePlace& at, bool& warnedFov, ScanRecord& out, ScanSourceStats& st);
 
 /** A FLASER line: as parseRobotLaser1, sensorLabel "FLASER"; its readings
  * are invalid from `maxRange` on. */
 bool parseFLaser(
-	const Tokens& tok, const LinePlace& at, double maxRange, ScanRecord& out,
-	ScanSourceStats& st);
+	const Tokens& tok, const LinePlace& at, double maxRange, ScanRecord& out, ScanSourceStats& st);
 
 /** An ODOM line: every field checked; the pose. */
 mrpt::poses::CPose2D parseOdom(const Tokens& tok);

@@ -9,8 +9,7 @@
 namespace gbaram_apps::carmen
 {
 bool parseFLaser(
-	const Tokens& tok, const LinePlace& at, double maxRange, ScanRecord& out,
-	ScanSourceStats& st)
+	const Tokens& tok, const LinePlace& at, double maxRange, ScanRecord& out, ScanSourceStats& st)
 {
 	static const char* msg = "FLASER";
 	// Layout: name, n, n ranges, x y theta odom_x odom_y odom_theta
@@ -18,15 +17,20 @@ bool parseFLaser(
 	if (tok.size() < 2) throw LineError("FLASER: no num_readings field");
 	const std::size_t n = count(tok, 1, msg, "num_readings");
 	requireFields(tok, n + 11, msg, " for " + std::to_string(n) + " readings");
-	static const std::array<const char*, 9> kTail = {
-		"x",	  "y",			   "theta",	  "odom_x",			 "odom_y",
-		"odom_theta", "ipc_timestamp", nullptr, "logger_timestamp"};
+	static const std::array<const char*, 9> kTail = {"x",
+													 "y",
+													 "theta",
+													 "odom_x",
+													 "odom_y",
+													 "odom_theta",
+													 "ipc_timestamp",
+													 nullptr,
+													 "logger_timestamp"};
 	const auto v = numbers(tok, 2 + n, msg, kTail);
 	if (n < 2)
 	{
 		st.warnings.push_back(
-			at.str() + ": FLASER with " + std::to_string(n) +
-			" readings skipped");
+			at.str() + ": FLASER with " + std::to_string(n) + " readings skipped");
 		++st.skipped_records;
 		return false;
 	}

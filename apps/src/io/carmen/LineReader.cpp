@@ -25,8 +25,7 @@ void append(std::string& line, const char* b, const char* e, bool& overlong)
 LineReader::LineReader(const std::string& path)
 {
 	if (!std::filesystem::is_regular_file(path) || !in_.open(path))
-		throw std::runtime_error(
-			"cannot open '" + path + "': no such file");
+		throw std::runtime_error("cannot open '" + path + "': no such file");
 }
 
 bool LineReader::getLine(std::string& line, bool& overlong)
@@ -40,8 +39,7 @@ bool LineReader::getLine(std::string& line, bool& overlong)
 		any = true;
 		const char* b = buf_.data() + pos_;
 		const char* e = buf_.data() + buf_.size();
-		const auto* nl =
-			static_cast<const char*>(std::memchr(b, '\n', std::size_t(e - b)));
+		const auto* nl = static_cast<const char*>(std::memchr(b, '\n', std::size_t(e - b)));
 		const char* stop = nl ? nl : e;
 		append(line, b, stop, overlong);
 		pos_ = std::size_t(stop - buf_.data()) + (nl ? 1 : 0);
@@ -57,8 +55,7 @@ bool LineReader::onlyWhitespaceLeft()
 	{
 		if (pos_ == buf_.size() && !refill()) return true;
 		for (; pos_ < buf_.size(); ++pos_)
-			if (!std::isspace(static_cast<unsigned char>(buf_[pos_])))
-				return false;
+			if (!std::isspace(static_cast<unsigned char>(buf_[pos_]))) return false;
 	}
 }
 

@@ -11,8 +11,7 @@ mrpt::poses::CPose2D parseOdom(const Tokens& tok)
 	// ODOM x y theta tv rv accel ipc_timestamp ipc_hostname logger_timestamp
 	requireFields(tok, 10, msg, "");
 	static const std::array<const char*, 9> kNames = {
-		"x", "y", "theta", "tv", "rv", "accel", "ipc_timestamp", nullptr,
-		"logger_timestamp"};
+		"x", "y", "theta", "tv", "rv", "accel", "ipc_timestamp", nullptr, "logger_timestamp"};
 	const auto v = numbers(tok, 1, msg, kNames);
 	return mrpt::poses::CPose2D(v[0], v[1], v[2]);
 }

@@ -33,20 +33,18 @@ struct RobotLaserLine
 RobotLaserLine readRobotLaserLine(const Tokens& tok)
 {
 	if (tok.size() < 10)
-		throw LineError(
-			std::string(kMsg) + ": only " + std::to_string(tok.size()) + " fields");
+		throw LineError(std::string(kMsg) + ": only " + std::to_string(tok.size()) + " fields");
 	RobotLaserLine l;
 	l.n = count(tok, 8, kMsg, "num_readings");
 	const std::size_t n = l.n;
 	if (tok.size() < 10 + n)
 		throw LineError(
-			std::string(kMsg) + ": " + std::to_string(tok.size()) +
-			" fields, too few for " + std::to_string(n) + " readings");
+			std::string(kMsg) + ": " + std::to_string(tok.size()) + " fields, too few for " +
+			std::to_string(n) + " readings");
 	const std::size_t m = count(tok, 9 + n, kMsg, "num_remissions");
 	requireFields(
 		tok, n + m + 24, kMsg,
-		" for " + std::to_string(n) + " readings and " + std::to_string(m) +
-			" remissions");
+		" for " + std::to_string(n) + " readings and " + std::to_string(m) + " remissions");
 
 	num(tok, 1, kMsg, "laser_type");
 	l.start = num(tok, 2, kMsg, "start_angle");
@@ -58,9 +56,20 @@ RobotLaserLine readRobotLaserLine(const Tokens& tok)
 	for (std::size_t i = 0; i < m; ++i)
 		num(tok, 10 + n + i, kMsg, "remission " + std::to_string(i));
 	static const std::array<const char*, 14> kTail = {
-		"laser_x", "laser_y", "laser_theta", "robot_x", "robot_y",
-		"robot_theta", "tv", "rv", "forward_safety_dist", "side_safety_dist",
-		"turn_axis", "ipc_timestamp", nullptr, "logger_timestamp"};
+		"laser_x",
+		"laser_y",
+		"laser_theta",
+		"robot_x",
+		"robot_y",
+		"robot_theta",
+		"tv",
+		"rv",
+		"forward_safety_dist",
+		"side_safety_dist",
+		"turn_axis",
+		"ipc_timestamp",
+		nullptr,
+		"logger_timestamp"};
 	l.tail = numbers(tok, 10 + n + m, kMsg, kTail);
 	return l;
 }
@@ -68,8 +77,7 @@ RobotLaserLine readRobotLaserLine(const Tokens& tok)
 /** The scan of a checked line: `res` the resolution used, `aperture`
  * (n-1)*|res|; the readings are parsed here. */
 mrpt::obs::CObservation2DRangeScan::Ptr makeScan(
-	const Tokens& tok, const RobotLaserLine& l, double res, double aperture,
-	ScanSourceStats& st)
+	const Tokens& tok, const RobotLaserLine& l, double res, double aperture, ScanSourceStats& st)
 {
 	auto scan = mrpt::obs::CObservation2DRangeScan::Create();
 	scan->sensorLabel = "LASER";
@@ -88,15 +96,13 @@ mrpt::obs::CObservation2DRangeScan::Ptr makeScan(
 	const mrpt::poses::CPose2D laser(v[0], v[1], v[2]);
 	const mrpt::poses::CPose2D robot(v[3], v[4], v[5]);
 	const mrpt::poses::CPose2D mount = laser - robot;  // robot⁻¹ ⊕ laser
-	scan->sensorPose = mrpt::poses::CPose3D(
-		mount + mrpt::poses::CPose2D(0, 0, yawOffset));
+	scan->sensorPose = mrpt::poses::CPose3D(mount + mrpt::poses::CPose2D(0, 0, yawOffset));
 	return scan;
 }
 }  // namespace
 
 bool parseRobotLaser1(
-	const Tokens& tok, const LinePlace& at, bool& warnedFov, ScanRecord& out,
-	ScanSourceStats& st)
+	const Tokens& tok, const LinePlace& at, bool& warnedFov, ScanRecord& out, ScanSourceStats& st)
 {
 	const RobotLaserLine l = readRobotLaserLine(tok);
 	if (!(std::isfinite(l.maxRange) && l.maxRange > 0))
@@ -104,8 +110,7 @@ bool parseRobotLaser1(
 	if (l.n < 2)
 	{
 		st.warnings.push_back(
-			at.str() + ": ROBOTLASER1 with " + std::to_string(l.n) +
-			" readings skipped");
+			at.str() + ": ROBOTLASER1 with " + std::to_string(l.n) + " readings skipped");
 		++st.skipped_records;
 		return false;
 	}
@@ -117,8 +122,8 @@ bool parseRobotLaser1(
 		warnedFov = true;
 		st.warnings.push_back(
 			at.str() + ": field_of_view " + std::to_string(l.fov) +
-			" differs from (num_readings-1)*angular_resolution " +
-			std::to_string(aperture) + "; using the latter (first such line)");
+			" differs from (num_readings-1)*angular_resolution " + std::to_string(aperture) +
+			"; using the latter (first such line)");
 	}
 	out.scan = makeScan(tok, l, res, aperture, st);
 	out.odometry = mrpt::poses::CPose2D(l.tail[3], l.tail[4], l.tail[5]);

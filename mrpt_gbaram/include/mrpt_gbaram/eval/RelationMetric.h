@@ -34,9 +34,9 @@ struct ErrorStats
 
 struct RelationReport
 {
-	ErrorStats trans_m;  ///< translational error, metres
-	ErrorStats rot_deg;  ///< absolute rotational error, degrees
-	std::size_t relations = 0;  ///< relations given (scored + missing)
+	ErrorStats trans_m;	 ///< translational error, metres
+	ErrorStats rot_deg;	 ///< absolute rotational error, degrees
+	std::size_t relations = 0;	///< relations given (scored + missing)
 	std::size_t missing = 0;  ///< relations with no estimate near t1 or t2
 	/** One entry per SCORED relation, in input order (missing ones skipped).*/
 	std::vector<double> per_relation_trans, per_relation_rot_deg;
@@ -58,8 +58,7 @@ struct RelationReport
  * @throws std::invalid_argument if `est` is not sorted by time
  *         (non-decreasing t) or maxTimeGap is negative / NaN. */
 RelationReport evaluateRelations(
-	const Trajectory& est, const std::vector<Relation>& rels,
-	double maxTimeGap = 0.05);
+	const Trajectory& est, const std::vector<Relation>& rels, double maxTimeGap = 0.05);
 
 /** Mean, population std and max of `values` (zeros if empty). */
 ErrorStats computeErrorStats(const std::vector<double>& values);

@@ -31,7 +31,6 @@ ATEReport absoluteTrajectoryError(
 	const Trajectory& est, const Trajectory& gt, double maxTimeGap = 0.05);
 
 /** Returns `traj` with every pose replaced by alignment ⊕ pose (times kept).*/
-Trajectory alignTrajectory(
-	const Trajectory& traj, const mrpt::math::TPose2D& alignment);
+Trajectory alignTrajectory(const Trajectory& traj, const mrpt::math::TPose2D& alignment);
 
 }  // namespace mrpt_gbaram

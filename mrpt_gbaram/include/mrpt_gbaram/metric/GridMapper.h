@@ -18,12 +18,12 @@ class MatchField;  // internal (src/metric/MatchField.h)
 enum class GridUpdateMode
 {
 	TableI,	 //!< Algorithm 1 / Table I (ternary + partial states)
-	Bayes	//!< MRPT's log-odds insertion (COccupancyGridMap2D::insertObservation)
+	Bayes  //!< MRPT's log-odds insertion (COccupancyGridMap2D::insertObservation)
 };
 enum class FitnessMode
 {
 	Paper,	//!< eq. 6 on the grid's paper values
-	Field	//!< eq. 6 on the smoothed match field
+	Field  //!< eq. 6 on the smoothed match field
 };
 
 /** Grid and fitness options. INI section [GRID]. */
@@ -53,10 +53,8 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	/** Beams shorter than this are ignored (robot body) [m]. */
 	double min_range = 0.05;
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
 };
 
@@ -86,8 +84,7 @@ class GridMapper
 	double fitness(const ScanBeams& beams, const mrpt::math::TPose2D& pose) const;
 	/** Bilinear match-field fitness and its gradient (Field mode only). */
 	double fitnessWithGradient(
-		const ScanBeams& beams, const mrpt::math::TPose2D& pose,
-		double grad[3]) const;
+		const ScanBeams& beams, const mrpt::math::TPose2D& pose, double grad[3]) const;
 	/** Highest fitness a scan of n beams can reach. */
 	static double maxFitness(std::size_t n) { return static_cast<double>(n); }
 
@@ -122,7 +119,6 @@ mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
  * the points are occupied, the rest unknown, with its match field. Used to
  * match against a points map (CSSGAMatcher) or a loop-closure submap. */
 GridMapper makePointsReference(
-	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts,
-	float margin = 1.0f);
+	const float* xs, const float* ys, std::size_t n, const TGridOptions& opts, float margin = 1.0f);
 
 }  // namespace mrpt_gbaram

@@ -65,10 +65,8 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	 * paper value on. */
 	double rebuild_field_min_value = 0.25;
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
 };
 
@@ -117,8 +115,8 @@ class LoopCloser
 	 * min_score, search_radius, min_conditioning (sets r.conditioning) and
 	 * max_drift_ratio. */
 	bool acceptMatch(
-		const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j,
-		const GridMapper& submap, const MatchResult& m, Result& r) const;
+		const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j, const GridMapper& submap,
+		const MatchResult& m, Result& r) const;
 	/** The pending match is the previous keyframe's and its correction
 	 * agrees with `now`'s (confirm_xy, confirm_phi). */
 	bool confirms(const Pending& now) const;

@@ -19,8 +19,7 @@ class MotionPrior
 	/** max_speed [m/s] and max_turn_rate [rad/s] cap the velocity estimate:
 	 * one bad match must not throw the next prediction metres away. */
 	void configure(
-		bool use_odometry, double damping, double max_dt, double max_speed,
-		double max_turn_rate)
+		bool use_odometry, double damping, double max_dt, double max_speed, double max_turn_rate)
 	{
 		use_odo_ = use_odometry;
 		damping_ = damping;
@@ -31,12 +30,10 @@ class MotionPrior
 	void reset();
 
 	/** Predicted pose at time t. `odo` is the odometry pose at t if known. */
-	mrpt::math::TPose2D predict(
-		double t, const std::optional<mrpt::poses::CPose2D>& odo) const;
+	mrpt::math::TPose2D predict(double t, const std::optional<mrpt::poses::CPose2D>& odo) const;
 	/** Records the estimated pose at t (and the odometry reading then). */
 	void update(
-		double t, const mrpt::math::TPose2D& pose,
-		const std::optional<mrpt::poses::CPose2D>& odo);
+		double t, const mrpt::math::TPose2D& pose, const std::optional<mrpt::poses::CPose2D>& odo);
 
 	/** The map frame moved under the robot (loop closure): the last pose
 	 * `from` is now `to`; the stored poses move rigidly with it. */

@@ -43,10 +43,8 @@ struct TSSGAOptions : public mrpt::config::CLoadableOptions
 	 * in the elitist crossover. */
 	double crossover_best_prob = 0.5;
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	/** Throws std::invalid_argument naming the key of an out-of-range value. */
 	void validate() const;
 	/** The paper's values (mu = 1000, lambda = 500). */
@@ -87,8 +85,8 @@ class SSGA
 	 * initial sigmas (1: as configured). */
 	SSGAResult run(
 		const GeneFitness& fitness, std::mt19937_64& rng,
-		const std::vector<std::array<double, 3>>& seeds = {},
-		double spread_xy = 1.0, double spread_phi = 1.0) const;
+		const std::vector<std::array<double, 3>>& seeds = {}, double spread_xy = 1.0,
+		double spread_phi = 1.0) const;
 
    private:
 	TSSGAOptions opts_;

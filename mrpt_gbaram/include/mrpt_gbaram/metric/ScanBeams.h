@@ -17,7 +17,7 @@ struct BeamCounts
 	std::size_t total = 0;	//!< beams in the scan
 	std::size_t valid = 0;	//!< beams kept
 	std::size_t invalid_flag = 0;  //!< marked invalid by the driver/reader
-	std::size_t non_finite = 0;	//!< NaN or inf range
+	std::size_t non_finite = 0;	 //!< NaN or inf range
 	std::size_t non_positive = 0;  //!< zero or negative range
 	std::size_t max_range = 0;	//!< at or beyond maxRange (no return)
 	std::size_t too_short = 0;	//!< shorter than the min_range option
@@ -47,8 +47,7 @@ struct ScanBeams
 /** Prepares a scan: drops invalid, non-finite, non-positive and max-range
  * beams (counted), and drops beams shorter than `min_range` [m]. The
  * sensor's pose is projected to the plane (x, y, yaw). */
-ScanBeams makeScanBeams(
-	const mrpt::obs::CObservation2DRangeScan& scan, float min_range = 0.0f);
+ScanBeams makeScanBeams(const mrpt::obs::CObservation2DRangeScan& scan, float min_range = 0.0f);
 
 /** Beams from a points map (used by CSSGAMatcher, whose input is a points
  * map): every point is an endpoint, the sensor at the origin. */

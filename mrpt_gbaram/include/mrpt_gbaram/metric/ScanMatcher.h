@@ -52,10 +52,8 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	double seed_rotation_span = mrpt::DEG2RAD(30.0);
 	double seed_rotation_step = mrpt::DEG2RAD(5.0);
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
 };
 
@@ -75,10 +73,7 @@ class ScanMatcher
 {
    public:
 	ScanMatcher() = default;
-	ScanMatcher(const TSSGAOptions& ga, const TMatcherOptions& m)
-		: ga_(ga), opts_(m)
-	{
-	}
+	ScanMatcher(const TSSGAOptions& ga, const TMatcherOptions& m) : ga_(ga), opts_(m) {}
 	void setOptions(const TSSGAOptions& ga, const TMatcherOptions& m)
 	{
 		ga_.setOptions(ga);
@@ -88,17 +83,15 @@ class ScanMatcher
 	/** Aligns `beams` to the map around `predicted`. `seeds` are extra
 	 * candidate poses (absolute) for the initial population. */
 	MatchResult match(
-		const GridMapper& map, const ScanBeams& beams,
-		const mrpt::math::TPose2D& predicted, std::mt19937_64& rng,
-		const std::vector<mrpt::math::TPose2D>& seeds = {},
+		const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& predicted,
+		std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds = {},
 		bool odometry_prediction = false) const;
 
 	/** Gauss-Newton on the bilinear match field from `start`; returns the
 	 * refined pose (or `start` if no step improved the fitness). */
 	mrpt::math::TPose2D refine(
-		const MatchField& field, const ScanBeams& beams,
-		const mrpt::math::TPose2D& start, const mrpt::math::TPose2D& predicted,
-		double wxy = 0, double wphi = 0) const;
+		const MatchField& field, const ScanBeams& beams, const mrpt::math::TPose2D& start,
+		const mrpt::math::TPose2D& predicted, double wxy = 0, double wphi = 0) const;
 
 	/** How well the match field constrains the translation at `pose`: the
 	 * ratio of the smaller to the larger eigenvalue of sum J J^T over the

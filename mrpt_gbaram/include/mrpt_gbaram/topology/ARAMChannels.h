@@ -30,8 +30,7 @@ std::vector<double> encodePose(const mrpt::math::TPose2D& p);
 
 /** Spec of the pose channel, named "pose": dim 3, theta circular. Paper
  * defaults: alpha_odo = 0.2, S_MAX = 1, sigma2_init = 0.01. */
-ARAMChannelSpec poseChannelSpec(
-	double alpha = 0.2, double s_max = 1.0, double sigma2_init = 0.01);
+ARAMChannelSpec poseChannelSpec(double alpha = 0.2, double s_max = 1.0, double sigma2_init = 0.01);
 
 /** Laser channel input: the ranges min-pooled into `sectors` equal angular
  * sectors over the scan's aperture (sector 0 at -aperture/2, i.e. the
@@ -41,15 +40,13 @@ ARAMChannelSpec poseChannelSpec(
  * max_range <= 0 uses the scan's own maxRange. Throws std::invalid_argument
  * if sectors == 0 or no positive max range is available. */
 std::vector<double> encodeScan(
-	const mrpt::obs::CObservation2DRangeScan& scan, std::size_t sectors,
-	double max_range);
+	const mrpt::obs::CObservation2DRangeScan& scan, std::size_t sectors, double max_range);
 
 /** Spec of the laser channel, named "laser": dim = sectors, no circular
  * dimension. Paper defaults: alpha_laser = 0.8, S_MAX = 1,
  * sigma2_init = 0.01. */
 ARAMChannelSpec laserChannelSpec(
-	std::size_t sectors, double alpha = 0.8, double s_max = 1.0,
-	double sigma2_init = 0.01);
+	std::size_t sectors, double alpha = 0.8, double s_max = 1.0, double sigma2_init = 0.01);
 
 /** The paper's two channels, in this order: pose (alpha 0.2), laser (alpha
  * 0.8, `sectors` dims); S_MAX = 1 and sigma2_init = 0.01 for both. */

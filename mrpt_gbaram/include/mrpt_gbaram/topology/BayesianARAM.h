@@ -83,10 +83,8 @@ struct TARAMOptions : public mrpt::config::CLoadableOptions
 	 * channel's encoding (encodeScan()); 0 = the scan's own maxRange. */
 	double scan_max_range = 0;
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	/** Throws std::invalid_argument("[ARAM] key: why") naming the key of an
 	 * out-of-range value. The channel weights are NOT normalized silently:
 	 * |sum alpha_k - 1| > 1e-6 throws (key "alpha"). */
@@ -178,9 +176,7 @@ class BayesianARAM
 	 * count, lengths, variances > 0, N >= 1), wraps circular means and
 	 * recomputes the priors from N (eq. 17). The previous winner is set to
 	 * `previous` (e.g. the node the robot was last in), checked in range. */
-	void setNodes(
-		std::vector<ARAMNode> nodes,
-		std::optional<std::size_t> previous = std::nullopt);
+	void setNodes(std::vector<ARAMNode> nodes, std::optional<std::size_t> previous = std::nullopt);
 
    private:
 	/** Per channel, flat per-node caches for the hot loop (row j = node j). */
@@ -203,8 +199,7 @@ class BayesianARAM
 	void checkInput(const ARAMInput& x) const;
 	/** lp[k][j] = log p(x_k | w_jk) + log P(w_j) (eqs. 8/11, 17) for every
 	 * node j. */
-	void computeLogTerms(
-		const ARAMInput& x, std::vector<std::vector<double>>& lp) const;
+	void computeLogTerms(const ARAMInput& x, std::vector<std::vector<double>>& lp) const;
 	/** Eqs. 13-14, every channel, on node j's covariance after learning x. */
 	bool passesVigilance(std::size_t j, const ARAMInput& x) const;
 	/** Stage 2 from the MAP node J: the node that passes vigilance, or

@@ -12,10 +12,7 @@ struct ChannelGaussian
 	std::vector<double> mean;  //!< mu_{j,k}
 	std::vector<double> var;  //!< diagonal of Sigma_{j,k} (sigma^2 per dimension)
 
-	bool operator==(const ChannelGaussian& o) const
-	{
-		return mean == o.mean && var == o.var;
-	}
+	bool operator==(const ChannelGaussian& o) const { return mean == o.mean && var == o.var; }
 };
 
 }  // namespace mrpt_gbaram

@@ -28,10 +28,8 @@ struct TPlaceOptions : public mrpt::config::CLoadableOptions
 	double feed_lin_distance = 0.25;
 	double feed_ang_distance = mrpt::DEG2RAD(10.0);
 
-	void loadFromConfigFile(
-		const mrpt::config::CConfigFileBase& c, const std::string& s) override;
-	void saveToConfigFile(
-		mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
 };
 
@@ -49,8 +47,7 @@ class PlaceLayer
 	/** Offers one scan at its estimated pose; returns the winning place
 	 * when the scan was fed (Algorithm 2), nothing otherwise. */
 	std::optional<std::size_t> observe(
-		double t, const mrpt::math::TPose2D& pose,
-		const mrpt::obs::CObservation2DRangeScan& scan);
+		double t, const mrpt::math::TPose2D& pose, const mrpt::obs::CObservation2DRangeScan& scan);
 
 	/** The place that won the last fed scan. */
 	std::optional<std::size_t> currentPlace() const { return current_; }

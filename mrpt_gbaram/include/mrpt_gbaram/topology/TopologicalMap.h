@@ -48,14 +48,14 @@ namespace mrpt_gbaram
 /** One place (ARAM node j). */
 struct PlaceNode
 {
-	std::size_t id = 0;  //!< == vertex descriptor; set by TopologicalMap
-	std::vector<ChannelGaussian> channels;  //!< one Gaussian per ARAM channel
+	std::size_t id = 0;	 //!< == vertex descriptor; set by TopologicalMap
+	std::vector<ChannelGaussian> channels;	//!< one Gaussian per ARAM channel
 	/** Names of the channels, same order as `channels` (or empty). Each name
 	 * is non-empty and has no whitespace (GraphML encoding, see below). */
 	std::vector<std::string> channel_names;
 	double count = 1;  //!< N_j: inputs learnt by this place
 	double prior = 1;  //!< p(c_j), as the ARAM keeps it
-	double x = 0, y = 0, theta = 0;  //!< pose the place stands for [m, m, rad]
+	double x = 0, y = 0, theta = 0;	 //!< pose the place stands for [m, m, rad]
 	double first_seen = 0, last_seen = 0;  //!< [s]
 
 	bool operator==(const PlaceNode& o) const;
@@ -66,24 +66,24 @@ struct PlaceNode
  * the higher. */
 struct PlaceEdge
 {
-	double bearing = 0;  //!< direction from source (lower id) to target [rad], world frame
-	double length = 0;  //!< straight distance between the two places [m]
-	double heading_change = 0;  //!< theta_target - theta_source, in (-pi, pi]
-	std::size_t count = 1;  //!< traversals (either direction)
-	double first_traversed = 0, last_traversed = 0;  //!< [s]
+	double bearing = 0;	 //!< direction from source (lower id) to target [rad], world frame
+	double length = 0;	//!< straight distance between the two places [m]
+	double heading_change = 0;	//!< theta_target - theta_source, in (-pi, pi]
+	std::size_t count = 1;	//!< traversals (either direction)
+	double first_traversed = 0, last_traversed = 0;	 //!< [s]
 
 	bool operator==(const PlaceEdge& o) const;
 	bool operator!=(const PlaceEdge& o) const { return !(*this == o); }
 };
 
 /** The graph itself (see the file comment for the choice of selectors). */
-using TopologyGraph = boost::adjacency_list<
-	boost::vecS, boost::vecS, boost::undirectedS, PlaceNode, PlaceEdge>;
+using TopologyGraph =
+	boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, PlaceNode, PlaceEdge>;
 
 /** One edge, for iteration without Boost.Graph. */
 struct PlaceLink
 {
-	std::size_t source = 0, target = 0;  //!< source < target
+	std::size_t source = 0, target = 0;	 //!< source < target
 	PlaceEdge edge;
 };
 
@@ -91,7 +91,7 @@ struct PlaceLink
 struct PlanResult
 {
 	std::vector<std::size_t> places;  //!< from ... to; consecutive ones share an edge
-	double length = 0;  //!< sum of the edge lengths along `places` [m]
+	double length = 0;	//!< sum of the edge lengths along `places` [m]
 	bool found = false;
 	std::string message;  //!< why not found (empty when found)
 };
