@@ -21,7 +21,8 @@ class SuiteReader
 		dir_ = fs::path(path).parent_path();
 	}
 
-	[[noreturn]] void fail(const std::string& sec, const std::string& key, const std::string& what) const
+	[[noreturn]] void fail(
+		const std::string& sec, const std::string& key, const std::string& what) const
 	{
 		throw std::runtime_error(
 			path_ + ": [" + sec + "]" + (key.empty() ? "" : " " + key) + ": " + what);
@@ -56,7 +57,8 @@ class SuiteReader
 		return p.lexically_normal().string();
 	}
 
-	double number(const std::string& sec, const std::string& key, double def, double lo, double hi) const
+	double number(
+		const std::string& sec, const std::string& key, double def, double lo, double hi) const
 	{
 		const std::string v = str(sec, key, false);
 		if (v.empty()) return def;
@@ -72,7 +74,9 @@ class SuiteReader
 		}
 		if (used != v.size()) fail(sec, key, "not a number: '" + v + "'");
 		if (!(x >= lo && x <= hi))
-			fail(sec, key, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: " + v);
+			fail(
+				sec, key,
+				"out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]: " + v);
 		return x;
 	}
 
@@ -91,20 +95,10 @@ class SuiteReader
 	mrpt::config::CConfigFile ini_;
 	fs::path dir_;
 };
-}  // namespace
-
-BenchSuite loadBenchSuite(const std::string& path)
+/** The [LOG_<name>] sections of the logs listed in [BENCH] logs. */
+std::vector<BenchLog> readLogs(const SuiteReader& r, const std::string& B)
 {
-	if (!std::ifstream(path).good())
-		throw std::runtime_error("cannot open suite '" + path + "': no such file");
-	SuiteReader r(path);
-	BenchSuite s;
-	s.file = path;
-	const std::string B = "BENCH";
-	r.onlyKeys(
-		B, {"logs", "gbaram", "icp_slam", "odometry", "headline", "seed", "jobs",
-			"quick_max_scans", "run_timeout_s"});
-
+	std::vector<BenchLog> logs;
 	for (const auto& name : r.list(B, "logs"))
 	{
 		const std::string sec = "LOG_" + name;
@@ -117,8 +111,42 @@ BenchSuite loadBenchSuite(const std::string& path)
 		log.sensor_label = r.str(sec, "sensor_label", false);
 		if (log.relations.empty() && log.ground_truth.empty())
 			r.fail(sec, "relations", "a log needs relations or ground_truth to be scored");
-		s.logs.push_back(log);
+		logs.push_back(log);
 	}
+	return logs;
+}
+
+/** [BENCH] odometry: "on" and/or "off". */
+std::vector<bool> readOdometryModes(const SuiteReader& r, const std::string& B)
+{
+	std::vector<bool> modes;
+	for (const auto& m : r.list(B, "odometry"))
+	{
+		if (m == "on")
+			modes.push_back(true);
+		else if (m == "off")
+			modes.push_back(false);
+		else
+			r.fail(B, "odometry", "expected 'on' and/or 'off', got '" + m + "'");
+	}
+	return modes;
+}
+}  // namespace
+
+BenchSuite loadBenchSuite(const std::string& path)
+{
+	if (!std::ifstream(path).good())
+		throw std::runtime_error("cannot open suite '" + path + "': no such file");
+	SuiteReader r(path);
+	BenchSuite s;
+	s.file = path;
+	const std::string B = "BENCH";
+	r.onlyKeys(
+		B,
+		{"logs", "gbaram", "icp_slam", "odometry", "headline", "seed", "jobs", "quick_max_scans",
+		 "run_timeout_s"});
+
+	s.logs = readLogs(r, B);
 	if (s.logs.empty()) r.fail(B, "logs", "no logs listed");
 
 	for (const auto& [key, method, prefix] :
@@ -138,12 +166,7 @@ BenchSuite loadBenchSuite(const std::string& path)
 		if (!known) r.fail(B, "headline", "'" + h + "' is not one of the gbaram configurations");
 		s.headline.push_back(h);
 	}
-	for (const auto& m : r.list(B, "odometry"))
-	{
-		if (m == "on") s.odometry.push_back(true);
-		else if (m == "off") s.odometry.push_back(false);
-		else r.fail(B, "odometry", "expected 'on' and/or 'off', got '" + m + "'");
-	}
+	s.odometry = readOdometryModes(r, B);
 	if (s.odometry.empty()) s.odometry = {false};
 
 	s.seed = static_cast<uint64_t>(r.number(B, "seed", 1, 0, 4294967295.0));
