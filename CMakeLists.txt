@@ -10,9 +10,10 @@ option(GBARAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GBARAM_BUILD_BENCH "Build gbaram-bench (Google Benchmark)" ON)
 option(GBARAM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 
-# Where ../shared (datasets, paper) lives; tests and benchmarks read data from it.
-set(GBARAM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-    "Folder holding datasets/radish (the project's shared data)")
+# The benchmark logs ship in datasets/ (see datasets/README.md); tests and
+# benchmarks read them from there.
+set(GBARAM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/datasets" CACHE PATH
+    "Folder holding radish/ (the Radish logs and their relations)")
 
 include(GNUInstallDirs)
 

@@ -11,7 +11,7 @@ add_library(gbaram_test_support STATIC
 target_include_directories(gbaram_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(gbaram_test_support PUBLIC gbaram_apps mrpt_gbaram_internal GTest::gtest PRIVATE gbaram_warnings)
 target_compile_definitions(gbaram_test_support PUBLIC
-  GBARAM_SHARED_DIR="${GBARAM_SHARED_DIR}"
+  GBARAM_DATA_DIR="${GBARAM_DATA_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # One executable per file; each test is discovered and run by CTest.
@@ -57,3 +57,13 @@ foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)
+
+# ---- the data that ships with the code ----
+# datasets/SHA256SUMS lists every data file; a file changed, truncated or
+# missing (e.g. a clone without the data) fails this test.
+find_program(GBARAM_SHA256SUM sha256sum)
+if(GBARAM_SHA256SUM)
+  add_test(NAME datasets_checksums
+    COMMAND ${GBARAM_SHA256SUM} --check --strict SHA256SUMS
+    WORKING_DIRECTORY ${GBARAM_DATA_DIR})
+endif()

@@ -2,7 +2,7 @@
 # Accuracy table for issue #2: gbaram-slam on the Radish logs, scored with the
 # Kümmerle et al. 2009 relations by gbaram-eval.
 #
-#   [PRESETS="default loops paper"] tools/accuracy-table.sh [BUILD_DIR] [SHARED_DIR] [SEEDS]
+#   [PRESETS="default loops paper"] tools/accuracy-table.sh [BUILD_DIR] [DATA_DIR] [SEEDS]
 #
 # Runs every log x preset (default: config/gbaram-slam.ini, loops:
 # config/gbaram-slam-loops.ini, paper: config/paper.ini) x odometry (off, on) x seed,
@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
-shared=${2:-$here/../shared}
+data=${2:-$here/datasets}
 seeds=${3:-"1 2 3"}
 presets=${PRESETS:-"default loops paper"}
 slam=$build/apps/gbaram-slam
@@ -26,14 +26,14 @@ run_one() {  # log preset odo seed
   [ "$preset" = paper ] && ini="$here/config/paper.ini"
   [ "$preset" = loops ] && ini="$here/config/gbaram-slam-loops.ini"
   "$slam" --quiet --seed "$seed" --odometry "$odo" --out "$out" "$ini" \
-    "$shared/datasets/radish/$log.clf.gz" > "$out.log" 2>&1
+    "$data/radish/$log.clf.gz" > "$out.log" 2>&1
   local rt; rt=$(grep -o '"realtime_factor": [0-9.e+-]*' "$out/summary.json" | awk '{print $2}')
-  local tr; tr=$("$eval" "$out/trajectory.txt" "$shared/datasets/radish/$log.relations" \
+  local tr; tr=$("$eval" "$out/trajectory.txt" "$data/radish/$log.relations" \
     | sed -E 's/.*trans ([0-9.]+) \+- ([0-9.]+).*rot ([0-9.]+) \+- ([0-9.]+).*/\1 \2 \3 \4/')
   echo "$log $preset $odo $seed $tr $rt" > "$out.res"
 }
 export -f run_one
-export slam eval here shared tmp
+export slam eval here data tmp
 
 jobs=()
 for log in intel aces fr079; do for preset in $presets; do for odo in off on; do

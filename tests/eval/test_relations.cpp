@@ -31,7 +31,7 @@ class RelationsFileTest : public ::testing::Test
 	gbaram_test::TempDir tmp_{"relations"};
 };
 
-const std::string kIntel = std::string(GBARAM_SHARED_DIR) + "/datasets/radish/intel.relations";
+const std::string kIntel = gbaram_test::radishFile("intel.relations");
 const std::string kSimulGT =
 	"/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/"
 	"simul.rawlog.GT.txt";

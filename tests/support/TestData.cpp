@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
-#ifndef GBARAM_SHARED_DIR
-#error "GBARAM_SHARED_DIR must be defined by the build (tests/CMakeLists.txt)"
+#ifndef GBARAM_DATA_DIR
+#error "GBARAM_DATA_DIR must be defined by the build (tests/CMakeLists.txt)"
 #endif
 #ifndef GBARAM_SOURCE_CONFIG_DIR
 #error "GBARAM_SOURCE_CONFIG_DIR must be defined by the build (gbaram_apps)"
@@ -19,15 +19,15 @@
 
 namespace gbaram_test
 {
-std::string sharedDir()
+std::string dataDir()
 {
-	if (const char* env = std::getenv("GBARAM_SHARED_DIR"); env && *env) return env;
-	return GBARAM_SHARED_DIR;
+	if (const char* env = std::getenv("GBARAM_DATA_DIR"); env && *env) return env;
+	return GBARAM_DATA_DIR;
 }
 
 std::string radishFile(const std::string& name)
 {
-	return sharedDir() + "/datasets/radish/" + name;
+	return dataDir() + "/radish/" + name;
 }
 
 std::string senaRawlog()

@@ -6,11 +6,11 @@
 
 namespace gbaram_test
 {
-/** The project's shared data folder: env var GBARAM_SHARED_DIR if set,
- * otherwise the GBARAM_SHARED_DIR the build was configured with. */
-std::string sharedDir();
+/** The repository's datasets/ folder: env var GBARAM_DATA_DIR if set,
+ * otherwise the GBARAM_DATA_DIR the build was configured with. */
+std::string dataDir();
 
-/** sharedDir() + "/datasets/radish/" + name (e.g. "intel.log"). */
+/** dataDir() + "/radish/" + name (e.g. "intel.clf.gz"). */
 std::string radishFile(const std::string& name);
 
 /** The SENA one-loop rawlog shipped by the Debian mrpt datasets package. */

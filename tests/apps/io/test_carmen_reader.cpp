@@ -35,7 +35,7 @@ std::string writeGz(const TempDir& tmp, const std::string& name, const std::stri
 
 std::string intelPath()
 {
-	return std::string(GBARAM_SHARED_DIR) + "/datasets/radish/intel.clf.gz";
+	return gbaram_test::radishFile("intel.clf.gz");
 }
 
 // Robot at (1, 2, pi/2); laser mounted at (0.1, 0.05, 0.2) on it, so the
@@ -399,7 +399,7 @@ TEST(CarmenReader, IntelWholeLog)
 
 TEST(CarmenReader, Fr079LaserOffset)
 {
-	const std::string fr079 = std::string(GBARAM_SHARED_DIR) + "/datasets/radish/fr079.clf.gz";
+	const std::string fr079 = gbaram_test::radishFile("fr079.clf.gz");
 	if (!fs::exists(fr079)) GTEST_SKIP() << "missing " << fr079;
 	CarmenReaderOptions o;
 	o.precount = false;

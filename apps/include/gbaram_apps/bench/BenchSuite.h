@@ -15,8 +15,8 @@
  *   run_timeout_s = 1200         ; a run still going after this is killed
  *
  *   [LOG_intel]
- *   file = ../../shared/datasets/radish/intel.clf.gz   ; rawlog or CARMEN log
- *   relations = ../../shared/datasets/radish/intel.relations   ; and/or
+ *   file = ../datasets/radish/intel.clf.gz   ; rawlog or CARMEN log
+ *   relations = ../datasets/radish/intel.relations   ; and/or
  *   ground_truth = simul.rawlog.GT.txt                 ; t x y phi per line
  *   sensor_label =               ; laser label in rawlogs (empty: first)
  *
