@@ -4,12 +4,15 @@
 #   run   what every app shares (INI, signals, progress) and the offline app
 #   plan  gbaram-plan
 #   eval  gbaram-eval
+#   export gbaram-export (map exports for ROS, evo, SceneViewer3D)
 #   bench gbaram-bench's suite mode (ICP-SLAM peer, reports, plots)
 #   live  gbaram-slam-live (sensor thread, recorder, checkpoints, viewer)
 set(GBARAM_APPS_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Command lines on CLI11, JSON files on nlohmann-json (both header-only).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+# map.3Dscene (COpenGLScene).
+find_package(mrpt-opengl REQUIRED)
 
 function(gbaram_app_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -18,7 +21,7 @@ function(gbaram_app_library name)
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
 endfunction()
 
-gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::nlohmann_json SOURCES
+gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl nlohmann_json::nlohmann_json SOURCES
   src/io/ScanSource.cpp
   src/io/CarmenLogReader.cpp
   src/io/carmen/LineReader.cpp
@@ -34,6 +37,10 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::
   src/io/HybridMap.cpp
   src/io/JsonText.cpp
   src/io/RunSummary.cpp
+  src/io/RosMapExport.cpp
+  src/io/TumTrajectory.cpp
+  src/io/SceneExport.cpp
+  src/io/MapExports.cpp
 )
 gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/AppBase.cpp
@@ -52,6 +59,9 @@ gbaram_app_library(gbaram_plan DEPS gbaram_run SOURCES
 gbaram_app_library(gbaram_eval DEPS gbaram_run SOURCES
   src/eval/EvalApp.cpp
 )
+gbaram_app_library(gbaram_export DEPS gbaram_run SOURCES
+  src/export/ExportApp.cpp
+)
 gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
   src/bench/BenchSuite.cpp
   src/bench/BenchRun.cpp
@@ -65,7 +75,7 @@ gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
 
 # Everything but the live app, for the tests and tools.
 add_library(gbaram_apps INTERFACE)
-target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_eval gbaram_bench)
+target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_eval gbaram_export gbaram_bench)
 
 add_executable(gbaram-slam gbaram-slam/main.cpp)
 target_link_libraries(gbaram-slam PRIVATE gbaram_run gbaram_warnings)
@@ -78,6 +88,10 @@ install(TARGETS gbaram-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gbaram-plan gbaram-plan/main.cpp)
 target_link_libraries(gbaram-plan PRIVATE gbaram_plan gbaram_warnings)
 install(TARGETS gbaram-plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gbaram-export gbaram-export/main.cpp)
+target_link_libraries(gbaram-export PRIVATE gbaram_export gbaram_warnings)
+install(TARGETS gbaram-export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # gbaram-bench: the suite against ICP-SLAM, and Google Benchmark
 # microbenchmarks (Debian libbenchmark-dev).

@@ -1,5 +1,6 @@
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/MapExports.h>
 #include <gbaram_apps/io/OutputFolder.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
@@ -26,7 +27,8 @@ std::vector<std::string> writeMapFolder(
 
 	// The hybrid map: topology.graphml/.dot, grid.gridmap.gz, hybrid.png,
 	// trajectory.txt.
-	saveHybridMap(dir, hybridMapOf(builder));
+	const HybridMap map = hybridMapOf(builder);
+	saveHybridMap(dir, map);
 	for (const auto& f : hybridMapFiles()) path(f.c_str());
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
@@ -43,6 +45,9 @@ std::vector<std::string> writeMapFolder(
 		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
 		fs::rename(tmp + ".png", tmp);
 	});
+	// map.pgm + map.yaml, trajectory.tum, map.3Dscene (MapExports.h).
+	const auto exports = writeExports(dir, map, allExportFormats());
+	written.insert(written.end(), exports.begin(), exports.end());
 	writeTextAtomically(path("config.ini"), configText);
 	writeTextAtomically(path("summary.json"), summary.toJson());
 	return written;

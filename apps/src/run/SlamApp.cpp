@@ -30,11 +30,12 @@ insertionAngDistance), [GBARAM] [GRID] [SSGA] [MATCHER] [LOOP_CLOSURE]
 commented), config/gbaram-slam-loops.ini (with loop closure) and
 config/paper.ini. An unknown key is warned about and ignored.
 
-Writes into DIR: trajectory.txt (timestamp x y theta place, one line per
-scan), grid.gridmap.gz (MRPT COccupancyGridMap2D), grid.png, trajectory.png,
+Writes into DIR, each file atomically: trajectory.txt (timestamp x y theta
+place, one line per scan), grid.gridmap.gz (MRPT COccupancyGridMap2D),
 topology.graphml, topology.dot, hybrid.png, map.simplemap (keyframes, MRPT
-CSimpleMap), summary.json and config.ini (the configuration used); each file
-atomically.
+CSimpleMap), grid.png, trajectory.png, map.pgm + map.yaml (ROS map_server),
+trajectory.tum (TUM RGB-D, for evo), map.3Dscene (SceneViewer3D), config.ini
+(the configuration used) and summary.json.
 Exit code: 0 done, 1 bad input, 2 bad command line, 130 interrupted
 (Ctrl-C or SIGTERM; the outputs for the scans done are still written).)";
 	return h;

@@ -9,6 +9,9 @@
 #include <gbaram_apps/io/OutputFolder.h>
 #include <gtest/gtest.h>
 #include <mrpt/img/CImage.h>
+#include <mrpt/opengl/COpenGLScene.h>
+#include <mrpt/opengl/CSetOfLines.h>
+#include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <algorithm>
@@ -135,12 +138,47 @@ TEST(HybridMap, WriteMapFolderWritesTheHybridMap)
 			std::find(written.begin(), written.end(), (fs::path(tmp.path("out")) / f).string()),
 			written.end())
 			<< f;
-	EXPECT_EQ(written.size(), 10u);
+	EXPECT_EQ(written.size(), 14u);
+	for (const auto& f : written) EXPECT_TRUE(fs::is_regular_file(f)) << f;
 	const HybridMap back = loadHybridMap(tmp.path("out"));
 	expectSameGrid(back.grid, run.map.grid);
 	EXPECT_TRUE(back.topology == run.map.topology);
 	EXPECT_EQ(back.scan_places, run.map.scan_places);
 	expectSameTrajectory(back.trajectory, run.map.trajectory);
+}
+
+TEST(HybridMap, WriteMapFolderWritesTheExports)
+{
+	const auto& run = loopRun();
+	TempDir tmp("hybrid");
+	const std::string d = tmp.path("out");
+	const auto written = writeMapFolder(d, *run.builder, RunSummary(), "");
+	for (const char* f : {"map.pgm", "map.yaml", "trajectory.tum", "map.3Dscene"})
+		EXPECT_NE(
+			std::find(written.begin(), written.end(), (fs::path(d) / f).string()), written.end())
+			<< f;
+	// The ROS map has the grid's geometry.
+	mrpt::maps::COccupancyGridMap2D ros;
+	ASSERT_TRUE(ros.loadFromROSMapServerYAML(d + "/map.yaml"));
+	EXPECT_EQ(ros.getSizeX(), run.map.grid.getSizeX());
+	EXPECT_EQ(ros.getSizeY(), run.map.grid.getSizeY());
+	EXPECT_NEAR(ros.getXMin(), run.map.grid.getXMin(), 1e-4);
+	EXPECT_NEAR(ros.getYMin(), run.map.grid.getYMin(), 1e-4);
+	// trajectory.tum: the header line and one line per pose of trajectory.txt.
+	const std::string tum = readFile(d + "/trajectory.tum");
+	EXPECT_EQ(
+		static_cast<std::size_t>(std::count(tum.begin(), tum.end(), '\n')),
+		run.map.trajectory.size() + 1);
+	// map.3Dscene: a segment per pair of poses, a sphere per place.
+	mrpt::opengl::COpenGLScene scene;
+	ASSERT_TRUE(scene.loadFromFile(d + "/map.3Dscene"));
+	const auto path = std::dynamic_pointer_cast<mrpt::opengl::CSetOfLines>(scene.getByName("path"));
+	const auto places = std::dynamic_pointer_cast<mrpt::opengl::CSetOfObjects>(
+		scene.getByName("places"));
+	ASSERT_TRUE(path && places);
+	EXPECT_EQ(path->getLineCount(), run.map.trajectory.size() - 1);
+	EXPECT_EQ(places->size(), run.map.topology.numPlaces());
+	EXPECT_GT(places->size(), 3u);
 }
 
 TEST(HybridMap, LoadErrorsNameFileAndLine)

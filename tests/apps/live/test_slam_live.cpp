@@ -460,7 +460,8 @@ TEST_P(LiveSlamStop, WritesTheCompleteMapAndExitsZero)
 	EXPECT_EQ(rc, 0) << slurp(p.t.dir / "log.txt");
 	for (const char* f :
 		 {"trajectory.txt", "grid.gridmap.gz", "topology.graphml", "hybrid.png", "map.simplemap",
-		  "summary.json", "config.ini", "live.json", "session.rawlog"})
+		  "summary.json", "config.ini", "live.json", "session.rawlog", "map.yaml", "map.pgm",
+		  "trajectory.tum", "map.3Dscene"})
 		EXPECT_TRUE(fs::exists(p.out / f)) << f;
 	const auto map = gbaram_apps::loadHybridMap(p.out.string());
 	bool truncated = true;

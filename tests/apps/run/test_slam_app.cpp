@@ -40,7 +40,8 @@ namespace
 {
 const char* const kOutputs[] = {
 	"trajectory.txt", "grid.gridmap.gz", "grid.png",		 "trajectory.png", "map.simplemap",
-	"config.ini",	  "summary.json",	 "topology.graphml", "topology.dot",   "hybrid.png"};
+	"config.ini",	  "summary.json",	 "topology.graphml", "topology.dot",   "hybrid.png",
+	"map.pgm",		  "map.yaml",		 "trajectory.tum",	 "map.3Dscene"};
 
 constexpr double kMaxRange = 30.0;	// maximum_range written on the lines
 

@@ -1,7 +1,13 @@
-/* gbaram_apps — the map folder gbaram-slam writes: the hybrid map
- * (trajectory.txt, grid.gridmap.gz, topology.graphml, topology.dot,
- * hybrid.png; see HybridMap.h), grid.png, trajectory.png, map.simplemap,
- * summary.json and config.ini. Every file is written atomically. */
+/* gbaram_apps — the map folder gbaram-slam (and gbaram-slam-live at its
+ * end) writes, every file atomically:
+ *   the hybrid map (HybridMap.h): topology.graphml, topology.dot,
+ *     grid.gridmap.gz, hybrid.png, trajectory.txt
+ *   map.simplemap   the keyframes (MRPT CSimpleMap, gzip)
+ *   grid.png, trajectory.png   pictures of the grid, and of the path on it
+ *   the exports (MapExports.h): map.pgm + map.yaml (ROS map_server),
+ *     trajectory.tum (TUM RGB-D, for evo), map.3Dscene (SceneViewer3D)
+ *   config.ini      the configuration used
+ *   summary.json    the run's summary (RunSummary.h) */
 #pragma once
 
 #include <gbaram_apps/io/RunSummary.h>
@@ -16,7 +22,8 @@ namespace gbaram_apps
 /** Writes the whole folder (created if needed): the hybrid map
  * (saveHybridMap: topology.graphml, topology.dot, grid.gridmap.gz,
  * hybrid.png, trajectory.txt), then map.simplemap, grid.png,
- * trajectory.png, config.ini and summary.json. `configText` is the INI
+ * trajectory.png, map.pgm, map.yaml, trajectory.tum, map.3Dscene,
+ * config.ini and summary.json. `configText` is the INI
  * actually used. Returns the paths written. */
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
