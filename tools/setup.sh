@@ -10,7 +10,8 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   cmake g++ make pkg-config \
   libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-graphslam-dev \
-  libmrpt-io-dev libmrpt-img-dev libmrpt-hwdrivers-dev libmrpt-gui-dev mrpt-common \
+  libmrpt-io-dev libmrpt-img-dev libmrpt-opengl-dev libmrpt-hwdrivers-dev libmrpt-gui-dev \
+  mrpt-common \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
   libcli11-dev nlohmann-json3-dev > /dev/null
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
