@@ -197,8 +197,10 @@ TEST(SlamApp, EndToEndOutputs)
 	ASSERT_EQ(app.run(), 0);
 	EXPECT_EQ(app.outDir(), out);
 
-	// The 10 files, and nothing else (no ".tmp." leftovers).
-	EXPECT_EQ(app.writtenFiles().size(), 10u);
+	// The 14 files, and nothing else (no ".tmp." leftovers).
+	const std::size_t numOutputs = sizeof(kOutputs) / sizeof(kOutputs[0]);
+	EXPECT_EQ(numOutputs, 14u);
+	EXPECT_EQ(app.writtenFiles().size(), numOutputs);
 	for (const char* f : kOutputs)
 	{
 		EXPECT_TRUE(fs::is_regular_file(fs::path(out) / f)) << f;
@@ -211,7 +213,7 @@ TEST(SlamApp, EndToEndOutputs)
 		EXPECT_NE(e.path().filename().string().rfind(".tmp.", 0), 0u)
 			<< "temporary file left: " << e.path();
 	}
-	EXPECT_EQ(files, 10u);
+	EXPECT_EQ(files, numOutputs);
 
 	// trajectory.txt: one line per scan, 5 columns (the fifth: the place
 	// that won the scan, an integer >= 0 once the first place exists), the
