@@ -1,3 +1,4 @@
+#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/CPointsMap.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
@@ -6,10 +7,65 @@
 #include <mrpt_gbaram/CSSGAMatcher.h>
 
 #include <algorithm>
+#include <functional>
 #include <random>
+#include <stdexcept>
 
 namespace mrpt_gbaram
 {
+namespace
+{
+/** Runs `f`; an std::invalid_argument "[GRID] key: why" from it (the
+ * sub-options name their own INI section) is rethrown as "[section] key:
+ * why", the section the keys were actually read from. */
+void namingSection(const std::string& section, const std::function<void()>& f)
+{
+	try
+	{
+		f();
+	}
+	catch (const std::invalid_argument& e)
+	{
+		std::string what = e.what();
+		const auto close = what.find("] ");
+		if (!what.empty() && what[0] == '[' && close != std::string::npos)
+			what = what.substr(close + 2);
+		throw std::invalid_argument("[" + section + "] " + what);
+	}
+}
+}  // namespace
+
+void CSSGAMatcher::TOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& section)
+{
+	namingSection(section, [&] {
+		grid.loadFromConfigFile(c, section);
+		ssga.loadFromConfigFile(c, section);
+		matcher.loadFromConfigFile(c, section);
+	});
+	seed = c.read_uint64_t(section, "seed", seed);
+}
+
+void CSSGAMatcher::TOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& section) const
+{
+	grid.saveToConfigFile(c, section);
+	ssga.saveToConfigFile(c, section);
+	matcher.saveToConfigFile(c, section);
+	c.write(
+		section, "seed", seed, mrpt::config::MRPT_SAVE_NAME_PADDING(),
+		mrpt::config::MRPT_SAVE_VALUE_PADDING(), "Seed of every Align() call");
+}
+
+void CSSGAMatcher::TOptions::validate(const std::string& section) const
+{
+	namingSection(section, [&] {
+		grid.validate();
+		ssga.validate();
+		matcher.validate();
+	});
+}
+
 CSSGAMatcher::CSSGAMatcher() : CSSGAMatcher(TOptions()) {}
 CSSGAMatcher::CSSGAMatcher(const TOptions& o) : options(o)
 {

@@ -1,6 +1,10 @@
 /* Tests of CSSGAMatcher, the SSGA behind MRPT's map-alignment interface,
  * used the way MRPT code uses CICP: through the base class. */
+#include <ErrorOf.h>
+#include <TestData.h>
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt/maps/CMultiMetricMap.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -246,4 +250,110 @@ TEST(CSSGAMatcher, Align3DEstimatesXYYawAndKeepsTheRest)
 	EXPECT_NEAR(g->mean.x(), g2.mean.x(), 1e-9);
 	EXPECT_NEAR(g->mean.y(), g2.mean.y(), 1e-9);
 	EXPECT_NEAR(c(0, 0), g2.cov(0, 0), 1e-15);
+}
+
+// ---- CSSGAMatcher::TOptions as an MRPT CLoadableOptions ----
+
+namespace
+{
+std::string dumpOptions(const CSSGAMatcher::TOptions& o, const std::string& section)
+{
+	mrpt::config::CConfigFileMemory m;
+	o.saveToConfigFile(m, section);
+	return m.getContent();
+}
+}  // namespace
+
+TEST(CSSGAMatcherOptions, SaveThenLoadGivesTheSameOptions)
+{
+	CSSGAMatcher::TOptions o;
+	o.ssga.population = 77;
+	o.ssga.max_offspring = 900;
+	o.ssga.alpha_phi = mrpt::DEG2RAD(4.0);
+	o.matcher.refine = true;
+	o.matcher.recovery_score = 0.25;
+	o.grid.field_sigma = 0.3;
+	o.grid.resolution = 0.1;
+	o.seed = 42;
+	mrpt::config::CConfigFileMemory saved;
+	o.saveToConfigFile(saved, "MY_SSGA");
+	// Read back as a file is (the padded names are trimmed by the parser).
+	const mrpt::config::CConfigFileMemory ini(saved.getContent());
+
+	CSSGAMatcher::TOptions back;
+	back.loadFromConfigFile(ini, "MY_SSGA");
+	EXPECT_EQ(back.ssga.population, 77u);
+	EXPECT_EQ(back.ssga.max_offspring, 900u);
+	EXPECT_NEAR(back.ssga.alpha_phi, mrpt::DEG2RAD(4.0), 1e-12);
+	EXPECT_TRUE(back.matcher.refine);
+	EXPECT_DOUBLE_EQ(back.matcher.recovery_score, 0.25);
+	EXPECT_DOUBLE_EQ(back.grid.field_sigma, 0.3);
+	EXPECT_DOUBLE_EQ(back.grid.resolution, 0.1);
+	EXPECT_EQ(back.seed, 42u);
+	EXPECT_EQ(dumpOptions(back, "S"), dumpOptions(o, "S"));
+	// Through the base class, as MRPT code loads any options struct.
+	CSSGAMatcher m;
+	mrpt::config::CLoadableOptions& base = m.options;
+	base.loadFromConfigFile(ini, "MY_SSGA");
+	EXPECT_EQ(m.options.ssga.population, 77u);
+	EXPECT_EQ(m.options.seed, 42u);
+}
+
+TEST(CSSGAMatcherOptions, MissingKeysKeepTheirValues)
+{
+	mrpt::config::CConfigFileMemory ini;
+	ini.setContent("[SSGA]\npopulation = 50\n");
+	CSSGAMatcher::TOptions o;
+	o.seed = 9;
+	o.matcher.refine = true;
+	o.loadFromConfigFile(ini, "SSGA");
+	EXPECT_EQ(o.ssga.population, 50u);
+	EXPECT_EQ(o.seed, 9u);
+	EXPECT_TRUE(o.matcher.refine);
+	EXPECT_EQ(o.ssga.max_offspring, mrpt_gbaram::TSSGAOptions().max_offspring);
+}
+
+TEST(CSSGAMatcherOptions, BadValueIsRefusedNamingSectionAndKey)
+{
+	struct Case
+	{
+		const char* text;
+		const char* key;
+	};
+	for (const Case& c :
+		 {Case{"population = 1", "population"}, Case{"field_sigma = -0.1", "field_sigma"},
+		  Case{"recovery_spread_xy = 0", "recovery_spread_xy"},
+		  Case{"grid_update = sideways", "grid_update"}})
+	{
+		mrpt::config::CConfigFileMemory ini;
+		ini.setContent(std::string("[ALIGN]\n") + c.text + "\n");
+		CSSGAMatcher::TOptions o;
+		const std::string what = gbaram_test::errorOf<std::invalid_argument>(
+			[&] { o.loadFromConfigFile(ini, "ALIGN"); });
+		EXPECT_EQ(what.rfind(std::string("[ALIGN] ") + c.key + ":", 0), 0u) << what;
+	}
+	CSSGAMatcher::TOptions o;
+	o.ssga.crossover_best_prob = 2;
+	const std::string what = gbaram_test::errorOf<std::invalid_argument>([&] { o.validate("X"); });
+	EXPECT_EQ(what.rfind("[X] crossover_best_prob:", 0), 0u) << what;
+}
+
+TEST(CSSGAMatcherOptions, ReadsTheShippedIniSsgaSection)
+{
+	const std::string file = gbaram_test::configDir() + "/gbaram-slam.ini";
+	ASSERT_TRUE(gbaram_test::fileExists(file)) << file;
+	mrpt::config::CConfigFile ini(file);
+	CSSGAMatcher::TOptions o;
+	o.ssga.population = 3;	// overwritten by the file
+	o.loadFromConfigFile(ini, "SSGA");
+	// What the file's [SSGA] says (and what gbaram-slam reads from it).
+	mrpt_gbaram::TSSGAOptions expected;
+	expected.loadFromConfigFile(ini, "SSGA");
+	EXPECT_EQ(o.ssga.population, expected.population);
+	EXPECT_EQ(o.ssga.population, 120u);
+	EXPECT_EQ(o.ssga.max_offspring, 2000u);
+	EXPECT_NEAR(o.ssga.init_sigma_phi, mrpt::DEG2RAD(4.5), 1e-12);
+	// The [MATCHER] and [GRID] keys are not in [SSGA]: defaults stay.
+	EXPECT_EQ(o.matcher.recovery_score, mrpt_gbaram::TMatcherOptions().recovery_score);
+	EXPECT_EQ(o.grid.field_sigma, mrpt_gbaram::TGridOptions().field_sigma);
 }
