@@ -39,6 +39,7 @@ gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/AppBase.cpp
   src/run/CliOptions.cpp
   src/run/GbaramConfig.cpp
+  src/run/IcpSlamConfig.cpp
   src/run/StopSignals.cpp
   src/run/Progress.cpp
   src/run/Percentile.cpp

@@ -1,6 +1,7 @@
 #include <gbaram_apps/run/AppBase.h>
 #include <gbaram_apps/run/CliOptions.h>
 #include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/run/IcpSlamConfig.h>
 #include <gbaram_apps/run/StopSignals.h>
 #include <mrpt_gbaram/version.h>
 
@@ -27,26 +28,6 @@ std::string lower(std::string s)
 const std::set<std::string> kAppKeys = {"rawlog_file",			"rawlog_offset",
 										"logoutput_dir",		"insertionlindistance",
 										"insertionangdistance", "max_scans"};
-// icp-slam keys accepted for compatibility, with no meaning here.
-const std::set<std::string> kIcpSlamKeys = {
-	"log_frequency",
-	"save_3d_scene",
-	"save_pose_log",
-	"camera_3dscene_follows_robot",
-	"show_progress_3d_real_time",
-	"show_progress_3d_real_time_delay_ms",
-	"show_laser_scans_3d",
-	"localizationlindistance",
-	"localizationangdistance",
-	"minicpgoodnesstoaccept",
-	"matchagainstthegrid",
-	"occupancygrid_count",
-	"gasgrid_count",
-	"landmarksmap_count",
-	"beaconmap_count",
-	"pointsmap_count",
-	"likelihoodmapselection"};
-
 std::vector<std::string> keysOf(const mrpt::config::CConfigFileBase& c, const std::string& sec)
 {
 	std::vector<std::string> keys;
@@ -65,7 +46,6 @@ KnownKeys knownKeys(const KnownKeys& extra)
 			known[sec].insert(lower(k.substr(0, k.find_last_not_of(" \t") + 1)));
 	auto& app = known["MappingApplication"];
 	app.insert(kAppKeys.begin(), kAppKeys.end());
-	app.insert(kIcpSlamKeys.begin(), kIcpSlamKeys.end());
 	return known;
 }
 
@@ -120,7 +100,8 @@ std::vector<std::string> warnUnknownKeys(
 	const KnownKeys known = knownKeys(extra);
 	for (const auto& sec : sections)
 		for (const auto& k : keysOf(ini, sec))
-			if (!known.at(sec).count(lower(k)))
+			if (!known.at(sec).count(lower(k)) &&
+				!(sec == "MappingApplication" && isIcpSlamAppKey(lower(k))))
 				warnings.push_back(iniName + ": [" + sec + "] unknown key '" + k + "' (ignored)");
 	return warnings;
 }
@@ -204,8 +185,9 @@ mrpt_gbaram::TGBARAMParams AppBase::readConfig(
 {
 	readIniFile(path, ini_);
 	config_warnings_ = warnUnknownKeys(ini_, path, extra);
+	for (const auto& w : icpSlamWarnings(ini_, path)) config_warnings_.push_back(w);
 	for (const auto& w : config_warnings_) MRPT_LOG_WARN(w);
-	auto params = loadGbaramParams(ini_, path);
+	auto params = loadGbaramParams(ini_, path, &icp_values_);
 	if (o.seed) params.builder.seed = *o.seed;
 	if (o.odometry) params.builder.use_odometry = *o.odometry;
 	validateGbaramParams(params, path);

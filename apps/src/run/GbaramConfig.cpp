@@ -1,5 +1,4 @@
 #include <gbaram_apps/run/GbaramConfig.h>
-#include <mrpt/core/bits_math.h>
 
 #include <fstream>
 #include <sstream>
@@ -17,7 +16,8 @@ void readIniFile(const std::string& path, mrpt::config::CConfigFileMemory& ini)
 }
 
 mrpt_gbaram::TGBARAMParams loadGbaramParams(
-	const mrpt::config::CConfigFileBase& ini, const std::string& iniName)
+	const mrpt::config::CConfigFileBase& ini, const std::string& iniName,
+	std::vector<IcpSlamValue>* icpValues)
 {
 	mrpt_gbaram::TGBARAMParams params;
 	try
@@ -28,12 +28,8 @@ mrpt_gbaram::TGBARAMParams loadGbaramParams(
 	{
 		throw std::runtime_error(iniName + ": " + e.what());
 	}
-	const std::string app = "MappingApplication";
-	auto& b = params.builder;
-	b.insertion_lin_distance = ini.read_double(
-		app, "insertionLinDistance", b.insertion_lin_distance);
-	b.insertion_ang_distance = mrpt::DEG2RAD(
-		ini.read_double(app, "insertionAngDistance", mrpt::RAD2DEG(b.insertion_ang_distance)));
+	auto used = applyIcpSlamKeys(ini, iniName, params);
+	if (icpValues) *icpValues = std::move(used);
 	return params;
 }
 

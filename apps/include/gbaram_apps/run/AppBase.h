@@ -6,6 +6,7 @@
  * (configure) and runs (run); main() is runApp(app, argc, argv). */
 #pragma once
 
+#include <gbaram_apps/run/IcpSlamConfig.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/system/COutputLogger.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
@@ -57,8 +58,9 @@ struct AppHelp
 using KnownKeys = std::map<std::string, std::set<std::string>>;
 
 /** One warning per key of `ini` that nobody reads: in the TGBARAMParams
- * sections, in [MappingApplication] (the keys gbaram-slam uses and the
- * icp-slam keys it accepts and ignores) and in the `extra` sections.
+ * sections, in [MappingApplication] (neither a key gbaram-slam uses nor an
+ * icp-slam key: those are reported by icpSlamWarnings()) and in the
+ * `extra` sections.
  * "<iniName>: [SECTION] unknown key 'k' (ignored)". */
 std::vector<std::string> warnUnknownKeys(
 	const mrpt::config::CConfigFileBase& ini, const std::string& iniName,
@@ -104,7 +106,7 @@ class AppBase : public mrpt::system::COutputLogger
 	const std::string& name() const { return name_; }
 	/** The arguments initialize() was given, argv[0] first. */
 	const std::vector<std::string>& commandLine() const { return command_line_; }
-	/** The unknown-key warnings of readConfig(). */
+	/** The warnings of readConfig(): unknown keys, then icpSlamWarnings(). */
 	const std::vector<std::string>& configWarnings() const { return config_warnings_; }
 
    protected:
@@ -119,7 +121,8 @@ class AppBase : public mrpt::system::COutputLogger
 	void addLogOptions(CLI::App& cli, bool& quiet, bool* verbose, const std::string& quietHelp);
 
 	/** Reads the INI `path` into ini_, logs and keeps a warning per unknown
-	 * key (`extra`: the app's own sections), loads the parameters, applies
+	 * key (`extra`: the app's own sections) and the icp-slam warnings,
+	 * loads the parameters (icp_values_: what icp-slam keys set), applies
 	 * `o` and validates them. Throws std::runtime_error "<path>: ...". */
 	mrpt_gbaram::TGBARAMParams readConfig(
 		const std::string& path, const ConfigOverrides& o, const KnownKeys& extra = {});
@@ -137,6 +140,7 @@ class AppBase : public mrpt::system::COutputLogger
 	std::ostream& out_;
 	mrpt::config::CConfigFileMemory ini_;
 	std::vector<std::string> config_warnings_;
+	std::vector<IcpSlamValue> icp_values_;
 	std::atomic<bool> stop_requested_{false};
 
    private:
