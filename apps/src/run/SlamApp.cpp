@@ -1,11 +1,13 @@
 #include <gbaram_apps/io/ScanSource.h>
 #include <gbaram_apps/run/CliOptions.h>
+#include <gbaram_apps/run/GbaramConfig.h>
 #include <gbaram_apps/run/Progress.h>
 #include <gbaram_apps/run/RunReport.h>
 #include <gbaram_apps/run/SlamApp.h>
 #include <gbaram_apps/run/StopSignals.h>
 #include <mrpt/system/datetime.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -16,6 +18,12 @@ namespace fs = std::filesystem;
 
 namespace
 {
+std::string lowerCase(std::string s)
+{
+	for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return s;
+}
+
 AppHelp slamHelp()
 {
 	AppHelp h;
@@ -122,10 +130,31 @@ std::string SlamApp::usedConfig() const
 {
 	mrpt::config::CConfigFileMemory used;
 	params_.saveToConfigFile(used);
-	used.write("MappingApplication", "rawlog_file", dataset_);
-	used.write("MappingApplication", "rawlog_offset", static_cast<uint64_t>(rawlog_offset_));
-	used.write("MappingApplication", "logOutput_dir", out_dir_);
-	return used.getContent();
+	const std::string app = "MappingApplication";
+	// Everything needed to replay the run with `gbaram-slam DIR/config.ini`:
+	// the input (absolute), the offset, --max-scans and, in [GBARAM], --seed
+	// and --odometry.
+	used.write(app, "rawlog_file", fs::absolute(dataset_).string());
+	used.write(app, "rawlog_offset", static_cast<uint64_t>(rawlog_offset_));
+	used.write(app, "max_scans", static_cast<uint64_t>(max_scans_));
+	used.write(app, "logOutput_dir", out_dir_);
+	// A value is written as it was given (the dump prints 6 decimals), so
+	// that the replay reads exactly the same number.
+	IniValues given;
+	for (const auto& sec : mrpt_gbaram::TGBARAMParams::sectionNames())
+	{
+		std::vector<std::string> keys;
+		ini_.getAllKeys(sec, keys);
+		for (const auto& k : keys)
+		{
+			const std::string text = ini_.read_string(sec, k, "");
+			if (!text.empty() && text.rfind("//", 0) != 0) given[{sec, lowerCase(k)}] = text;
+		}
+	}
+	for (const auto& v : icp_values_) given[{v.section, lowerCase(v.key)}] = v.text;
+	if (args_.overrides.seed) given.erase({"GBARAM", "seed"});
+	if (args_.overrides.odometry) given.erase({"GBARAM", "use_odometry"});
+	return replaceIniValues(used.getContent(), given);
 }
 
 int SlamApp::run()

@@ -9,7 +9,9 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gbaram_apps
@@ -28,6 +30,14 @@ void readIniFile(const std::string& path, mrpt::config::CConfigFileMemory& ini);
 mrpt_gbaram::TGBARAMParams loadGbaramParams(
 	const mrpt::config::CConfigFileBase& ini, const std::string& iniName,
 	std::vector<IcpSlamValue>* icpValues = nullptr);
+
+/** Values by (section, lower-case key). */
+using IniValues = std::map<std::pair<std::string, std::string>, std::string>;
+
+/** `iniText` (as CConfigFileMemory::getContent() writes it) with the value
+ * of each key listed in `values` replaced by the text given there; names,
+ * comments and every other line unchanged. */
+std::string replaceIniValues(const std::string& iniText, const IniValues& values);
 
 /** params.validate(), rethrown as std::runtime_error "<iniName>: <what>". */
 void validateGbaramParams(const mrpt_gbaram::TGBARAMParams& params, const std::string& iniName);
