@@ -34,6 +34,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::
   src/io/HybridMap.cpp
   src/io/JsonText.cpp
   src/io/RunSummary.cpp
+  src/io/RawlogOut.cpp
 )
 gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/AppBase.cpp

@@ -58,6 +58,7 @@ void CMetricMapBuilderGBARAM::initialize(
 	scan_places_.clear();
 	rebuilds_ = 0;
 	trajectory_.clear();
+	scan_covs_.clear();
 	beam_counts_ = {};
 	label_ = params_.builder.sensor_label;
 	scans_ = skipped_ = recoveries_ = 0;
@@ -144,6 +145,7 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		recomputeTrajectory();
 	else
 		trajectory_.push_back({t, pose_});
+	scan_covs_.push_back(cov_);
 	syncMetricMap();
 	// Topological layer (Algorithm 2), fed with the corrected pose.
 	places_.observe(t, pose_, scan);
@@ -162,6 +164,7 @@ void CMetricMapBuilderGBARAM::skipScan(
 	else
 		scan_refs_.push_back(refToNewestKeyframe(t));
 	trajectory_.push_back({t, pose_});
+	scan_covs_.push_back(cov_);
 	recordScanPlace();
 }
 

@@ -1,3 +1,4 @@
+#include <gbaram_apps/io/RawlogOut.h>
 #include <gbaram_apps/io/ScanSource.h>
 #include <gbaram_apps/run/CliOptions.h>
 #include <gbaram_apps/run/GbaramConfig.h>
@@ -31,10 +32,15 @@ AppHelp slamHelp()
 	h.description =
 		"Odometry-free laser SLAM with a steady-state genetic algorithm (SSGA) on an\n"
 		"MRPT occupancy grid, and a topological map of places (Genetic Bayesian ARAM).";
-	h.footer = R"(CONFIG.ini sections: [MappingApplication] (as icp-slam: rawlog_file,
-rawlog_offset, max_scans, logOutput_dir, insertionLinDistance,
-insertionAngDistance), [GBARAM] [GRID] [SSGA] [MATCHER] [LOOP_CLOSURE]
-[TOPOLOGY] [ARAM]. See config/gbaram-slam.ini (defaults, every key
+	h.footer = R"(CONFIG.ini sections: [MappingApplication] (rawlog_file, rawlog_offset,
+max_scans, logOutput_dir, insertionLinDistance, insertionAngDistance, and
+icp-slam's occupancyGrid_count, SAVE_3D_SCENE, matchAgainstTheGrid),
+[MappingApplication_occupancyGrid_00_creationOpts] (resolution),
+[MappingApplication_occupancyGrid_00_insertOpts] (maxDistanceInsertion,
+maxOccupancyUpdateCertainty), [GBARAM] [GRID] [SSGA] [MATCHER]
+[LOOP_CLOSURE] [TOPOLOGY] [ARAM]. An icp-slam INI runs as it is: the keys
+that have no meaning here ([ICP], display and logging keys, other maps)
+are named in one warning. See config/gbaram-slam.ini (defaults, every key
 commented), config/gbaram-slam-loops.ini (with loop closure) and
 config/paper.ini. An unknown key is warned about and ignored.
 
@@ -65,6 +71,10 @@ void SlamApp::addOptions(CLI::App& cli)
 		"use the log's odometry as motion prior (default: [GBARAM]\n"
 		"use_odometry, off)");
 	addUnsignedOption(cli, "--max-scans", a.max_scans, "stop after N scans");
+	addTextOption(
+		cli, "--out-rawlog", a.out_rawlog, "FILE",
+		"also write the input back as an MRPT rawlog, each scan with\n"
+		"its pose (CObservationRobotPose, label GBARAM)");
 	addLogOptions(cli, a.quiet, &a.verbose, "no progress line, no option dump (warnings only)");
 }
 
@@ -99,6 +109,8 @@ void SlamApp::configure()
 		}
 	}
 	out_dir_ = outputDir(args_.out_dir, "gbaram_out");
+	// Refused now rather than after the whole run.
+	if (!args_.out_rawlog.empty()) checkWritable(args_.out_rawlog, out_dir_);
 	builder_ = makeBuilder(params_);
 }
 
@@ -180,6 +192,13 @@ int SlamApp::run()
 	if (s.scans == 0) throw std::runtime_error(dataset_ + ": no laser scans to process");
 
 	written_ = writeMapFolder(out_dir_, *builder_, s, usedConfig());
+	if (!args_.out_rawlog.empty())
+	{
+		const EstimatedPoses poses{builder_->trajectory(), builder_->scanCovariances()};
+		writeRawlogWithPoses(
+			args_.out_rawlog, dataset_, builder_->sensorLabel(), rawlog_offset_, poses);
+		written_.push_back(args_.out_rawlog);
+	}
 	printSummary(slamSummaryText(name(), s, builder_->currentPose(), out_dir_));
 	return s.interrupted ? kExitInterrupted : kExitOk;
 }

@@ -69,6 +69,13 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 
 	// ---- results ----
 	const Trajectory& trajectory() const { return trajectory_; }
+	/** For each trajectory entry, the covariance of its pose (x [m], y [m],
+	 * phi [rad]) when the scan was matched: the spread of the better half
+	 * of the final SSGA population (MatchResult::cov, floored by eq. 5's
+	 * beta, so positive definite). The first scan, which defines the map
+	 * frame, has 1e-6 on the diagonal; a scan skipped for too few beams
+	 * repeats the previous one. Loop closure moves poses, not these. */
+	const std::vector<mrpt::math::CMatrixDouble33>& scanCovariances() const { return scan_covs_; }
 	mrpt::math::TPose2D currentPose() const { return pose_; }
 	const GridMapper& mapper() const { return mapper_; }
 	const mrpt::maps::COccupancyGridMap2D& grid() const { return mapper_.grid(); }
@@ -145,6 +152,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::optional<mrpt::math::TPose2D> last_insert_, last_keyframe_;
 	std::optional<mrpt::poses::CPose2D> odometry_;	//!< latest odometry seen
 	Trajectory trajectory_;
+	std::vector<mrpt::math::CMatrixDouble33> scan_covs_;  //!< one per trajectory_ entry
 	BeamCounts beam_counts_;
 	std::string label_;
 	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0;

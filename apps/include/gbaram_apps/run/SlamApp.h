@@ -21,6 +21,7 @@ class ScanSource;
 struct SlamAppArgs
 {
 	std::string config_file, dataset, out_dir;
+	std::string out_rawlog;	 //!< --out-rawlog FILE (empty: none)
 	ConfigOverrides overrides;	//!< --seed, --odometry
 	bool quiet = false, verbose = false;
 	std::optional<uint64_t> max_scans;
