@@ -96,7 +96,15 @@ class PoseFeed
 	const EstimatedPoses& poses_;
 };
 
-/** Rawlog in, rawlog out: every object copied, poses added. */
+/** A pose an earlier --out-rawlog run wrote: replaced, not kept. */
+bool isOldPose(const mrpt::obs::CObservation::Ptr& o)
+{
+	return o && o->sensorLabel == "GBARAM" &&
+		std::dynamic_pointer_cast<mrpt::obs::CObservationRobotPose>(o);
+}
+
+/** Rawlog in, rawlog out: every object copied (but old GBARAM poses),
+ * poses added. */
 void copyRawlog(const std::string& input, mrpt::serialization::CArchive& out, PoseFeed& feed)
 {
 	mrpt::io::CFileGZInputStream in;
@@ -115,14 +123,19 @@ void copyRawlog(const std::string& input, mrpt::serialization::CArchive& out, Po
 		}
 		if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
 		{
+			mrpt::obs::CSensoryFrame copy;
 			std::vector<mrpt::obs::CObservation::Ptr> poses;
 			for (const auto& o : *sf)
-				if (o)
-					if (auto p = feed.poseFor(*o)) poses.push_back(p);
-			for (const auto& p : poses) sf->insert(p);
-			out << *sf;
+			{
+				if (!o || isOldPose(o)) continue;
+				copy.insert(o);
+				if (auto p = feed.poseFor(*o)) poses.push_back(p);
+			}
+			for (const auto& p : poses) copy.insert(p);
+			out << copy;
 			continue;
 		}
+		if (isOldPose(std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))) continue;
 		out << *obj;
 		if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
 			if (auto p = feed.poseFor(*o)) out << *p;

@@ -11,7 +11,8 @@
  *
  * Format: a rawlog input keeps its format. Action / sensory-frame pairs:
  * the pose goes into the scan's CSensoryFrame; observations only: the
- * pose follows the scan. Every other object is copied unchanged. A CARMEN
+ * pose follows the scan. Every other object is copied unchanged, except the
+ * GBARAM poses of an earlier run, which are replaced. A CARMEN
  * input is written in the observations-only format: per scan a
  * CObservationOdometry (label "ODOMETRY", when the log has odometry), the
  * CObservation2DRangeScan and the pose. The file holds the input up to the
