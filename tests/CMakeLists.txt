@@ -34,13 +34,14 @@ foreach(t
     apps/io/test_rawlog_out.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
-    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
+    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
 # The command-line tests run the real programs.
 add_dependencies(test_slam_app_cli gbaram-slam)
 add_dependencies(test_rawlog_out gbaram-slam)
+add_dependencies(test_icp_slam_config gbaram-slam)
 add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-eval scip-emulator
   gbaram-live-lag)
 if(GBARAM_BUILD_BENCH)
