@@ -7,6 +7,7 @@
 #include <TempDir.h>
 #include <gbaram_apps/run/SlamApp.h>
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt_gbaram/version.h>
 
 #include <algorithm>
@@ -60,8 +61,24 @@ TEST(SlamAppCli, HelpShowsOptionsSectionsOutputsAndExitCodes)
 		EXPECT_FALSE(run);
 		EXPECT_EQ(text.rfind("Usage: gbaram-slam [options] CONFIG.ini [DATASET]\n", 0), 0u) << text;
 		for (const char* part :
-			 {"--out DIR", "--seed N", "--odometry on|off", "--max-scans N", "--quiet", "--verbose",
-			  "--version", "[MappingApplication]", "[GBARAM]", "[LOOP_CLOSURE]", "trajectory.txt",
+			 {"--out DIR",
+			  "--seed N",
+			  "--odometry on|off",
+			  "--max-scans N",
+			  "--out-rawlog FILE",
+			  "--quiet",
+			  "--verbose",
+			  "[MappingApplication_occupancyGrid_00_creationOpts]",
+			  "[SSGA]",
+			  "[MATCHER]",
+			  "[TOPOLOGY]",
+			  "[ARAM]",
+			  "[GRID]",
+			  "--version",
+			  "[MappingApplication]",
+			  "[GBARAM]",
+			  "[LOOP_CLOSURE]",
+			  "trajectory.txt",
 			  "summary.json",
 			  "Exit code: 0 done, 1 bad "
 			  "input, 2 bad command line, 130 interrupted"})
@@ -194,4 +211,35 @@ TEST(SlamAppCli, BinaryErrorsAreOneLineWithTheNameOnce)
 	r = gbaram_test::runProgram(bin, {"--foo", ini}, tmp.dir.string());
 	EXPECT_EQ(r.code, 2);
 	EXPECT_EQ(r.err, "gbaram-slam: error: unknown option --foo (see --help)\n");
+}
+
+// The config.ini a run saves replays it: `gbaram-slam DIR/config.ini` with
+// no DATASET and no option repeats the same scans (--max-scans), the same
+// input, the same --seed and --odometry, and the same values (one given
+// with more digits than the option dump prints, too).
+TEST(SlamAppCli, SavedConfigReplaysTheRun)
+{
+	const std::string bin = gbaram_test::programPath("apps/gbaram-slam");
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena << " (mrpt-common)";
+	TempDir tmp("slamcli");
+	const std::string ini = tmp.write(
+		"run.ini", std::string(kIni) + "[SSGA]\ninit_sigma_xy = 0.1234567891\n");
+	const std::string a = tmp.path("a"), b = tmp.path("b");
+	auto r = gbaram_test::runProgram(
+		bin,
+		{"--quiet", "--max-scans", "40", "--seed", "7", "--odometry", "on", "--out", a, ini, sena},
+		tmp.dir.string());
+	ASSERT_EQ(r.code, 0) << r.err;
+	r = gbaram_test::runProgram(bin, {"--quiet", "--out", b, a + "/config.ini"}, tmp.dir.string());
+	ASSERT_EQ(r.code, 0) << r.err;
+	const std::string ta = gbaram_test::readFile(a + "/trajectory.txt");
+	EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 40);
+	EXPECT_EQ(gbaram_test::readFile(b + "/trajectory.txt"), ta);
+	const mrpt::config::CConfigFile saved(a + "/config.ini");
+	EXPECT_EQ(saved.read_int("MappingApplication", "max_scans", -1), 40);
+	EXPECT_EQ(saved.read_int("GBARAM", "seed", -1), 7);
+	EXPECT_TRUE(saved.read_bool("GBARAM", "use_odometry", false));
+	EXPECT_EQ(saved.read_string("SSGA", "init_sigma_xy", ""), "0.1234567891");
+	EXPECT_EQ(saved.read_string("MappingApplication", "rawlog_file", ""), sena);
 }
