@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace gbaram_apps
 {
@@ -110,7 +111,14 @@ void SlamApp::configure()
 	}
 	out_dir_ = outputDir(args_.out_dir, "gbaram_out");
 	// Refused now rather than after the whole run.
-	if (!args_.out_rawlog.empty()) checkWritable(args_.out_rawlog, out_dir_);
+	if (!args_.out_rawlog.empty())
+	{
+		checkWritable(args_.out_rawlog, out_dir_);
+		std::error_code ec;
+		if (fs::equivalent(args_.out_rawlog, dataset_, ec))
+			throw std::runtime_error(
+				"cannot write '" + args_.out_rawlog + "': it is the input log");
+	}
 	builder_ = makeBuilder(params_);
 }
 

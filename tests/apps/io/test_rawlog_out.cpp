@@ -221,15 +221,20 @@ TEST(RawlogOut, UnwritablePathIsRefusedBeforeTheRun)
 		tmp.path("missing/poses.rawlog"),  // no such folder
 		"/proc/gbaram-test.rawlog",	 // a folder that takes no new file, even for root
 		tmp.dir.string()};	// a folder, not a file
+	// Nor the input itself (a copy of it here).
+	const std::string input = tmp.path("input.rawlog");
+	fs::copy_file(sena, input);
+	bad.push_back(input);
 	for (const auto& path : bad)
 	{
 		const std::string out = tmp.path("out");
-		const auto r = slam(tmp, {"--out", out, "--out-rawlog", path, sena});
+		const auto r = slam(tmp, {"--out", out, "--out-rawlog", path, input});
 		EXPECT_EQ(r.code, 1) << path << "\n" << r.err;
 		EXPECT_EQ(r.err.find("gbaram-slam: error: cannot write '" + path + "'"), 0u) << r.err;
 		EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 		EXPECT_FALSE(fs::exists(out)) << "the run started for " << path;
 	}
+	EXPECT_EQ(gbaram_test::readFile(input), gbaram_test::readFile(sena));
 }
 
 TEST(RawlogOut, ReadOnlyFolderIsRefusedBeforeTheRun)
