@@ -41,11 +41,13 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl nl
   src/io/TumTrajectory.cpp
   src/io/SceneExport.cpp
   src/io/MapExports.cpp
+  src/io/RawlogOut.cpp
 )
 gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/AppBase.cpp
   src/run/CliOptions.cpp
   src/run/GbaramConfig.cpp
+  src/run/IcpSlamConfig.cpp
   src/run/StopSignals.cpp
   src/run/Progress.cpp
   src/run/Percentile.cpp

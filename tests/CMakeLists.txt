@@ -32,9 +32,10 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
+    apps/io/test_rawlog_out.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
-    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
+    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
@@ -43,6 +44,8 @@ add_dependencies(test_slam_app_cli gbaram-slam)
 add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-eval gbaram-export
   scip-emulator gbaram-live-lag)
 add_dependencies(test_export_app gbaram-export)
+add_dependencies(test_rawlog_out gbaram-slam)
+add_dependencies(test_icp_slam_config gbaram-slam)
 if(GBARAM_BUILD_BENCH)
   add_dependencies(test_app_cli gbaram-bench)
 endif()

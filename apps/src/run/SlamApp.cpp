@@ -1,14 +1,18 @@
+#include <gbaram_apps/io/RawlogOut.h>
 #include <gbaram_apps/io/ScanSource.h>
 #include <gbaram_apps/run/CliOptions.h>
+#include <gbaram_apps/run/GbaramConfig.h>
 #include <gbaram_apps/run/Progress.h>
 #include <gbaram_apps/run/RunReport.h>
 #include <gbaram_apps/run/SlamApp.h>
 #include <gbaram_apps/run/StopSignals.h>
 #include <mrpt/system/datetime.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace gbaram_apps
 {
@@ -16,6 +20,12 @@ namespace fs = std::filesystem;
 
 namespace
 {
+std::string lowerCase(std::string s)
+{
+	for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return s;
+}
+
 AppHelp slamHelp()
 {
 	AppHelp h;
@@ -23,10 +33,15 @@ AppHelp slamHelp()
 	h.description =
 		"Odometry-free laser SLAM with a steady-state genetic algorithm (SSGA) on an\n"
 		"MRPT occupancy grid, and a topological map of places (Genetic Bayesian ARAM).";
-	h.footer = R"(CONFIG.ini sections: [MappingApplication] (as icp-slam: rawlog_file,
-rawlog_offset, max_scans, logOutput_dir, insertionLinDistance,
-insertionAngDistance), [GBARAM] [GRID] [SSGA] [MATCHER] [LOOP_CLOSURE]
-[TOPOLOGY] [ARAM]. See config/gbaram-slam.ini (defaults, every key
+	h.footer = R"(CONFIG.ini sections: [MappingApplication] (rawlog_file, rawlog_offset,
+max_scans, logOutput_dir, insertionLinDistance, insertionAngDistance, and
+icp-slam's occupancyGrid_count, SAVE_3D_SCENE, matchAgainstTheGrid),
+[MappingApplication_occupancyGrid_00_creationOpts] (resolution),
+[MappingApplication_occupancyGrid_00_insertOpts] (maxDistanceInsertion,
+maxOccupancyUpdateCertainty), [GBARAM] [GRID] [SSGA] [MATCHER]
+[LOOP_CLOSURE] [TOPOLOGY] [ARAM]. An icp-slam INI runs as it is: the keys
+that have no meaning here ([ICP], display and logging keys, other maps)
+are named in one warning. See config/gbaram-slam.ini (defaults, every key
 commented), config/gbaram-slam-loops.ini (with loop closure) and
 config/paper.ini. An unknown key is warned about and ignored.
 
@@ -58,6 +73,10 @@ void SlamApp::addOptions(CLI::App& cli)
 		"use the log's odometry as motion prior (default: [GBARAM]\n"
 		"use_odometry, off)");
 	addUnsignedOption(cli, "--max-scans", a.max_scans, "stop after N scans");
+	addTextOption(
+		cli, "--out-rawlog", a.out_rawlog, "FILE",
+		"also write the input back as an MRPT rawlog, each scan with\n"
+		"its pose (CObservationRobotPose, label GBARAM)");
 	addLogOptions(cli, a.quiet, &a.verbose, "no progress line, no option dump (warnings only)");
 }
 
@@ -92,6 +111,15 @@ void SlamApp::configure()
 		}
 	}
 	out_dir_ = outputDir(args_.out_dir, "gbaram_out");
+	// Refused now rather than after the whole run.
+	if (!args_.out_rawlog.empty())
+	{
+		checkWritable(args_.out_rawlog, out_dir_);
+		std::error_code ec;
+		if (fs::equivalent(args_.out_rawlog, dataset_, ec))
+			throw std::runtime_error(
+				"cannot write '" + args_.out_rawlog + "': it is the input log");
+	}
 	builder_ = makeBuilder(params_);
 }
 
@@ -123,10 +151,31 @@ std::string SlamApp::usedConfig() const
 {
 	mrpt::config::CConfigFileMemory used;
 	params_.saveToConfigFile(used);
-	used.write("MappingApplication", "rawlog_file", dataset_);
-	used.write("MappingApplication", "rawlog_offset", static_cast<uint64_t>(rawlog_offset_));
-	used.write("MappingApplication", "logOutput_dir", out_dir_);
-	return used.getContent();
+	const std::string app = "MappingApplication";
+	// Everything needed to replay the run with `gbaram-slam DIR/config.ini`:
+	// the input (absolute), the offset, --max-scans and, in [GBARAM], --seed
+	// and --odometry.
+	used.write(app, "rawlog_file", fs::absolute(dataset_).string());
+	used.write(app, "rawlog_offset", static_cast<uint64_t>(rawlog_offset_));
+	used.write(app, "max_scans", static_cast<uint64_t>(max_scans_));
+	used.write(app, "logOutput_dir", out_dir_);
+	// A value is written as it was given (the dump prints 6 decimals), so
+	// that the replay reads exactly the same number.
+	IniValues given;
+	for (const auto& sec : mrpt_gbaram::TGBARAMParams::sectionNames())
+	{
+		std::vector<std::string> keys;
+		ini_.getAllKeys(sec, keys);
+		for (const auto& k : keys)
+		{
+			const std::string text = ini_.read_string(sec, k, "");
+			if (!text.empty() && text.rfind("//", 0) != 0) given[{sec, lowerCase(k)}] = text;
+		}
+	}
+	for (const auto& v : icp_values_) given[{v.section, lowerCase(v.key)}] = v.text;
+	if (args_.overrides.seed) given.erase({"GBARAM", "seed"});
+	if (args_.overrides.odometry) given.erase({"GBARAM", "use_odometry"});
+	return replaceIniValues(used.getContent(), given);
 }
 
 int SlamApp::run()
@@ -152,6 +201,13 @@ int SlamApp::run()
 	if (s.scans == 0) throw std::runtime_error(dataset_ + ": no laser scans to process");
 
 	written_ = writeMapFolder(out_dir_, *builder_, s, usedConfig());
+	if (!args_.out_rawlog.empty())
+	{
+		const EstimatedPoses poses{builder_->trajectory(), builder_->scanCovariances()};
+		writeRawlogWithPoses(
+			args_.out_rawlog, dataset_, builder_->sensorLabel(), rawlog_offset_, poses);
+		written_.push_back(args_.out_rawlog);
+	}
 	printSummary(slamSummaryText(name(), s, builder_->currentPose(), out_dir_));
 	return s.interrupted ? kExitInterrupted : kExitOk;
 }
