@@ -10,6 +10,8 @@ set(GBARAM_APPS_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Command lines on CLI11, JSON files on nlohmann-json (both header-only).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+# gzip in memory (writeGzAtomically) and PNG CRCs (PngCheck).
+find_package(ZLIB REQUIRED)
 
 function(gbaram_app_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -18,7 +20,8 @@ function(gbaram_app_library name)
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
 endfunction()
 
-gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::nlohmann_json SOURCES
+gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::nlohmann_json ZLIB::ZLIB
+  SOURCES
   src/io/ScanSource.cpp
   src/io/CarmenLogReader.cpp
   src/io/carmen/LineReader.cpp
@@ -30,6 +33,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::
   src/io/RelationsFile.cpp
   src/io/TrajectoryFile.cpp
   src/io/AtomicFile.cpp
+  src/io/PngCheck.cpp
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp
   src/io/JsonText.cpp

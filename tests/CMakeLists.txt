@@ -31,14 +31,16 @@ foreach(t
     eval/test_evaluation.cpp eval/test_relations.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
+    apps/io/test_atomic_file.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
-    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
+    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_full_disk.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
 # The command-line tests run the real programs.
 add_dependencies(test_slam_app_cli gbaram-slam)
+add_dependencies(test_full_disk gbaram-slam)
 add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-eval scip-emulator
   gbaram-live-lag)
 if(GBARAM_BUILD_BENCH)
@@ -52,8 +54,11 @@ add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
 target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/live)
 target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_live
   PRIVATE gbaram_warnings)
-foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp)
+foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp
+    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp)
   gbaram_add_test(${t} gbaram_live_test_support 300)
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)
+add_dependencies(test_live_link_drop gbaram-slam-live)
+add_dependencies(test_rawlog_recorder gbaram-slam-live)

@@ -4,6 +4,7 @@ add_library(gbaram_scip STATIC
   src/ScipDevice.cpp
   src/ScipResponder.cpp
   src/ScipEmulator.cpp
+  src/ScipFaults.cpp
   src/ScanFeed.cpp
   src/EmulatorApp.cpp
 )

@@ -4,6 +4,7 @@
 #include <gbaram_apps/bench/BenchPlots.h>
 #include <gbaram_apps/bench/BenchProcess.h>
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/OutputFolder.h>
 #include <gbaram_apps/io/RelationsFile.h>
 #include <gbaram_apps/run/StopSignals.h>
 #include <mrpt/system/datetime.h>
@@ -244,7 +245,7 @@ void BenchApp::runLog(const BenchLog& log)
 
 int BenchApp::run()
 {
-	fs::create_directories(args_.out_dir);
+	checkOutputFolder(args_.out_dir);
 	std::optional<StopSignals> stopSignals(std::in_place);
 	try
 	{

@@ -1,12 +1,14 @@
 /* gbaram_apps — the hybrid map folder. See HybridMap.h for the layout. */
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/io/PngCheck.h>
 #include <gbaram_apps/io/TrajectoryFile.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/MapImage.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -97,8 +99,17 @@ mrpt::img::CImage hybridImage(
 void saveImageAtomically(const std::string& path, const mrpt::img::CImage& img)
 {
 	// The temporary name keeps the extension, so saveToFile picks the format.
+	// CImage::saveToFile does not see every failed write (a full disk):
+	// the file is read back and checked before the rename.
 	writeAtomically(path, [&](const std::string& tmp) {
 		if (!img.saveToFile(tmp)) throw std::runtime_error("image write failed");
+		std::string ext = fs::path(tmp).extension().string();
+		for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+		std::error_code ec;
+		if (ext == ".png")
+			requireCompletePng(tmp);
+		else if (fs::file_size(tmp, ec) == 0 || ec)
+			throw std::runtime_error("empty image file written");
 	});
 }
 

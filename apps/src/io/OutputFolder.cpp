@@ -5,9 +5,15 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/eval/MapImage.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 namespace gbaram_apps
 {
@@ -31,21 +37,35 @@ std::vector<std::string> writeMapFolder(
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
 	writeGzAtomically(path("map.simplemap"), sm);
-	writeAtomically(path("grid.png"), [&](const std::string& tmp) {
-		if (!mrpt_gbaram::gridImage(grid).saveToFile(tmp + ".png"))
-			throw std::runtime_error("image write failed");
-		fs::rename(tmp + ".png", tmp);
-	});
-	writeAtomically(path("trajectory.png"), [&](const std::string& tmp) {
-		auto img = mrpt_gbaram::gridImage(grid);
-		mrpt_gbaram::drawTrajectory(
-			img, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
-		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
-		fs::rename(tmp + ".png", tmp);
-	});
+	saveImageAtomically(path("grid.png"), mrpt_gbaram::gridImage(grid));
+	auto trajImg = mrpt_gbaram::gridImage(grid);
+	mrpt_gbaram::drawTrajectory(
+		trajImg, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
+	saveImageAtomically(path("trajectory.png"), trajImg);
 	writeTextAtomically(path("config.ini"), configText);
 	writeTextAtomically(path("summary.json"), summary.toJson());
 	return written;
+}
+
+void checkOutputFolder(const std::string& dir)
+{
+	namespace fs = std::filesystem;
+	const std::string where = dir.empty() ? "." : dir;
+	const std::string what = "output folder '" + where + "': ";
+	std::error_code ec;
+	fs::create_directories(where, ec);
+	if (ec) throw std::runtime_error(what + "cannot create it: " + ec.message());
+	if (!fs::is_directory(where, ec))
+		throw std::runtime_error(what + "cannot create it: not a folder");
+	const std::string probe =
+		(fs::path(where) / (".tmp." + std::to_string(::getpid()) + ".write-check")).string();
+	const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+	if (fd < 0) throw std::runtime_error(what + "cannot write in it: " + std::strerror(errno));
+	int err = 0;
+	if (::write(fd, "x", 1) != 1) err = errno ? errno : EIO;
+	if (::close(fd) != 0 && !err) err = errno;
+	::unlink(probe.c_str());
+	if (err) throw std::runtime_error(what + "cannot write in it: " + std::strerror(err));
 }
 
 }  // namespace gbaram_apps

@@ -189,17 +189,11 @@ struct LidarSensor::State
 				ls.scan = scan;
 				ls.received = steady::now();
 				ls.seq = seq++;
-				if (recorder)
+				if (recorder && !recorder->append(*scan))
 				{
-					try
-					{
-						recorder->append(*scan);
-					}
-					catch (const std::exception& e)
-					{
-						std::lock_guard<std::mutex> lk(mtx);
-						rec_error = e.what();
-					}
+					// Recording stopped (disk full...): said once, mapping goes on.
+					std::lock_guard<std::mutex> lk(mtx);
+					if (rec_error.empty()) rec_error = recorder->error();
 				}
 				queue->push(std::move(ls));
 				last_scan_ns = steady::now().time_since_epoch().count();

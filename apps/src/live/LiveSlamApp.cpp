@@ -119,6 +119,7 @@ struct LiveSlamApp::Session
 	std::size_t statusScans = 0;  //!< scans processed at the last status line
 	const bool tty = ::isatty(STDERR_FILENO);
 	bool stoppedBySignal = false;
+	bool recordingStopped = false;	//!< session.rawlog's write failed (reported)
 	double tFirst = 0, tLast = 0;  //!< stamps of the first and last scan
 	std::vector<double> scanMs;	 //!< SLAM time per scan
 };
@@ -138,14 +139,7 @@ LidarSensorOptions sensorOptions(const TLiveOptions& o)
 int LiveSlamApp::run()
 {
 	start_ = steady::now();
-	try
-	{
-		fs::create_directories(out_dir_);
-	}
-	catch (const std::exception& e)
-	{
-		throw std::runtime_error("cannot create output folder '" + out_dir_ + "': " + e.what());
-	}
+	checkOutputFolder(out_dir_);  // before the sensor starts
 	Session ss(*this, sensorOptions(opts_));
 	live_ = LiveStats();
 	live_.driver = ss.sensor.describe();
@@ -234,8 +228,11 @@ void LiveSlamApp::mapUntilStopped(Session& ss)
 		if (auto s = ss.queue->pop(std::chrono::milliseconds(20))) processScan(ss, *s);
 		received_ = ss.sensor.stats().scans;
 		for (const auto& m : ss.sensor.takeMessages()) event(m, true);
-		if (const auto err = ss.sensor.recordingError(); !err.empty())
-			throw std::runtime_error("session.rawlog: " + err);
+		if (const auto err = ss.sensor.recordingError(); !err.empty() && !ss.recordingStopped)
+		{
+			ss.recordingStopped = true;	 // one warning; the rawlog ends at its last whole entry
+			event("recording stopped: " + err + "; mapping goes on", true);
+		}
 		periodicWork(ss);
 	}
 	if (ss.tty && !args_.quiet) std::fprintf(stderr, "\n");

@@ -28,36 +28,53 @@ RawlogRecorder::~RawlogRecorder()
 	}
 }
 
-void RawlogRecorder::append(const mrpt::serialization::CSerializable& obj)
+std::string RawlogRecorder::error() const
 {
+	return stopped_ ? error_ : std::string();
+}
+
+void RawlogRecorder::fail(const std::string& what, int err)
+{
+	// Drop the partial entry: the file ends with its last complete one.
+	// (Shrinking a file needs no free space.)
+	if (::ftruncate(fd_, static_cast<off_t>(good_bytes_)) == 0) ::fdatasync(fd_);
+	error_ = path_ + ": " + what + " after " + std::to_string(count_.load()) +
+		" entries: " + std::strerror(err);
+	stopped_ = true;
+}
+
+bool RawlogRecorder::append(const mrpt::serialization::CSerializable& obj)
+{
+	if (stopped_) return false;
 	mrpt::io::CMemoryStream buf;
 	auto ar = mrpt::serialization::archiveFrom(buf);
 	ar << obj;
 	const auto* p = static_cast<const char*>(buf.getRawBufferData());
-	std::size_t left = static_cast<std::size_t>(buf.getTotalBytesCount());
+	const std::size_t size = static_cast<std::size_t>(buf.getTotalBytesCount());
+	std::size_t left = size;
 	while (left > 0)
 	{
 		const ssize_t n = ::write(fd_, p, left);
-		if (n < 0)
+		if (n < 0 && errno == EINTR) continue;
+		if (n <= 0)
 		{
-			if (errno == EINTR) continue;
-			throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+			fail("write failed", n < 0 ? errno : EIO);
+			return false;
 		}
 		p += n;
 		left -= static_cast<std::size_t>(n);
 	}
+	good_bytes_ += static_cast<long long>(size);
 	count_++;
 	const auto now = std::chrono::steady_clock::now();
-	if (std::chrono::duration<double>(now - last_sync_).count() >= sync_period_s_)
-	{
-		::fdatasync(fd_);
-		last_sync_ = now;
-	}
+	if (std::chrono::duration<double>(now - last_sync_).count() >= sync_period_s_) sync();
+	return !stopped_;
 }
 
 void RawlogRecorder::sync()
 {
-	::fdatasync(fd_);
+	if (stopped_) return;
+	if (::fdatasync(fd_) != 0 && errno != EINVAL) fail("fdatasync failed", errno);
 	last_sync_ = std::chrono::steady_clock::now();
 }
 

@@ -1,4 +1,5 @@
 /* gbaram_apps — gbaram-plan. See PlanApp.h. */
+#include <gbaram_apps/io/OutputFolder.h>
 #include <gbaram_apps/plan/PlanApp.h>
 #include <gbaram_apps/run/CliOptions.h>
 #include <mrpt_gbaram/eval/MapImage.h>
@@ -197,6 +198,10 @@ int PlanApp::run()
 	message_.clear();
 	image_file_.clear();
 	route_ = mrpt_gbaram::PlanResult();
+	const std::string image = args_.out_file.empty()
+		? (fs::path(args_.map_dir) / "route.png").string()
+		: args_.out_file;
+	checkOutputFolder(fs::path(image).parent_path().string());	// before any work
 	if (!resolve(args_.from_xy, args_.from_place, from_) ||
 		!resolve(args_.to_xy, args_.to_place, to_))
 	{
@@ -228,8 +233,7 @@ int PlanApp::run()
 	out_ << " (" << route_.places.size() << " places, " << route_.places.size() - 1 << " links)\n";
 	out_ << fmt1("length: %.3f m\n", route_.length);
 
-	image_file_ = args_.out_file.empty() ? (fs::path(args_.map_dir) / "route.png").string()
-										 : args_.out_file;
+	image_file_ = image;
 	saveImageAtomically(image_file_, routeImage(map_, route_, from_, to_));
 	out_ << "picture: " << image_file_ << "\n";
 	return 0;

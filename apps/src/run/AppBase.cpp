@@ -150,6 +150,7 @@ AppBase::~AppBase() = default;
 
 bool AppBase::initialize(int argc, const char* const* argv)
 {
+	ignoreBrokenPipe();	 // before any socket, pipe or thread (StopSignals.h)
 	command_line_.assign(argv, argv + argc);
 	CLI::App cli(help_.description, name_);
 	cli.formatter(std::make_shared<HelpFormatter>(help_.synopsis));

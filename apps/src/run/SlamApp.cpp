@@ -132,6 +132,7 @@ int SlamApp::run()
 {
 	auto source = openScanSource(dataset_, params_.builder.sensor_label);
 	MRPT_LOG_INFO_STREAM("Input: " << source->describe());
+	checkOutputFolder(out_dir_);  // before the first scan, not after the run
 	if (!args_.quiet) builder_->logOptions();
 
 	const auto start = std::chrono::steady_clock::now();

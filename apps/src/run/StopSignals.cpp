@@ -3,6 +3,8 @@
 #include <atomic>
 #include <csignal>
 
+#include <signal.h>
+
 namespace gbaram_apps
 {
 namespace
@@ -13,6 +15,14 @@ extern "C" void onStopSignal(int)
 	g_stop = true;
 }
 }  // namespace
+
+void ignoreBrokenPipe()
+{
+	struct sigaction sa = {};
+	sa.sa_handler = SIG_IGN;
+	sigemptyset(&sa.sa_mask);
+	::sigaction(SIGPIPE, &sa, nullptr);
+}
 
 StopSignals::StopSignals()
 {

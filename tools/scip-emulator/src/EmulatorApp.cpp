@@ -34,7 +34,10 @@ gbaram_apps::AppHelp emulatorHelp()
 		"A Hokuyo laser speaking SCIP 2.0 over TCP on 127.0.0.1 (never on other\n"
 		"addresses), for MRPT's CHokuyoURG (IP_DIR = 127.0.0.1, PORT_DIR = the port).";
 	h.footer = R"(Faults (--fault T:KIND:V, repeatable): disconnect:SECONDS (connections
-are refused), stall:SECONDS, garbage:BYTES, checksum:SCANS, short:SCANS.
+are refused), stall:SECONDS, garbage:BYTES, checksum:SCANS, short:SCANS,
+cut:SECONDS (the next scan stops halfway, the connection is reset, then
+refused for SECONDS), hangup:COMMANDS (the connection is closed; each of
+the next COMMANDS commands is read and answered with a reset).
 Exit code: 0 done (also when stopped by Ctrl-C or SIGTERM), 1 bad input,
 2 bad command line.)";
 	return h;
@@ -79,6 +82,21 @@ void EmulatorApp::addOptions(CLI::App& cli)
 		cli, "--rate", opts_.rate_hz, "HZ", "scans per second (default: the device's, 40)",
 		[](const std::string& v) { return parseNonNegativeArg(v, "--rate"); });
 	cli.add_flag("--loop", opts_.loop, "start again at the end (default: stop sending)");
+	addParsedOption(
+		cli, "--at-end", opts_.at_end, "MODE",
+		"at the end (no --loop): idle (default: stop sending, then exit),\n"
+		"close or reset (close every connection once it streams, with FIN\n"
+		"or RST, until Ctrl-C or --duration)",
+		[](const std::string& v) {
+		try
+		{
+			return parseAtEnd(v);
+		}
+		catch (const std::invalid_argument& e)
+		{
+			throw std::invalid_argument(std::string("--at-end: ") + e.what());
+		}
+		});
 	cli.add_flag_callback(
 		"--keep-running", [this] { opts_.pause_while_down = false; },
 		"scans keep running while the link is down (default: they pause,\n"
@@ -148,13 +166,14 @@ int EmulatorApp::run()
 			std::fflush(stdout);
 		}
 		if (duration_s_ > 0 && t >= duration_s_) break;
-		if (emu.stats().finished) break;
+		if (emu.stats().finished && opts_.at_end == AtEnd::Idle) break;
 	}
 	emu.stop();
 	const auto st = emu.stats();
 	std::printf(
-		"scip-emulator: sent %zu scans over %zu connections (%zu commands, %zu faults)\n",
-		st.scans_sent, st.connections, st.commands, st.faults_injected);
+		"scip-emulator: sent %zu scans over %zu connections (%zu commands, %zu faults, %zu "
+		"resets)\n",
+		st.scans_sent, st.connections, st.commands, st.faults_injected, st.resets);
 	return 0;
 }
 

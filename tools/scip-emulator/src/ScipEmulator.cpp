@@ -16,28 +16,6 @@ namespace gbaram_scip
 {
 using clock_type = std::chrono::steady_clock;
 
-const char* faultName(Fault f)
-{
-	switch (f)
-	{
-		case Fault::Disconnect: return "disconnect";
-		case Fault::Stall: return "stall";
-		case Fault::Garbage: return "garbage";
-		case Fault::ChecksumError: return "checksum";
-		case Fault::ShortScan: return "short";
-	}
-	return "?";
-}
-
-Fault parseFault(const std::string& name)
-{
-	for (Fault f :
-		 {Fault::Disconnect, Fault::Stall, Fault::Garbage, Fault::ChecksumError, Fault::ShortScan})
-		if (name == faultName(f)) return f;
-	throw std::invalid_argument(
-		"unknown fault '" + name + "' (disconnect, stall, garbage, checksum, short)");
-}
-
 ScipEmulator::ScipEmulator(EmulatorOptions opts, std::vector<std::vector<uint32_t>> scans)
 	: opts_(std::move(opts)),
 	  scans_(std::move(scans)),
@@ -110,27 +88,6 @@ void ScipEmulator::stop()
 	listen_fd_ = -1;
 }
 
-void ScipEmulator::inject(Fault f, double value)
-{
-	std::lock_guard<std::mutex> lk(mtx_);
-	stats_.faults_injected++;
-	const auto until = clock_type::now() +
-		std::chrono::duration_cast<clock_type::duration>(
-						   std::chrono::duration<double>(std::max(0.0, value)));
-	const std::size_t n = static_cast<std::size_t>(std::max(0.0, std::round(value)));
-	switch (f)
-	{
-		case Fault::Disconnect:
-			kick_ = true;
-			down_until_ = until;
-			break;
-		case Fault::Stall: stall_until_ = until; break;
-		case Fault::Garbage: garbage_ += n; break;
-		case Fault::ChecksumError: bad_sum_ += n; break;
-		case Fault::ShortScan: short_ += n; break;
-	}
-}
-
 EmulatorStats ScipEmulator::stats() const
 {
 	std::lock_guard<std::mutex> lk(mtx_);
@@ -179,7 +136,14 @@ void ScipEmulator::serve()
 			std::lock_guard<std::mutex> lk(mtx_);
 			stats_.connections++;
 		}
+		reset_ = false;
 		session(fd);
+		if (reset_)
+		{
+			resetOnClose(fd);
+			std::lock_guard<std::mutex> lk(mtx_);
+			stats_.resets++;
+		}
 		{
 			// A disconnect: stop listening before the client sees the close.
 			std::lock_guard<std::mutex> lk(mtx_);
@@ -209,48 +173,15 @@ bool ScipEmulator::sendAll(int fd, const std::string& bytes)
 	return true;
 }
 
-std::string ScipEmulator::scanBytes(ScipResponder& r, const ScipScan& s)
+bool ScipEmulator::takeCut()
 {
-	std::string msg = r.nextScanMessage(s);
-	if (msg.empty()) return msg;
 	std::lock_guard<std::mutex> lk(mtx_);
-	// Line starts: echo, status, timestamp, data...
-	auto nthLf = [&](int n) {
-		std::size_t pos = std::string::npos;
-		for (int i = 0; i < n; i++) pos = msg.find('\n', pos + 1);
-		return pos;
-	};
-	if (bad_sum_ > 0)
-	{
-		bad_sum_--;
-		// Corrupt the first data byte of the first data line (a bit error on
-		// the wire): the line's checksum no longer matches.
-		const std::size_t p = nthLf(3) + 1;
-		if (p < msg.size()) msg[p] = static_cast<char>((((msg[p] - 0x30) + 1) & 0x3F) + 0x30);
-	}
-	if (short_ > 0)
-	{
-		short_--;
-		// Drop the last data line (the one before the final empty line).
-		const std::size_t endData = msg.size() - 1;	 // the final LF
-		const std::size_t prev = msg.rfind('\n', endData - 1);
-		const std::size_t lineStart = msg.rfind('\n', prev - 1) + 1;
-		if (lineStart > nthLf(3)) msg.erase(lineStart, endData - lineStart);
-	}
-	if (garbage_ > 0)
-	{
-		std::string g;
-		for (; garbage_ > 0; garbage_--)
-		{
-			rng_ = rng_ * 6364136223846793005ULL + 1442695040888963407ULL;
-			const unsigned v = static_cast<unsigned>(rng_ >> 33) % 97u;
-			g += v < 5 ? '\n' : static_cast<char>(0x21 + v % 94);
-		}
-		// Line noise inside the scan: after the first data line.
-		const std::size_t p = nthLf(4) + 1;
-		msg.insert(std::min(p, msg.size() - 1), g);
-	}
-	return msg;
+	if (!cut_) return false;
+	cut_ = false;
+	down_until_ = clock_type::now() +
+		std::chrono::duration_cast<clock_type::duration>(
+					  std::chrono::duration<double>(cut_down_s_));
+	return true;
 }
 
 ScipScan ScipEmulator::currentScan()
@@ -306,6 +237,15 @@ bool ScipEmulator::serveCommands(int fd, ScipResponder& r, std::string& in, int 
 			stats_.commands++;
 			if (stats_.command_log.size() < 10000) stats_.command_log.push_back(cmd);
 		}
+		{
+			std::lock_guard<std::mutex> lk(mtx_);
+			if (hangup_ > 0)
+			{
+				hangup_--;	// Hangup: read, never answered, reset
+				reset_ = true;
+				return false;
+			}
+		}
 		if (!sendAll(fd, r.handle(cmd, currentScan()))) return false;
 	}
 	return true;
@@ -323,7 +263,8 @@ bool ScipEmulator::sendNextScan(int fd, ScipResponder& r, clock_type::time_point
 			else
 			{
 				stats_.finished = true;
-				return true;
+				reset_ = opts_.at_end == AtEnd::Reset;
+				return opts_.at_end == AtEnd::Idle;
 			}
 		}
 		idx = next_;
@@ -334,6 +275,12 @@ bool ScipEmulator::sendNextScan(int fd, ScipResponder& r, clock_type::time_point
 		std::chrono::duration_cast<std::chrono::milliseconds>(stampAt - t0_).count());
 	const std::string msg = scanBytes(r, s);
 	if (msg.empty()) return true;
+	if (takeCut())
+	{
+		sendAll(fd, msg.substr(0, msg.size() / 2));	 // Cut: half a scan, then RST
+		reset_ = true;
+		return false;
+	}
 	if (!sendAll(fd, msg)) return false;
 	const double sentAt =
 		std::chrono::duration<double>(clock_type::now().time_since_epoch()).count();

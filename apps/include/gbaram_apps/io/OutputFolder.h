@@ -22,4 +22,11 @@ std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
 	const RunSummary& summary, const std::string& configText);
 
+/** Checks, before any work, that the apps can write into `dir` ("" = the
+ * current folder): creates it if needed, then creates, writes one byte to
+ * and removes a probe file in it. Throws std::runtime_error, one line:
+ * "output folder '<dir>': cannot create it: <why>" or "output folder
+ * '<dir>': cannot write in it: <why>" (read-only, not a folder, full). */
+void checkOutputFolder(const std::string& dir);
+
 }  // namespace gbaram_apps

@@ -69,7 +69,8 @@ class LidarSensor
 	LidarSensorStats stats() const;
 	/** "CHokuyoURG at 127.0.0.1:10940" / "CHokuyoURG on /dev/ttyACM0". */
 	const std::string& describe() const;
-	/** Error that ended recording (disk full...), empty if none. */
+	/** Error that ended recording (disk full...: RawlogRecorder::error()),
+	 * empty if none. Scans are still queued after it. */
 	std::string recordingError() const;
 
 	struct State;

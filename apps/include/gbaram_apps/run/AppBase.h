@@ -88,10 +88,11 @@ class AppBase : public mrpt::system::COutputLogger
 	AppBase(const AppBase&) = delete;
 	AppBase& operator=(const AppBase&) = delete;
 
-	/** Parses the command line and calls configure(). Returns false when
-	 * there is nothing to run (--help, --version: printed). Throws
-	 * UsageError on a bad command line, std::runtime_error (one line,
-	 * naming the file and key) on bad input. */
+	/** Ignores SIGPIPE (ignoreBrokenPipe), parses the command line and
+	 * calls configure(). Returns false when there is nothing to run
+	 * (--help, --version: printed). Throws UsageError on a bad command
+	 * line, std::runtime_error (one line, naming the file and key) on bad
+	 * input. */
 	bool initialize(int argc, const char* const* argv);
 	/** Does the work; returns the exit code. */
 	virtual int run() = 0;

@@ -22,12 +22,35 @@ enum class Fault
 	Stall,	//!< send nothing (and answer nothing) for `seconds`
 	Garbage,  //!< `count` random bytes (some LFs) inside the next scan, after its first data line
 	ChecksumError,	//!< next `count` scans: one data line has a wrong checksum
-	ShortScan  //!< next `count` scans: the last data line is missing
+	ShortScan,	//!< next `count` scans: the last data line is missing
+	/** The next scan stops halfway and the connection is reset (RST, the
+	 * client's next write fails with EPIPE); connections are then refused
+	 * for `seconds` (0: at once accepted again). */
+	Cut,
+	/** Close the connection now; on the reconnections, each of the next
+	 * `count` commands is read and answered by resetting the connection
+	 * (RST), so the client's next write hits a closed socket. */
+	Hangup
 };
 const char* faultName(Fault f);
-/** "disconnect" | "stall" | "garbage" | "checksum" | "short"; throws
- * std::invalid_argument on anything else. */
+/** "disconnect" | "stall" | "garbage" | "checksum" | "short" | "cut" |
+ * "hangup"; throws std::invalid_argument on anything else. */
 Fault parseFault(const std::string& name);
+
+/** What the emulator does when its list ends (loop off). */
+enum class AtEnd
+{
+	Idle,  //!< keep the connection, send nothing more
+	Close,	//!< close the connection (FIN), and every later one once it streams
+	Reset  //!< the same with a reset (RST): the client's next write fails
+};
+const char* atEndName(AtEnd a);
+/** "idle" | "close" | "reset"; throws std::invalid_argument otherwise. */
+AtEnd parseAtEnd(const std::string& name);
+
+/** Makes close(fd) reset the connection (SO_LINGER 0: RST) instead of
+ * closing it in order (FIN). */
+void resetOnClose(int fd);
 
 struct EmulatorOptions
 {
@@ -38,6 +61,7 @@ struct EmulatorOptions
 	 * robot's safety stop) — false: it keeps running and those scans are
 	 * lost, as a robot that keeps driving. */
 	bool pause_while_down = true;
+	AtEnd at_end = AtEnd::Idle;	 //!< at the end of the list (loop off)
 	uint32_t seed = 1;	//!< garbage bytes
 	ScipDeviceInfo device;
 };
@@ -46,6 +70,7 @@ struct EmulatorStats
 {
 	std::size_t connections = 0, scans_sent = 0, commands = 0;
 	std::size_t faults_injected = 0;
+	std::size_t resets = 0;	 //!< connections closed with a reset (Cut, Hangup, AtEnd::Reset)
 	bool finished = false;	//!< the list was sent to its end (loop off)
 	std::vector<std::string> command_log;  //!< every command line received
 	/** Steady-clock time (seconds since the clock's epoch) at which each
@@ -68,7 +93,7 @@ class ScipEmulator
 	void stop();
 	uint16_t port() const { return port_; }
 
-	/** Faults: `value` is seconds (Disconnect, Stall) or a count. */
+	/** Faults: `value` is seconds (Disconnect, Stall, Cut) or a count. */
 	void inject(Fault f, double value);
 
 	EmulatorStats stats() const;
@@ -87,7 +112,9 @@ class ScipEmulator
 	};
 
 	void serve();
-	/** One client, until it closes, a send fails, a Disconnect or stop(). */
+	/** One client, until it closes, a send fails, a Disconnect, Cut,
+	 * Hangup, the end of the list (AtEnd) or stop(). Sets reset_ when the
+	 * connection must be closed with a reset. */
 	void session(int fd);
 	Link linkState(time_point now);
 	/** pause_while_down off: skips the scans of the list that went by while
@@ -102,6 +129,9 @@ class ScipEmulator
 	 * when the send failed. */
 	bool sendNextScan(int fd, ScipResponder& r, time_point stampAt);
 	bool sendAll(int fd, const std::string& bytes);
+	/** True once after a Cut was injected (then the link goes down for its
+	 * seconds). */
+	bool takeCut();
 	std::string scanBytes(ScipResponder& r, const ScipScan& s);
 
 	EmulatorOptions opts_;
@@ -114,8 +144,10 @@ class ScipEmulator
 	EmulatorStats stats_;
 	std::size_t next_ = 0;
 	std::chrono::steady_clock::time_point t0_, down_until_, stall_until_, down_since_;
-	std::size_t garbage_ = 0, bad_sum_ = 0, short_ = 0;
-	bool kick_ = false;
+	std::size_t garbage_ = 0, bad_sum_ = 0, short_ = 0, hangup_ = 0;
+	bool kick_ = false, cut_ = false;
+	double cut_down_s_ = 0;
+	bool reset_ = false;  //!< server thread only: close the session's socket with RST
 	uint64_t rng_;
 };
 
