@@ -107,6 +107,7 @@ gbaram_app_library(gbaram_live DEPS gbaram_run mrpt::hwdrivers mrpt::gui Threads
   src/live/LiveSlamApp.cpp
   src/live/LiveAppArgs.cpp
   src/live/LinkWatchdog.cpp
+  src/live/DriverSocketWrites.cpp
 )
 
 add_executable(gbaram-slam-live gbaram-slam-live/main.cpp)

@@ -1,3 +1,4 @@
+#include <gbaram_apps/live/DriverSocketWrites.h>
 #include <gbaram_apps/live/LidarSensor.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/hwdrivers/CGenericSensor.h>
@@ -6,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -137,6 +139,18 @@ struct LidarSensor::State
 						  std::chrono::duration<double>(backoff));
 			backoff = std::min(opts.backoff_max_s, backoff * 2);
 		};
+		// A write to a closed link must not kill or hang this thread
+		// (DriverSocketWrites.h); it is a link loss: re-create the driver.
+		guardDriverWrites(true);
+		std::size_t brokenSeen = brokenLinkWrites();
+		auto linkClosedWhileWriting = [&] {
+			if (brokenLinkWrites() == brokenSeen) return false;
+			brokenSeen = brokenLinkWrites();
+			retryLater(
+				"the link to " + where + " closed while the driver was writing (" +
+				std::strerror(lastBrokenLinkErrno()) + "): reconnecting");
+			return true;
+		};
 		while (!stop)
 		{
 			if (!drv)
@@ -159,9 +173,11 @@ struct LidarSensor::State
 						std::lock_guard<std::mutex> lk(mtx);
 						stats.start_failures++;
 					}
-					retryLater("cannot start " + where + ": " + mrptErrorLine(e.what()));
+					if (!linkClosedWhileWriting())
+						retryLater("cannot start " + where + ": " + mrptErrorLine(e.what()));
 					continue;
 				}
+				if (linkClosedWhileWriting()) continue;
 				quietSince = steady::now();
 			}
 			try
@@ -170,7 +186,8 @@ struct LidarSensor::State
 			}
 			catch (const std::exception& e)
 			{
-				retryLater(where + " failed: " + mrptErrorLine(e.what()));
+				if (!linkClosedWhileWriting())
+					retryLater(where + " failed: " + mrptErrorLine(e.what()));
 				continue;
 			}
 			bool got = false;
@@ -200,6 +217,7 @@ struct LidarSensor::State
 				std::lock_guard<std::mutex> lk(mtx);
 				stats.scans++;
 			}
+			if (linkClosedWhileWriting()) continue;	 // after queuing what did come
 			const auto now = steady::now();
 			if (got)
 			{

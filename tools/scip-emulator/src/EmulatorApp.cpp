@@ -37,7 +37,7 @@ gbaram_apps::AppHelp emulatorHelp()
 are refused), stall:SECONDS, garbage:BYTES, checksum:SCANS, short:SCANS,
 cut:SECONDS (the next scan stops halfway, the connection is reset, then
 refused for SECONDS), hangup:COMMANDS (the connection is closed; each of
-the next COMMANDS commands is read and answered with a reset).
+the next COMMANDS commands is answered, then the connection is reset).
 Exit code: 0 done (also when stopped by Ctrl-C or SIGTERM), 1 bad input,
 2 bad command line.)";
 	return h;
@@ -85,8 +85,8 @@ void EmulatorApp::addOptions(CLI::App& cli)
 	addParsedOption(
 		cli, "--at-end", opts_.at_end, "MODE",
 		"at the end (no --loop): idle (default: stop sending, then exit),\n"
-		"close or reset (close every connection once it streams, with FIN\n"
-		"or RST, until Ctrl-C or --duration)",
+		"close or reset (close the connection with FIN or RST, and every\n"
+		"later one after its first answer, until Ctrl-C or --duration)",
 		[](const std::string& v) {
 		try
 		{

@@ -173,6 +173,20 @@ bool ScipEmulator::sendAll(int fd, const std::string& bytes)
 	return true;
 }
 
+bool ScipEmulator::hangUpAfterAnswer()
+{
+	{
+		std::lock_guard<std::mutex> lk(mtx_);
+		const bool atEnd = stats_.finished && opts_.at_end != AtEnd::Idle;
+		if (hangup_ == 0 && !atEnd) return false;
+		reset_ = hangup_ > 0 || opts_.at_end == AtEnd::Reset;
+		if (hangup_ > 0) hangup_--;
+	}
+	// The client has read the answer by now and prepares its next command.
+	std::this_thread::sleep_for(std::chrono::milliseconds(5));
+	return true;
+}
+
 bool ScipEmulator::takeCut()
 {
 	std::lock_guard<std::mutex> lk(mtx_);
@@ -237,16 +251,8 @@ bool ScipEmulator::serveCommands(int fd, ScipResponder& r, std::string& in, int 
 			stats_.commands++;
 			if (stats_.command_log.size() < 10000) stats_.command_log.push_back(cmd);
 		}
-		{
-			std::lock_guard<std::mutex> lk(mtx_);
-			if (hangup_ > 0)
-			{
-				hangup_--;	// Hangup: read, never answered, reset
-				reset_ = true;
-				return false;
-			}
-		}
 		if (!sendAll(fd, r.handle(cmd, currentScan()))) return false;
+		if (hangUpAfterAnswer()) return false;
 	}
 	return true;
 }

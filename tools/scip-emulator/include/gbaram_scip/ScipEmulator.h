@@ -28,8 +28,9 @@ enum class Fault
 	 * for `seconds` (0: at once accepted again). */
 	Cut,
 	/** Close the connection now; on the reconnections, each of the next
-	 * `count` commands is read and answered by resetting the connection
-	 * (RST), so the client's next write hits a closed socket. */
+	 * `count` commands is answered and 5 ms later the connection is reset
+	 * (RST): the client, which has read the answer, writes its next command
+	 * to a closed socket. */
 	Hangup
 };
 const char* faultName(Fault f);
@@ -41,8 +42,10 @@ Fault parseFault(const std::string& name);
 enum class AtEnd
 {
 	Idle,  //!< keep the connection, send nothing more
-	Close,	//!< close the connection (FIN), and every later one once it streams
-	Reset  //!< the same with a reset (RST): the client's next write fails
+	/** Close the connection (FIN); later connections: each command is
+	 * answered, then the connection closed 5 ms later (as Hangup). */
+	Close,
+	Reset  //!< the same with resets (RST): the client's next write fails
 };
 const char* atEndName(AtEnd a);
 /** "idle" | "close" | "reset"; throws std::invalid_argument otherwise. */
@@ -129,6 +132,9 @@ class ScipEmulator
 	 * when the send failed. */
 	bool sendNextScan(int fd, ScipResponder& r, time_point stampAt);
 	bool sendAll(int fd, const std::string& bytes);
+	/** After an answer: Hangup, or the end of the list (AtEnd): waits 5 ms,
+	 * sets reset_ (RST, else FIN) and returns true (close the session). */
+	bool hangUpAfterAnswer();
 	/** True once after a Cut was injected (then the link goes down for its
 	 * seconds). */
 	bool takeCut();
