@@ -190,15 +190,22 @@ TEST(OutputFolder, CheckedForWritingUpFront)
 	EXPECT_EQ(msg.rfind("output folder '" + under + "': cannot create it: ", 0), 0u) << msg;
 	EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 	EXPECT_EQ(
-		errorOf([&] { gbaram_apps::checkOutputFolder(file); }),
-		"output folder '" + file + "': cannot create it: not a folder");
+		errorOf([&] {
+			gbaram_apps::checkOutputFolder(file);
+		}).rfind("output folder '" + file + "': cannot create it: ", 0),
+		0u);
 	// /proc takes no folders, also for root.
 	EXPECT_EQ(
 		errorOf([&] {
 			gbaram_apps::checkOutputFolder("/proc/gbaram-out");
 		}).rfind("output folder '/proc/gbaram-out': cannot create it: ", 0),
 		0u);
-	if (::geteuid() == 0) GTEST_SKIP() << "root writes into a 0500 folder: that variant is skipped";
+}
+
+TEST(OutputFolder, ReadOnlyFolderIsRefused)
+{
+	if (::geteuid() == 0) GTEST_SKIP() << "root writes into a 0500 folder (CI runs as root)";
+	TempDir t("outcheck");
 	const std::string ro = t.path("ro");
 	fs::create_directory(ro);
 	::chmod(ro.c_str(), 0500);

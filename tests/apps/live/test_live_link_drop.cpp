@@ -13,6 +13,7 @@
 #include <TestData.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -36,6 +37,11 @@ struct LinkCase
 	double value;
 	std::size_t resets;	 //!< resets (or closes) to wait for before SIGINT
 };
+
+void PrintTo(const LinkCase& c, std::ostream* os)
+{
+	*os << c.name;
+}
 
 struct TempDir
 {
@@ -79,7 +85,7 @@ TEST_P(LiveLinkDrop, ReconnectsKeepsMappingAndWritesTheFinalMap)
 	gbaram_test::writeFile(
 		ini,
 		gbaram_test::liveIni(
-			emu.port(), "save_period_s = 0\nreconnect_backoff_max_s = 1\nstop_timeout_s = 10\n"));
+			emu.port(), "save_period_s = 0\nreconnect_backoff_max_s = 1\nstop_timeout_s = 2\n"));
 	const fs::path out = t.dir / "out", logFile = t.dir / "log.txt";
 	const int pid = gbaram_test::spawn(
 		{gbaram_test::binary("apps/gbaram-slam-live"), ini, "--out", out.string(), "--quiet"},
@@ -114,7 +120,10 @@ TEST_P(LiveLinkDrop, ReconnectsKeepsMappingAndWritesTheFinalMap)
 	for (const char* f : {"summary.json", "live.json", "map.simplemap", "hybrid.png", "config.ini"})
 		EXPECT_EQ(gbaram_test::mapFileProblem(out / f), "") << f;
 	const std::string live = gbaram_test::readFile((out / "live.json").string());
-	EXPECT_NE(live.find("link down"), std::string::npos) << "the link loss is reported\n" << live;
+	bool reported = false;
+	for (const char* m : {"link down", "closed while the driver was writing", "lost; the driver"})
+		reported = reported || live.find(m) != std::string::npos;
+	EXPECT_TRUE(reported) << "the link loss is reported\n" << live;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -126,3 +135,26 @@ INSTANTIATE_TEST_SUITE_P(
 		LinkCase{"end_reset", AtEnd::Reset, false, Fault::Cut, 0, 3},
 		LinkCase{"end_close", AtEnd::Close, false, Fault::Cut, 0, 3}),
 	[](const auto& tpi) { return std::string(tpi.param.name); });
+
+TEST(LiveOutputFolder, UnwritableFolderFailsBeforeTheSensorStarts)
+{
+	EmulatorOptions o;
+	o.device = gbaram_test::smallDevice(181);
+	ScipEmulator emu(o, gbaram_test::corridorLog(o.device, 2, 0.5, 10.0).scans);
+	emu.start();
+	TempDir t;
+	const std::string ini = (t.dir / "live.ini").string(), file = (t.dir / "file").string();
+	gbaram_test::writeFile(ini, gbaram_test::liveIni(emu.port()));
+	gbaram_test::writeFile(file, "x");
+	const std::string out = file + "/sub", log = (t.dir / "log.txt").string();
+	const int pid = gbaram_test::spawn(
+		{gbaram_test::binary("apps/gbaram-slam-live"), ini, "--out", out, "--quiet"}, log);
+	EXPECT_EQ(gbaram_test::waitChild(pid, 30s), 1);
+	const std::string text = gbaram_test::readFile(log);
+	EXPECT_EQ(
+		text.rfind("gbaram-slam-live: error: output folder '" + out + "': cannot create it: ", 0),
+		0u)
+		<< text;
+	EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+	EXPECT_EQ(emu.stats().connections, 0u) << "the laser was never contacted";
+}

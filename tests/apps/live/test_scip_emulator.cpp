@@ -15,7 +15,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -182,6 +184,100 @@ TEST(ScipEmulator, FaultsOnTheWire)
 	EXPECT_TRUE(gbaram_test::waitFor([&] { return Client(emu.port()).fd >= 0; }, 2000ms))
 		<< "listening again after the outage";
 	EXPECT_EQ(emu.stats().faults_injected, 5u);
+}
+
+namespace
+{
+/** A send with MSG_NOSIGNAL: -1 and errno when the link is closed. */
+ssize_t trySend(int fd, const std::string& s)
+{
+	return ::send(fd, s.data(), s.size(), MSG_NOSIGNAL);
+}
+
+bool linkClosedErrno()
+{
+	return errno == EPIPE || errno == ECONNRESET;
+}
+}  // namespace
+
+TEST(ScipEmulator, ClosesTheLinkInTheMiddleOfAWrite)
+{
+	EXPECT_EQ(parseFault("cut"), Fault::Cut);
+	EXPECT_EQ(parseFault("hangup"), Fault::Hangup);
+	EXPECT_EQ(parseAtEnd("reset"), AtEnd::Reset);
+	EXPECT_THROW(parseAtEnd("later"), std::invalid_argument);
+	ScipDeviceInfo d = gbaram_test::smallDevice(25);
+	EmulatorOptions o;
+	o.device = d;
+	o.rate_hz = 50;
+	o.loop = true;
+	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(5, rampScan(d).ranges_mm));
+	emu.start();
+	{
+		// Cut: half a scan, then a reset; the client's next write fails.
+		Client c(emu.port());
+		ASSERT_GE(c.fd, 0);
+		c.send("MD0000002401000\n");
+		c.read(100ms);
+		emu.inject(Fault::Cut, 0);
+		bool eof = false;
+		const std::string tail = c.read(300ms, &eof);
+		EXPECT_TRUE(eof);
+		EXPECT_NE(tail.substr(tail.size() < 2 ? 0 : tail.size() - 2), "\n\n") << "a scan cut";
+		EXPECT_EQ(trySend(c.fd, "QT\n"), -1);
+		EXPECT_TRUE(linkClosedErrno()) << std::strerror(errno);
+		EXPECT_EQ(emu.stats().resets, 1u);
+	}
+	{
+		// Hangup: this connection closes; the next one answers a command,
+		// then resets before the client's next command.
+		Client c(emu.port());
+		ASSERT_GE(c.fd, 0);
+		c.read(50ms);
+		emu.inject(Fault::Hangup, 1);
+		bool eof = false;
+		c.read(300ms, &eof);
+		EXPECT_TRUE(eof);
+		Client again(emu.port());
+		ASSERT_GE(again.fd, 0);
+		again.send("QT\n");
+		EXPECT_EQ(again.read(300ms, &eof), "QT\n00P\n\n") << "answered first";
+		const bool failed = trySend(again.fd, "VV\n") < 0 || trySend(again.fd, "VV\n") < 0;
+		EXPECT_TRUE(failed) << "the next command hits a reset link";
+		EXPECT_TRUE(linkClosedErrno()) << std::strerror(errno);
+		EXPECT_EQ(emu.stats().resets, 2u);
+	}
+}
+
+TEST(ScipEmulator, AtTheEndOfItsListResetsEveryLink)
+{
+	ScipDeviceInfo d = gbaram_test::smallDevice(25);
+	EmulatorOptions o;
+	o.device = d;
+	o.rate_hz = 100;
+	o.at_end = AtEnd::Reset;
+	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(3, rampScan(d).ranges_mm));
+	emu.start();
+	Client c(emu.port());
+	ASSERT_GE(c.fd, 0);
+	c.send("MD0000002401000\n");
+	bool eof = false;
+	c.read(500ms, &eof);
+	EXPECT_TRUE(eof) << "reset after the last scan";
+	EXPECT_TRUE(emu.stats().finished);
+	EXPECT_EQ(emu.stats().scans_sent, 3u);
+	for (int k = 0; k < 2; k++)
+	{
+		Client later(emu.port());
+		ASSERT_GE(later.fd, 0);
+		later.send("VV\n");
+		bool closed = false;
+		EXPECT_NE(later.read(300ms, &closed).find("VV\n00P\n"), std::string::npos);
+		EXPECT_TRUE(closed);
+		const bool failed = trySend(later.fd, "VV\n") < 0 || trySend(later.fd, "VV\n") < 0;
+		EXPECT_TRUE(failed) << "connection " << k;
+	}
+	EXPECT_EQ(emu.stats().resets, 3u);
 }
 
 // ---------------------------------------------------------------- CHokuyoURG

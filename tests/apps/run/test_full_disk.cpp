@@ -89,12 +89,16 @@ std::string checkFolder(
 {
 	std::string failed;
 	const std::string prefix = "gbaram-slam: error: cannot write '" + out.string() + "/";
+	// libpng (under CImage::saveToFile) prints its own "libpng error: Write
+	// Error" when a write fails inside the image data; the app's line follows.
+	std::string err = r.err;
+	if (err.rfind("libpng error: ", 0) == 0) err.erase(0, err.find('\n') + 1);
 	if (r.code != 0)
 	{
 		EXPECT_EQ(r.code, 1) << r.err;
-		EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
-		EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-		failed = r.err.substr(prefix.size(), r.err.find('\'', prefix.size()) - prefix.size());
+		EXPECT_EQ(err.rfind(prefix, 0), 0u) << r.err;
+		EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << r.err;
+		failed = err.substr(prefix.size(), err.find('\'', prefix.size()) - prefix.size());
 		EXPECT_NE(std::find(order.begin(), order.end(), failed), order.end()) << r.err;
 	}
 	std::vector<std::string> expected;
@@ -176,8 +180,10 @@ TEST(FullDisk, FileSizeLimitFailsTheRightFileAndLeavesTheRestComplete)
 		EXPECT_EQ(checkFolder(r, out, ref.order), expected) << r.err;
 		failedFiles.insert(expected);
 	}
-	// The gzip, PNG and text writers all met the limit.
-	for (const char* f : {"grid.gridmap.gz", "hybrid.png", "map.simplemap"})
+	// The text and PNG writers met the limit (topology.graphml, written
+	// first, is larger than the gzip files here: TinyTmpfsFailsCleanly and
+	// test_atomic_file reach those).
+	for (const char* f : {"topology.graphml", "hybrid.png", "grid.png"})
 		EXPECT_TRUE(failedFiles.count(f)) << f << " never failed: the test did not reach it";
 }
 
@@ -197,11 +203,16 @@ TEST(FullDisk, TinyTmpfsFailsCleanly)
 		"mount -t tmpfs -o size=$1 tmpfs \"$2\" || exit 99\n"
 		"\"$3\" --quiet --out \"$2/out\" \"$4\" \"$5\" > \"$6/slam.out\" 2> \"$6/slam.err\"\n"
 		"echo $? > \"$6/rc\"; mkdir -p \"$6/kept\"; cp -a \"$2/out/.\" \"$6/kept/\"\n";
-	int failures = 0;
-	for (const char* size : {"12k", "24k", "48k", "96k", "192k", "384k", "4m"})
+	// From 8 kB up in steps of two pages: every file of two pages or more
+	// is, at some size, the one that does not fit.
+	std::vector<std::string> sizes;
+	for (int kb = 8; kb <= 200; kb += 8) sizes.push_back(std::to_string(kb) + "k");
+	sizes.push_back("4m");
+	std::set<std::string> failedFiles;
+	for (const std::string& size : sizes)
 	{
-		SCOPED_TRACE(std::string("tmpfs of ") + size);
-		const fs::path mnt = t.dir / ("mnt" + std::string(size)), keep = t.dir / size;
+		SCOPED_TRACE("tmpfs of " + size);
+		const fs::path mnt = t.dir / ("mnt" + size), keep = t.dir / size;
 		fs::create_directories(mnt);
 		fs::create_directories(keep);
 		const auto r = gbaram_test::runProgram(
@@ -221,13 +232,16 @@ TEST(FullDisk, TinyTmpfsFailsCleanly)
 		{
 			EXPECT_EQ(slam.code, 1);  // too full even for the check before the first scan
 			EXPECT_TRUE(gbaram_test::filesIn(keep / "kept").empty());
-			failures++;
 			continue;
 		}
-		if (!checkFolder(slam, keep / "kept", ref.order).empty()) failures++;
-		if (std::string(size) == "4m") EXPECT_EQ(slam.code, 0) << "room enough: " << slam.err;
+		failedFiles.insert(checkFolder(slam, keep / "kept", ref.order));
+		if (size == "4m")
+		{
+			EXPECT_EQ(slam.code, 0) << "room enough: " << slam.err;
+		}
 	}
-	EXPECT_GE(failures, 3) << "the small file systems must have filled up";
+	for (const char* f : {"topology.graphml", "grid.gridmap.gz", "hybrid.png", "map.simplemap"})
+		EXPECT_TRUE(failedFiles.count(f)) << f << " never failed: the test did not reach it";
 }
 
 TEST(OutputFolderCheck, UnwritableFolderFailsBeforeTheFirstScan)
@@ -249,7 +263,13 @@ TEST(OutputFolderCheck, UnwritableFolderFailsBeforeTheFirstScan)
 	EXPECT_EQ(r.code, 1);
 	EXPECT_EQ(r.err, "gbaram-slam: error: " + msg + "\n");
 	EXPECT_EQ(r.out, "");
-	if (::geteuid() == 0) GTEST_SKIP() << "root writes into a 0500 folder: that variant is skipped";
+}
+
+TEST(OutputFolderCheck, ReadOnlyFolderFailsBeforeTheFirstScan)
+{
+	if (::geteuid() == 0) GTEST_SKIP() << "root writes into a 0500 folder (CI runs as root)";
+	const auto& ref = reference();
+	TempDir t("outcheck");
 	const std::string ro = t.path("ro");
 	fs::create_directory(ro);
 	fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
