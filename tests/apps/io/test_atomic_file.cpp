@@ -126,7 +126,8 @@ TEST(AtomicFile, GzipReadsBackAndAFailedOneKeepsTheOldFile)
 		EXPECT_EQ(back.getCell(i, i), grid.getCell(i, i));
 	std::string msg;
 	{
-		FileSizeLimit full(size / 2);  // the new grid is larger than the room left
+		// One byte short: the last bytes go out when the file is closed.
+		FileSizeLimit full(size - 1);
 		msg = errorOf([&] { gbaram_apps::writeGzAtomically(p, someGrid()); });
 	}
 	EXPECT_EQ(msg.rfind("cannot write '" + p + "': write failed", 0), 0u) << msg;
@@ -152,8 +153,19 @@ TEST(AtomicFile, CutPngIsNotRenamedIntoPlace)
 	EXPECT_EQ(readFile(p), old) << "the old picture stays";
 	EXPECT_TRUE(tempFiles(t.dir).empty());
 	gbaram_apps::saveImageAtomically(p, noiseImage(300, 300, 2));  // room again
-	EXPECT_GT(fs::file_size(p), 200000u);
+	const auto size = fs::file_size(p);
+	EXPECT_GT(size, 200000u);
 	EXPECT_EQ(gbaram_test::mapFileProblem(p), "");
+	// One byte short: libpng's last bytes are flushed at fclose, whose
+	// failure OpenCV does not report; the read-back check catches it.
+	const std::string before = readFile(p);
+	{
+		FileSizeLimit full(size - 1);
+		msg = errorOf([&] { gbaram_apps::saveImageAtomically(p, noiseImage(300, 300, 2)); });
+	}
+	EXPECT_EQ(msg.rfind("cannot write '" + p + "': ", 0), 0u) << msg;
+	EXPECT_EQ(readFile(p), before);
+	EXPECT_TRUE(tempFiles(t.dir).empty());
 }
 
 TEST(PngCheck, EveryCutAndEveryBitErrorIsFound)

@@ -49,15 +49,20 @@ mrpt::obs::CObservation2DRangeScan scan(int k)
 	return s;
 }
 
-/** The scans in `f`, and whether it ended inside an entry. */
-std::size_t readBack(const fs::path& f, bool& truncated)
+/** The scans in `f`, and whether it ended inside an entry; `ours`: the
+ * scans of scan(0), scan(1)... in order. */
+std::size_t readBack(const fs::path& f, bool& truncated, bool ours)
 {
 	gbaram_apps::RawlogScanSource src(f.string());
 	gbaram_apps::ScanRecord rec;
 	std::size_t n = 0;
 	while (src.next(rec))
 	{
-		EXPECT_NEAR(rec.scan->getScanRange(0), 1.0f + 0.01f * static_cast<float>(n), 1e-6);
+		const float expected = 1.0f + 0.01f * static_cast<float>(n);
+		if (ours)
+		{
+			EXPECT_NEAR(rec.scan->getScanRange(0), expected, 1e-6) << "entry " << n;
+		}
 		n++;
 	}
 	truncated = src.stats().truncated;
@@ -99,7 +104,7 @@ TEST(RawlogRecorder, StopsAtTheFirstFailedWriteAndEndsOnACompleteEntry)
 	}
 	EXPECT_EQ(ok, 10u);
 	bool truncated = true;
-	EXPECT_EQ(readBack(f, truncated), 10u);
+	EXPECT_EQ(readBack(f, truncated, true), 10u);
 	EXPECT_FALSE(truncated) << "the partial 11th entry was removed";
 }
 
@@ -141,7 +146,7 @@ TEST(RawlogRecorder, LiveProgramWarnsOnceKeepsMappingAndWritesTheMap)
 		text.find((out / "session.rawlog").string() + ": write failed after "), std::string::npos)
 		<< text;
 	bool truncated = true;
-	const std::size_t recorded = readBack(out / "session.rawlog", truncated);
+	const std::size_t recorded = readBack(out / "session.rawlog", truncated, false);
 	EXPECT_FALSE(truncated);
 	EXPECT_GE(recorded, 50u);
 	const auto map = gbaram_apps::loadHybridMap(out.string());

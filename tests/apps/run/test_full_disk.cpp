@@ -180,10 +180,10 @@ TEST(FullDisk, FileSizeLimitFailsTheRightFileAndLeavesTheRestComplete)
 		EXPECT_EQ(checkFolder(r, out, ref.order), expected) << r.err;
 		failedFiles.insert(expected);
 	}
-	// The text and PNG writers met the limit (topology.graphml, written
-	// first, is larger than the gzip files here: TinyTmpfsFailsCleanly and
-	// test_atomic_file reach those).
-	for (const char* f : {"topology.graphml", "hybrid.png", "grid.png"})
+	// The text and PNG writers met the limit (a limit per file reaches only
+	// the files larger than every one before them; TinyTmpfsFailsCleanly
+	// and test_atomic_file reach the gzip files).
+	for (const char* f : {"topology.graphml", "hybrid.png"})
 		EXPECT_TRUE(failedFiles.count(f)) << f << " never failed: the test did not reach it";
 }
 
