@@ -114,7 +114,11 @@ TEST(AppCli, BadOptionValuesExit2InEitherForm)
 		{"scip-emulator", {"--port=70000"}, "--port: expected an integer 0..65535, got '70000'"},
 		{"scip-emulator",
 		 {"--fault", "1:zap:2"},
-		 "--fault: unknown fault 'zap' (disconnect, stall, garbage, checksum, short)"},
+		 "--fault: unknown fault 'zap' (disconnect, stall, garbage, checksum, short, cut, "
+		 "hangup)"},
+		{"scip-emulator",
+		 {"--at-end=never"},
+		 "--at-end: expected idle, close or reset, got 'never'"},
 		{"gbaram-live-lag", {"--beams=5"}, "--beams: expected an integer 10..9999, got '5'"},
 		{"gbaram-live-lag", {"--out"}, "--out: missing value"},
 	};
