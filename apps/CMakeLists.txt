@@ -13,6 +13,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 # map.3Dscene (COpenGLScene).
 find_package(mrpt-opengl REQUIRED)
+# gzip in memory (writeGzAtomically) and PNG CRCs (PngCheck).
+find_package(ZLIB REQUIRED)
 
 function(gbaram_app_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -21,7 +23,8 @@ function(gbaram_app_library name)
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
 endfunction()
 
-gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl nlohmann_json::nlohmann_json SOURCES
+gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl
+  nlohmann_json::nlohmann_json ZLIB::ZLIB SOURCES
   src/io/ScanSource.cpp
   src/io/CarmenLogReader.cpp
   src/io/carmen/LineReader.cpp
@@ -33,6 +36,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl nl
   src/io/RelationsFile.cpp
   src/io/TrajectoryFile.cpp
   src/io/AtomicFile.cpp
+  src/io/PngCheck.cpp
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp
   src/io/JsonText.cpp
@@ -119,6 +123,7 @@ gbaram_app_library(gbaram_live DEPS gbaram_run mrpt::hwdrivers mrpt::gui Threads
   src/live/LiveSlamApp.cpp
   src/live/LiveAppArgs.cpp
   src/live/LinkWatchdog.cpp
+  src/live/DriverSocketWrites.cpp
 )
 
 add_executable(gbaram-slam-live gbaram-slam-live/main.cpp)

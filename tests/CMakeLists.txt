@@ -32,10 +32,11 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
-    apps/io/test_rawlog_out.cpp
+    apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
     apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
+    apps/run/test_full_disk.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
@@ -46,6 +47,7 @@ add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-ev
 add_dependencies(test_export_app gbaram-export)
 add_dependencies(test_rawlog_out gbaram-slam)
 add_dependencies(test_icp_slam_config gbaram-slam)
+add_dependencies(test_full_disk gbaram-slam)
 if(GBARAM_BUILD_BENCH)
   add_dependencies(test_app_cli gbaram-bench)
 endif()
@@ -57,11 +59,14 @@ add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
 target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/live)
 target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_live
   PRIVATE gbaram_warnings)
-foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp)
+foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp
+    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp)
   gbaram_add_test(${t} gbaram_live_test_support 300)
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)
+add_dependencies(test_live_link_drop gbaram-slam-live)
+add_dependencies(test_rawlog_recorder gbaram-slam-live)
 
 # ---- the data that ships with the code ----
 # datasets/SHA256SUMS lists every data file; a file changed, truncated or
