@@ -32,7 +32,7 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
-    apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp
+    apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
     apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
@@ -48,6 +48,7 @@ add_dependencies(test_export_app gbaram-export)
 add_dependencies(test_rawlog_out gbaram-slam)
 add_dependencies(test_icp_slam_config gbaram-slam)
 add_dependencies(test_full_disk gbaram-slam)
+add_dependencies(test_mrpt_tools_open gbaram-slam)
 if(GBARAM_BUILD_BENCH)
   add_dependencies(test_app_cli gbaram-bench)
 endif()

@@ -14,6 +14,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   mrpt-common \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
   libcli11-dev nlohmann-json3-dev \
-  mrpt-apps > /dev/null  # rawlog-edit, RawLogViewer: the --out-rawlog test reads the file with them
+  mrpt-apps python3-networkx > /dev/null
+# mrpt-apps (rawlog-edit, observations2map, ros-map-yaml2mrpt) and
+# python3-networkx: the tests open the outputs with the tools the README names.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
