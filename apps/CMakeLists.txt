@@ -27,12 +27,15 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img nlohmann_json::
   src/io/carmen/FLaserRecord.cpp
   src/io/carmen/OdomRecord.cpp
   src/io/RawlogScanSource.cpp
+  src/io/RawlogBuffer.cpp
   src/io/RelationsFile.cpp
   src/io/TrajectoryFile.cpp
   src/io/AtomicFile.cpp
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp
   src/io/JsonText.cpp
+  src/io/ErrorText.cpp
+  src/io/ScanLimits.cpp
   src/io/RunSummary.cpp
 )
 gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES

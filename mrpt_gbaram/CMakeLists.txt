@@ -14,6 +14,7 @@ add_library(mrpt_gbaram
   src/CSSGAMatcher.cpp
   src/metric/LoopCloser.cpp
   src/eval/MapImage.cpp
+  src/OptionRead.cpp
   src/BuilderOptions.cpp
   src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp

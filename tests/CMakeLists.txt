@@ -31,14 +31,16 @@ foreach(t
     eval/test_evaluation.cpp eval/test_relations.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
+    apps/io/test_hostile_carmen.cpp apps/io/test_hostile_rawlog.cpp apps/io/test_error_text.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
-    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp
+    apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_hostile_config.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
 # The command-line tests run the real programs.
 add_dependencies(test_slam_app_cli gbaram-slam)
+add_dependencies(test_hostile_config gbaram-slam)
 add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-eval scip-emulator
   gbaram-live-lag)
 if(GBARAM_BUILD_BENCH)

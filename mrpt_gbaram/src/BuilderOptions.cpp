@@ -1,9 +1,12 @@
 /* mrpt_gbaram — the builder's own options, INI section [GBARAM]. See
  * BuilderOptions.h. */
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt_gbaram/BuilderOptions.h>
 
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace mrpt_gbaram
@@ -12,28 +15,31 @@ void TBuilderOptions::loadFromConfigFile(
 	const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	use_odometry = c.read_bool(s, "use_odometry", use_odometry);
-	cv_damping = c.read_double(s, "cv_damping", cv_damping);
-	cv_max_dt = c.read_double(s, "cv_max_dt", cv_max_dt);
-	cv_max_speed = c.read_double(s, "cv_max_speed", cv_max_speed);
+	cv_damping = options::readNumber(c, s, "cv_damping", cv_damping);
+	cv_max_dt = options::readNumber(c, s, "cv_max_dt", cv_max_dt);
+	cv_max_speed = options::readNumber(c, s, "cv_max_speed", cv_max_speed);
 	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
 	cv_max_turn_rate = mrpt::DEG2RAD(
-		c.read_double(s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
-	insertion_lin_distance = c.read_double(s, "insertion_lin_distance", insertion_lin_distance);
-	insertion_ang_distance = mrpt::DEG2RAD(
-		c.read_double(s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
-	keyframe_lin_distance = c.read_double(s, "keyframe_lin_distance", keyframe_lin_distance);
-	keyframe_ang_distance = mrpt::DEG2RAD(
-		c.read_double(s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
-	min_valid_beams = c.read_uint64_t(s, "min_valid_beams", min_valid_beams);
-	min_insert_score = c.read_double(s, "min_insert_score", min_insert_score);
-	max_insert_score = c.read_double(s, "max_insert_score", max_insert_score);
+		options::readNumber(c, s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
+	insertion_lin_distance = options::readNumber(
+		c, s, "insertion_lin_distance", insertion_lin_distance);
+	insertion_ang_distance = mrpt::DEG2RAD(options::readNumber(
+		c, s, "insertion_ang_distance_deg", mrpt::RAD2DEG(insertion_ang_distance)));
+	keyframe_lin_distance = options::readNumber(
+		c, s, "keyframe_lin_distance", keyframe_lin_distance);
+	keyframe_ang_distance = mrpt::DEG2RAD(options::readNumber(
+		c, s, "keyframe_ang_distance_deg", mrpt::RAD2DEG(keyframe_ang_distance)));
+	min_valid_beams = options::readWhole(c, s, "min_valid_beams", min_valid_beams);
+	min_insert_score = options::readNumber(c, s, "min_insert_score", min_insert_score);
+	max_insert_score = options::readNumber(c, s, "max_insert_score", max_insert_score);
 	sensor_label = c.read_string(s, "sensor_label", sensor_label);
 	// An empty value followed by a `// comment` reads back as the comment.
 	if (const auto cut = sensor_label.find("//"); cut != std::string::npos)
 		sensor_label = sensor_label.substr(0, cut);
 	while (!sensor_label.empty() && std::isspace(static_cast<unsigned char>(sensor_label.back())))
 		sensor_label.pop_back();
-	seed = c.read_uint64_t(s, "seed", seed);
+	seed = options::readWhole(c, s, "seed", seed, UINT64_MAX);
+	memory_limit_mb = options::readWhole(c, s, "memory_limit_mb", memory_limit_mb);
 	validate();
 }
 
@@ -79,25 +85,33 @@ void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "sensor_label", sensor_label, np, vp, "Laser sensor label (empty: first 2D scan seen)");
 	c.write(s, "seed", seed, np, vp, "Random seed: same seed, same map");
+	c.write(
+		s, "memory_limit_mb", memory_limit_mb, np, vp,
+		"Refuse options, stop a map that would need more memory [MiB]");
 }
 
 void TBuilderOptions::validate() const
 {
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[GBARAM] ") + key + ": " + why);
-	};
-	if (!(cv_damping >= 0 && cv_damping <= 1)) bad("cv_damping", "must be in [0, 1]");
-	if (!(cv_max_dt >= 0)) bad("cv_max_dt", "must be >= 0");
-	if (!(cv_max_speed > 0)) bad("cv_max_speed", "must be > 0");
-	if (!(cv_max_turn_rate > 0)) bad("cv_max_turn_rate_deg", "must be > 0");
-	if (!(insertion_lin_distance >= 0)) bad("insertion_lin_distance", "must be >= 0");
-	if (!(insertion_ang_distance >= 0)) bad("insertion_ang_distance_deg", "must be >= 0");
-	if (!(keyframe_lin_distance >= 0)) bad("keyframe_lin_distance", "must be >= 0");
-	if (!(keyframe_ang_distance >= 0)) bad("keyframe_ang_distance_deg", "must be >= 0");
-	if (!(min_insert_score >= 0 && min_insert_score <= 1))
-		bad("min_insert_score", "must be in [0, 1]");
+	using options::requireIn;
+	using options::requirePositive;
+	const std::string S = "GBARAM";
+	const double deg = M_PI / 180;
+	// Motion bounds far above any robot (100 m/s, 10 turns per second), so
+	// that a prediction never leaves the range the maps can index.
+	requireIn(S, "cv_damping", cv_damping, 0, 1);
+	requireIn(S, "cv_max_dt", cv_max_dt, 0, 3600, "s");
+	requirePositive(S, "cv_max_speed", cv_max_speed, 100, "m/s");
+	requirePositive(S, "cv_max_turn_rate_deg", cv_max_turn_rate, 3600 * deg, "deg/s", deg);
+	requireIn(S, "insertion_lin_distance", insertion_lin_distance, 0, 1000, "m");
+	requireIn(S, "insertion_ang_distance_deg", insertion_ang_distance, 0, 2 * M_PI, "deg", deg);
+	requireIn(S, "keyframe_lin_distance", keyframe_lin_distance, 0, 1000, "m");
+	requireIn(S, "keyframe_ang_distance_deg", keyframe_ang_distance, 0, 2 * M_PI, "deg", deg);
+	requireIn(S, "min_valid_beams", min_valid_beams, 0, 10000);
+	requireIn(S, "min_insert_score", min_insert_score, 0, 1);
 	if (!(max_insert_score > min_insert_score && max_insert_score <= 1))
-		bad("max_insert_score", "must be in (min_insert_score, 1]");
+		throw std::invalid_argument("[GBARAM] max_insert_score: must be in (min_insert_score, 1]");
+	// 16 MiB runs the defaults on a small map; 1 TiB.
+	requireIn(S, "memory_limit_mb", memory_limit_mb, 16, 1 << 20, "MiB");
 }
 
 }  // namespace mrpt_gbaram

@@ -33,6 +33,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	p.validate();
 	params_ = p;
 	mapper_.setOptions(p.grid);
+	mapper_.setMemoryLimit(p.memoryLimitBytes());
 	matcher_.setOptions(p.ssga, p.matcher);
 	loop_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
 	places_.setOptions(p.topology, p.aram);

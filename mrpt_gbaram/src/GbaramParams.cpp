@@ -1,7 +1,12 @@
 /* mrpt_gbaram — the parameter aggregate, one INI section per options
  * struct. See GbaramParams.h. */
 #include <mrpt_gbaram/GbaramParams.h>
+#include <mrpt/core/format.h>
 #include <mrpt_gbaram/topology/ARAMChannels.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace mrpt_gbaram
 {
@@ -42,6 +47,42 @@ void TGBARAMParams::validate() const
 	loop.validate();
 	topology.validate();
 	aram.validate();
+	double total = 0;
+	std::pair<std::string, double> top{"", 0};
+	for (const auto& kv : memoryEstimate())
+	{
+		total += kv.second;
+		if (kv.second > top.second) top = kv;
+	}
+	if (total > memoryLimitBytes())
+		throw std::invalid_argument(mrpt::format(
+			"%s: the options need about %.0f MiB at start-up (this key: %.0f MiB), over [GBARAM] "
+			"memory_limit_mb = %u",
+			top.first.c_str(), total / 1048576.0, top.second / 1048576.0, builder.memory_limit_mb));
+}
+
+std::vector<std::pair<std::string, double>> TGBARAMParams::memoryEstimate() const
+{
+	std::vector<std::pair<std::string, double>> out;
+	// The first grid is 10 m x 10 m (GridMapper::clear()).
+	const double side = std::ceil(10.0 / grid.resolution);
+	out.emplace_back("[GRID] resolution", GridMapper::gridBytes(side * side));
+	// The kernel reaches 3 sigma: (2r + 1)^2 cells of 12 bytes at most.
+	const double r = std::ceil(3.0 * grid.field_sigma / grid.resolution);
+	out.emplace_back("[GRID] field_sigma", (2 * r + 1) * (2 * r + 1) * 12.0);
+	// The population, the offspring and a sorted copy; the loop search's
+	// own, at least 150.
+	const double pop = std::max<double>(ssga.population, 150);
+	out.emplace_back("[SSGA] population", 4 * pop * sizeof(SSGAIndividual));
+	const double turns = matcher.seed_rotation_span > 0
+		? 2 * std::floor(matcher.seed_rotation_span / matcher.seed_rotation_step) + 1
+		: 1;
+	out.emplace_back("[MATCHER] seed_rotation_step_deg", 4 * turns * sizeof(SSGAIndividual));
+	double dims = 0;
+	for (const auto& ch : aram.channels) dims += static_cast<double>(ch.dim);
+	// A node: mean and variance per dimension, and the learning's copies.
+	out.emplace_back("[ARAM] channels", 8 * dims * sizeof(double));
+	return out;
 }
 
 TGBARAMParams TGBARAMParams::paperPreset()

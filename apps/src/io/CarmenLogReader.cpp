@@ -8,6 +8,9 @@
 #include "carmen/CarmenRecords.h"
 #include "carmen/LineReader.h"
 
+#include <mrpt/core/Clock.h>
+#include <mrpt/core/format.h>
+
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -20,6 +23,13 @@ using namespace carmen;
 
 namespace
 {
+/** Skipped records named one by one in the warnings; the rest are
+ * counted. */
+constexpr std::size_t kMaxNamedSkips = 20;
+/** Scan times may go back this much [s] (clock jitter of a logger): the
+ * scan keeps the previous time. Further back, the line is skipped. */
+constexpr double kMaxTimeBack = 1.0;
+
 /** How far the content sniffer looks for the first message. */
 constexpr std::size_t kSniffMaxLines = 1000;
 
@@ -102,12 +112,64 @@ struct CarmenLogReader::Impl
 	// Reused per line:
 	std::string line;
 	Tokens tok;
+	/** Records skipped for unusable numbers (SkipRecord), and the
+	 * timestamp of the last scan returned. */
+	std::size_t badRecords = 0, timeFixes = 0;
+	bool countsGiven = false;
+	std::optional<double> lastTime;
+
+	/** Warns about a skipped record (the first kMaxNamedSkips by line). */
+	void skipRecord(const std::string& why, ScanSourceStats& st);
+	/** Keeps scan times non-decreasing: a scan up to kMaxTimeBack earlier
+	 * than the last gets the last one's time (warned about), an earlier
+	 * one is skipped (SkipRecord). */
+	void orderTime(ScanRecord& out, ScanSourceStats& st);
+	/** At the end: how many records were skipped or retimed. */
+	void finalCounts(ScanSourceStats& st) const;
 
 	/** Parses the current line. True if it produced a scan in `out`. */
 	bool parseLine(ScanRecord& out, ScanSourceStats& st);
 	std::string where() const { return here().str(); }
 	LinePlace here() const { return {path, lineNo}; }
 };
+
+void CarmenLogReader::Impl::skipRecord(const std::string& why, ScanSourceStats& st)
+{
+	++st.skipped_records;
+	if (++badRecords <= kMaxNamedSkips)
+		st.warnings.push_back(where() + ": " + why + " (record skipped)");
+}
+
+void CarmenLogReader::Impl::orderTime(ScanRecord& out, ScanSourceStats& st)
+{
+	const double t = mrpt::Clock::toDouble(out.scan->timestamp);
+	if (lastTime && t < *lastTime)
+	{
+		if (*lastTime - t > kMaxTimeBack)
+			throw SkipRecord(mrpt::format(
+				"ipc_timestamp: %.6f s is %.3f s before the previous scan's", t, *lastTime - t));
+		out.scan->timestamp = mrpt::Clock::fromDouble(*lastTime);
+		if (++timeFixes <= kMaxNamedSkips)
+			st.warnings.push_back(mrpt::format(
+				"%s: ipc_timestamp %.6f s is %.3f s before the previous scan's; using the "
+				"previous one",
+				where().c_str(), t, *lastTime - t));
+		return;
+	}
+	lastTime = t;
+}
+
+void CarmenLogReader::Impl::finalCounts(ScanSourceStats& st) const
+{
+	if (badRecords > 0)
+		st.warnings.push_back(mrpt::format(
+			"%s: %zu records skipped for unusable numbers%s", path.c_str(), badRecords,
+			badRecords > kMaxNamedSkips ? " (the first ones named above)" : ""));
+	if (timeFixes > 0)
+		st.warnings.push_back(mrpt::format(
+			"%s: %zu scans stamped earlier than the previous one were given its time", path.c_str(),
+			timeFixes));
+}
 
 bool CarmenLogReader::Impl::parseLine(ScanRecord& out, ScanSourceStats& st)
 {
@@ -183,9 +245,14 @@ bool CarmenLogReader::next(ScanRecord& out)
 			if (overlong) throw LineError("line too long");
 			if (d.parseLine(out, stats_))
 			{
+				d.orderTime(out, stats_);
 				++stats_.records_read;
 				return true;
 			}
+		}
+		catch (const SkipRecord& e)
+		{
+			d.skipRecord(e.what(), stats_);
 		}
 		catch (const LineError& e)
 		{
@@ -197,6 +264,11 @@ bool CarmenLogReader::next(ScanRecord& out)
 				d.where() + ": incomplete last line ignored (truncated file?): " + e.what());
 			d.done = true;
 		}
+	}
+	if (!d.countsGiven)
+	{
+		d.countsGiven = true;
+		d.finalCounts(stats_);
 	}
 	if (d.lines.readFailed() && !stats_.truncated)
 	{

@@ -1,8 +1,12 @@
 /* gbaram_apps — 2D laser scans from an MRPT rawlog. See RawlogScanSource.h
  * for the odometry and error decisions. */
 
+#include "RawlogBuffer.h"
+#include "ScanLimits.h"
+
+#include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
-#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/core/format.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservationOdometry.h>
@@ -19,71 +23,46 @@ namespace gbaram_apps
 {
 namespace
 {
-/** A read-only archive over a gz/plain file that counts the bytes it hands
- * out, so that a failed ReadObject() can be told apart: zero bytes taken =
- * clean end of file; some bytes = the file ends inside an object. */
-class CountingArchive : public mrpt::serialization::CArchive
+/** Skipped scans named one by one in the warnings; the rest are counted. */
+constexpr std::size_t kMaxNamedSkips = 20;
+
+/** What is unusable in a scan's numbers (ScanLimits.h), or "". */
+std::string badScan(const mrpt::obs::CObservation2DRangeScan& s)
 {
-   public:
-	explicit CountingArchive(mrpt::io::CFileGZInputStream& in) : in_(in) {}
-	std::uint64_t bytesRead() const { return bytes_; }
-	/** True once a read returned less than asked (end of the data). */
-	bool hitEnd() const { return hitEnd_; }
-	std::string getArchiveDescription() const override { return in_.getStreamDescription(); }
-
-   protected:
-	size_t write(const void*, size_t) override
-	{
-		throw std::logic_error("CountingArchive is read-only");
-	}
-	size_t read(void* buf, size_t len) override
-	{
-		const size_t n = in_.Read(buf, len);
-		bytes_ += n;
-		if (n < len) hitEnd_ = true;
-		return n;
-	}
-
-   private:
-	mrpt::io::CFileGZInputStream& in_;
-	std::uint64_t bytes_ = 0;
-	bool hitEnd_ = false;
-};
-
-/** The "Message:" line of an MRPT exception text (they span many lines with
- * a backtrace), else its first line; for one-line warnings. */
-std::string shortMessage(const std::exception& e)
-{
-	const std::string s = e.what();
-	std::string first;
-	std::size_t b = 0;
-	while (b < s.size())
-	{
-		std::size_t nl = s.find('\n', b);
-		if (nl == std::string::npos) nl = s.size();
-		std::string line = s.substr(b, nl - b);
-		if (line.rfind("Message:", 0) == 0)
-		{
-			line = line.substr(8);
-			const auto p = line.find_first_not_of(' ');
-			return p == std::string::npos ? std::string() : line.substr(p);
-		}
-		if (first.empty() && line.find_first_not_of(" =") != std::string::npos &&
-			line.find("MRPT exception") == std::string::npos)
-			first = line;
-		b = nl + 1;
-	}
-	return first;
+	using namespace limits;
+	if (s.getScanSize() > kMaxBeams)
+		return mrpt::format("%zu beams, over %zu", s.getScanSize(), kMaxBeams);
+	if (auto w = badAperture(s.aperture); !w.empty()) return "aperture: " + w;
+	if (auto w = badMaxRange(s.maxRange); !w.empty()) return "maxRange: " + w;
+	const auto& p = s.sensorPose;
+	for (const double v : {p.x(), p.y(), p.z()})
+		if (auto w = badCoordinate(v); !w.empty()) return "sensorPose: " + w;
+	for (const double v : {p.yaw(), p.pitch(), p.roll()})
+		if (auto w = badAngle(v); !w.empty()) return "sensorPose: " + w;
+	if (s.timestamp != INVALID_TIMESTAMP)
+		if (auto w = badTimestamp(mrpt::Clock::toDouble(s.timestamp)); !w.empty())
+			return "timestamp: " + w;
+	return {};
 }
 
+/** What is unusable in an odometry pose, or "". */
+std::string badPose(const mrpt::poses::CPose2D& p)
+{
+	using namespace limits;
+	for (const auto& w : {badCoordinate(p.x()), badCoordinate(p.y()), badAngle(p.phi())})
+		if (!w.empty()) return w;
+	return {};
+}
 }  // namespace
 
 struct RawlogScanSource::Impl
 {
 	std::string path;
 	std::optional<std::string> label;
-	mrpt::io::CFileGZInputStream file;
-	std::unique_ptr<CountingArchive> arch;
+	std::vector<std::uint8_t> data;	 //!< the decompressed file
+	std::unique_ptr<rawlog::GuardedArchive> arch;
+	std::size_t badScans = 0, badOdometry = 0;
+	bool countsGiven = false;
 	std::size_t entry = 0;	//!< index of the next object to read
 	bool done = false;
 	Format format = Format::Unknown;
@@ -100,28 +79,53 @@ struct RawlogScanSource::Impl
 		const mrpt::serialization::CSerializable::Ptr& obj, std::size_t idx, ScanSourceStats& st);
 	void processObservation(
 		const mrpt::obs::CObservation::Ptr& obs, std::size_t idx, ScanSourceStats& st);
+	/** Skips an unusable scan or odometry with a warning naming the entry. */
+	void skipUnusable(
+		std::size_t& counter, const std::string& what, std::size_t idx, ScanSourceStats& st);
 };
+
+void RawlogScanSource::Impl::skipUnusable(
+	std::size_t& counter, const std::string& what, std::size_t idx, ScanSourceStats& st)
+{
+	++st.skipped_records;
+	if (++counter <= kMaxNamedSkips)
+		st.warnings.push_back(path + ":#" + std::to_string(idx) + ": " + what + " (skipped)");
+}
 
 mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(ScanSourceStats& st)
 {
-	const std::uint64_t before = arch->bytesRead();
+	const std::size_t before = arch->position();
 	try
 	{
 		auto obj = arch->ReadObject();
 		++entry;
 		return obj;
 	}
+	catch (const std::bad_alloc&)
+	{
+		throw std::runtime_error(
+			path + ": corrupt entry " + std::to_string(entry) + ": a size too large to allocate");
+	}
+	catch (const std::length_error&)
+	{
+		throw std::runtime_error(
+			path + ": corrupt entry " + std::to_string(entry) + ": a size too large to allocate");
+	}
 	catch (const std::exception& e)
 	{
 		done = true;
-		if (arch->bytesRead() == before) return nullptr;  // clean end
+		if (!arch->corruption().empty())
+			throw std::runtime_error(
+				path + ": corrupt entry " + std::to_string(entry) + ": " + arch->corruption());
+		if (arch->position() == before) return nullptr;	 // clean end
 		if (entry == 0)
 		{
 			// MRPT's "Exception while parsing typed object ..." says nothing
 			// more than our own message; other reasons (e.g. a class that is
 			// not registered) are worth showing.
-			const std::string why = shortMessage(e);
-			const bool useful = !why.empty() && why.rfind("Exception while parsing", 0) != 0;
+			const std::string why = oneLineError(e);
+			const bool useful = !why.empty() &&
+				why.find("Exception while parsing") == std::string::npos;
 			throw std::runtime_error(
 				path + ": not a CARMEN log or rawlog" +
 				(useful ? " (" + why + ")" : std::string()));
@@ -130,7 +134,7 @@ mrpt::serialization::CSerializable::Ptr RawlogScanSource::Impl::readObject(ScanS
 		st.warnings.push_back(
 			path + ":#" + std::to_string(entry) +
 			(arch->hitEnd() ? ": file ends in the middle of this entry"
-							: ": cannot read this entry (" + shortMessage(e) + ")") +
+							: ": cannot read this entry (" + oneLineError(e) + ")") +
 			"; input ends here");
 		return nullptr;
 	}
@@ -145,7 +149,13 @@ void RawlogScanSource::Impl::process(
 		format = Format::ActionsSensoryFrames;
 		haveOdo = true;	 // this format's odometry starts at the origin
 		if (auto mv = acts->getBestMovementEstimation(); mv && mv->poseChange)
-			odo = odo + mv->poseChange->getMeanVal();
+		{
+			const auto step = mv->poseChange->getMeanVal();
+			if (const auto w = badPose(step); !w.empty())
+				skipUnusable(badOdometry, "odometry increment: " + w, idx, st);
+			else
+				odo = odo + step;
+		}
 		return;
 	}
 	if (auto sf = std::dynamic_pointer_cast<CSensoryFrame>(obj))
@@ -170,6 +180,8 @@ void RawlogScanSource::Impl::processObservation(
 	using namespace mrpt::obs;
 	if (auto od = std::dynamic_pointer_cast<CObservationOdometry>(obs))
 	{
+		if (const auto w = badPose(od->odometry); !w.empty())
+			return skipUnusable(badOdometry, "odometry: " + w, idx, st);
 		odo = od->odometry;
 		haveOdo = true;
 		return;
@@ -186,6 +198,8 @@ void RawlogScanSource::Impl::processObservation(
 		++st.skipped_records;
 		return;
 	}
+	if (const auto w = badScan(*scan); !w.empty())
+		return skipUnusable(badScans, "2D scan: " + w, idx, st);
 	for (std::size_t i = 0; i < scan->getScanSize(); ++i)
 	{
 		const float r = scan->getScanRange(i);
@@ -206,9 +220,10 @@ RawlogScanSource::RawlogScanSource(const std::string& path, const std::string& s
 	Impl& d = *impl_;
 	d.path = path;
 	if (!sensorLabel.empty()) d.label = sensorLabel;
-	if (!std::filesystem::is_regular_file(path) || !d.file.open(path))
+	if (!std::filesystem::is_regular_file(path))
 		throw std::runtime_error("cannot open '" + path + "': no such file");
-	d.arch = std::make_unique<CountingArchive>(d.file);
+	d.data = rawlog::readAll(path);
+	d.arch = std::make_unique<rawlog::GuardedArchive>(d.data, path);
 	// Read the first object now: a file that is not a rawlog fails here.
 	ScanSourceStats dummy;
 	d.first = d.readObject(dummy);
@@ -236,6 +251,13 @@ bool RawlogScanSource::next(ScanRecord& out)
 		}
 		if (!obj)
 		{
+			if (d.badScans + d.badOdometry > 0 && !d.countsGiven)
+			{
+				d.countsGiven = true;
+				stats_.warnings.push_back(mrpt::format(
+					"%s: %zu scans and %zu odometry readings skipped for unusable numbers",
+					d.path.c_str(), d.badScans, d.badOdometry));
+			}
 			if (stats_.records_read == 0)
 				throw std::runtime_error(
 					d.path + ": no 2D laser scans (label '" + d.label.value_or("") + "')");

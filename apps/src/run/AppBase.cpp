@@ -1,3 +1,4 @@
+#include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/run/AppBase.h>
 #include <gbaram_apps/run/CliOptions.h>
 #include <gbaram_apps/run/GbaramConfig.h>
@@ -241,7 +242,9 @@ int runApp(AppBase& app, int argc, const char* const* argv)
 {
 	int rc = kExitError;
 	auto report = [&](const std::exception& e) {
-		std::string what = e.what();
+		// MRPT's exceptions span many lines (banner, location, call stack):
+		// the user gets one.
+		std::string what = oneLineError(e);
 		const std::string own = app.name() + ": ";
 		if (what.rfind(own, 0) == 0) what.erase(0, own.size());	 // the name once
 		std::fprintf(stderr, "%s: error: %s\n", app.name().c_str(), what.c_str());
@@ -258,6 +261,11 @@ int runApp(AppBase& app, int argc, const char* const* argv)
 	catch (const std::exception& e)
 	{
 		report(e);
+		rc = kExitError;
+	}
+	catch (...)
+	{
+		std::fprintf(stderr, "%s: error: unknown exception\n", app.name().c_str());
 		rc = kExitError;
 	}
 	std::cout.flush();

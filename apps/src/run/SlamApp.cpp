@@ -106,7 +106,15 @@ SlamApp::ScanTimes SlamApp::processScans(ScanSource& source)
 	{
 		if (read++ < rawlog_offset_) continue;
 		const auto t0 = clock::now();
-		builder_->processScan(*rec.scan, rec.odometry);
+		try
+		{
+			builder_->processScan(*rec.scan, rec.odometry);
+		}
+		catch (const mrpt_gbaram::GridMapper::MemoryLimitExceeded& e)
+		{
+			times.stopped = rec.where + ": " + e.what();
+			break;
+		}
 		times.ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
 		const double t = mrpt::Clock::toDouble(rec.scan->timestamp);
 		if (times.ms.size() == 1) times.first = t;
@@ -150,8 +158,12 @@ int SlamApp::run()
 	for (const auto& w : source->stats().warnings) MRPT_LOG_WARN(w);
 	if (s.scans == 0) throw std::runtime_error(dataset_ + ": no laser scans to process");
 
+	if (!times.stopped.empty()) s.warnings.push_back("stopped: " + times.stopped);
 	written_ = writeMapFolder(out_dir_, *builder_, s, usedConfig());
 	printSummary(slamSummaryText(name(), s, builder_->currentPose(), out_dir_));
+	if (!times.stopped.empty())
+		throw std::runtime_error(
+			times.stopped + "; stopped there (outputs written for the scans before)");
 	return s.interrupted ? kExitInterrupted : kExitOk;
 }
 

@@ -46,6 +46,10 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	std::string sensor_label;
 	/** Seed of the one random generator; same seed, same map. */
 	uint64_t seed = 1;
+	/** Memory budget [MiB]: options whose start-up needs exceed it are
+	 * refused (memoryEstimate(), GbaramParams.h), and a map that would
+	 * grow past it stops the run (GridMapper::MemoryLimitExceeded). */
+	unsigned memory_limit_mb = 2048;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;

@@ -12,6 +12,7 @@
 #include <mrpt_gbaram/topology/PlaceLayer.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -35,7 +36,19 @@ struct TGBARAMParams
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c);
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c) const;
+	/** Each section's validate(), then the memory the options need at
+	 * start-up (memoryEstimate()) against [GBARAM] memory_limit_mb: over
+	 * it, throws std::invalid_argument naming the key that costs most. */
 	void validate() const;
+	/** [GBARAM] memory_limit_mb in bytes. */
+	double memoryLimitBytes() const { return builder.memory_limit_mb * 1048576.0; }
+	/** What the options cost at start-up [bytes], per key: the first
+	 * 10 m x 10 m grid and its match field ([GRID] resolution), the match
+	 * field's kernel ([GRID] field_sigma), the SSGA population and its
+	 * rotated seeds ([SSGA] population, [MATCHER] seed_rotation_step_deg)
+	 * and one ARAM node ([ARAM] channels). The grid's growth is checked as
+	 * it happens (GridMapper::MemoryLimitExceeded). */
+	std::vector<std::pair<std::string, double>> memoryEstimate() const;
 	/** The paper's method: Table I grid, literal eq. 6, mu = 1000,
 	 * lambda = 500, no refinement, no recovery, insertion every scan. */
 	static TGBARAMParams paperPreset();

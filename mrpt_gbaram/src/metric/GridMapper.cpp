@@ -1,4 +1,6 @@
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
+#include <mrpt/core/format.h>
 #include <mrpt/poses/CPose3D.h>
 #include "metric/Fitness.h"
 #include <mrpt_gbaram/metric/GridMapper.h>
@@ -14,7 +16,7 @@ namespace mrpt_gbaram
 {
 void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
-	resolution = c.read_double(s, "resolution", resolution);
+	resolution = options::readNumber(c, s, "resolution", resolution);
 	const std::string gu = c.read_string(
 		s, "grid_update", grid_update == GridUpdateMode::Bayes ? "bayes" : "table1");
 	if (gu == "bayes")
@@ -24,7 +26,7 @@ void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	else
 		throw std::invalid_argument(
 			"[" + s + "] grid_update: '" + gu + "' is not 'table1' or 'bayes'");
-	alpha_res = c.read_double(s, "alpha_res", alpha_res);
+	alpha_res = options::readNumber(c, s, "alpha_res", alpha_res);
 	const std::string fm = c.read_string(
 		s, "fitness", fitness == FitnessMode::Field ? "field" : "paper");
 	if (fm == "field")
@@ -33,13 +35,13 @@ void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 		fitness = FitnessMode::Paper;
 	else
 		throw std::invalid_argument("[" + s + "] fitness: '" + fm + "' is not 'paper' or 'field'");
-	field_sigma = c.read_double(s, "field_sigma", field_sigma);
-	field_min_value = c.read_double(s, "field_min_value", field_min_value);
+	field_sigma = options::readNumber(c, s, "field_sigma", field_sigma);
+	field_min_value = options::readNumber(c, s, "field_min_value", field_min_value);
 	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
-	field_rebuild_every = c.read_uint64_t(s, "field_rebuild_every", field_rebuild_every);
-	max_insert_range = c.read_double(s, "max_insert_range", max_insert_range);
-	occupancy_certainty = c.read_double(s, "occupancy_certainty", occupancy_certainty);
-	min_range = c.read_double(s, "min_range", min_range);
+	field_rebuild_every = options::readWhole(c, s, "field_rebuild_every", field_rebuild_every);
+	max_insert_range = options::readNumber(c, s, "max_insert_range", max_insert_range);
+	occupancy_certainty = options::readNumber(c, s, "occupancy_certainty", occupancy_certainty);
+	min_range = options::readNumber(c, s, "min_range", min_range);
 	validate();
 }
 
@@ -76,17 +78,31 @@ void TGridOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 
 void TGridOptions::validate() const
 {
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[GRID] ") + key + ": " + why);
-	};
-	if (!(resolution > 0 && resolution <= 5)) bad("resolution", "must be in (0, 5] m");
-	if (!(alpha_res >= 0)) bad("alpha_res", "must be >= 0");
-	if (!(field_sigma > 0 && field_sigma <= 2)) bad("field_sigma", "must be in (0, 2] m");
-	if (!(field_min_value > 0 && field_min_value <= 1)) bad("field_min_value", "must be in (0, 1]");
-	if (!(max_insert_range > 0)) bad("max_insert_range", "must be > 0");
+	using options::requireIn;
+	const std::string S = "GRID";
+	// 5 mm cells: finer than any 2D laser's accuracy (Hokuyo UTM: 3 cm);
+	// the initial 10 m x 10 m grid is then 4 M cells, and a map 100 km
+	// across (the readers' pose bound) still indexes cells with an int.
+	requireIn(S, "resolution", resolution, kMinResolution, 5, "m");
+	// Algorithm 1 samples: one per millimetre at most (80 m beams, 1081
+	// beams: 9e7 samples per scan).
+	requireIn(S, "alpha_res", alpha_res, 0, 1000, "samples/m");
+	if (!(field_sigma > 0 && field_sigma <= 2))
+		throw std::invalid_argument("[GRID] field_sigma: must be in (0, 2] m");
+	// The match-field kernel reaches 3 sigma: at most 300 cells, i.e. a
+	// kernel of ~280 000 cells stamped per occupied cell.
+	if (field_sigma > kMaxSigmaCells * resolution)
+		throw std::invalid_argument(mrpt::format(
+			"[GRID] field_sigma: must be at most %g x resolution (%g m), got %g m", kMaxSigmaCells,
+			kMaxSigmaCells * resolution, field_sigma));
+	if (!(field_min_value > 0 && field_min_value <= 1))
+		throw std::invalid_argument("[GRID] field_min_value: must be in (0, 1]");
+	requireIn(S, "field_rebuild_every", field_rebuild_every, 0, 1e6);
+	if (!(max_insert_range > 0 && max_insert_range <= 1000))
+		throw std::invalid_argument("[GRID] max_insert_range: must be in (0, 1000] m");
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
-		bad("occupancy_certainty", "must be in (0.5, 1)");
-	if (!(min_range >= 0)) bad("min_range", "must be >= 0");
+		throw std::invalid_argument("[GRID] occupancy_certainty: must be in (0.5, 1)");
+	requireIn(S, "min_range", min_range, 0, 1000, "m");
 }
 
 mrpt::obs::CObservation2DRangeScan mrptInsertionCopy(
@@ -131,7 +147,8 @@ GridMapper::GridMapper(const GridMapper& o)
 	: opts_(o.opts_),
 	  grid_(o.grid_),
 	  field_(std::make_unique<MatchField>(*o.field_)),
-	  inserted_(o.inserted_)
+	  inserted_(o.inserted_),
+	  memory_limit_(o.memory_limit_)
 {
 }
 GridMapper& GridMapper::operator=(const GridMapper& o)
@@ -174,10 +191,42 @@ void GridMapper::setGrid(const mrpt::maps::COccupancyGridMap2D& g)
 	field_->rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
 }
 
+void GridMapper::checkGrowth(const ScanBeams& b, const mrpt::math::TPose2D& p) const
+{
+	if (memory_limit_ <= 0 || b.empty()) return;
+	const double c = std::cos(p.phi), s = std::sin(p.phi);
+	double x0 = p.x, x1 = p.x, y0 = p.y, y1 = p.y;
+	for (std::size_t i = 0; i < b.size(); i++)
+	{
+		const double wx = p.x + c * b.x[i] - s * b.y[i];
+		const double wy = p.y + s * b.x[i] + c * b.y[i];
+		x0 = std::min(x0, wx);
+		x1 = std::max(x1, wx);
+		y0 = std::min(y0, wy);
+		y1 = std::max(y1, wy);
+	}
+	const auto& g = *grid_;
+	if (x0 >= g.getXMin() && x1 <= g.getXMax() && y0 >= g.getYMin() && y1 <= g.getYMax()) return;
+	// MRPT grows a grid with a margin of a few metres: count 5 m per side.
+	constexpr double kMargin = 5.0;
+	const double w = std::max<double>(x1 + kMargin, g.getXMax()) -
+		std::min<double>(x0 - kMargin, g.getXMin());
+	const double h = std::max<double>(y1 + kMargin, g.getYMax()) -
+		std::min<double>(y0 - kMargin, g.getYMin());
+	const double res = g.getResolution();
+	const double bytes = gridBytes(std::ceil(w / res) * std::ceil(h / res));
+	if (bytes <= memory_limit_) return;
+	throw MemoryLimitExceeded(mrpt::format(
+		"the map would grow to %.0f m x %.0f m (%.0f MiB at [GRID] resolution = %g m), over "
+		"[GBARAM] memory_limit_mb = %.0f",
+		w, h, bytes / 1048576.0, res, memory_limit_ / 1048576.0));
+}
+
 void GridMapper::insert(
 	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams,
 	const mrpt::math::TPose2D& pose)
 {
+	checkGrowth(beams, pose);
 	if (opts_.grid_update == GridUpdateMode::TableI)
 	{
 		const double ar = opts_.alpha_res > 0 ? opts_.alpha_res : 1.0 / opts_.resolution;

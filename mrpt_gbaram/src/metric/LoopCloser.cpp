@@ -1,4 +1,5 @@
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt/graphslam/levmarq.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPosePDFGaussianInf.h>
@@ -13,25 +14,28 @@ void TLoopClosureOptions::loadFromConfigFile(
 	const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	enabled = c.read_bool(s, "enabled", enabled);
-	min_keyframe_gap = c.read_uint64_t(s, "min_keyframe_gap", min_keyframe_gap);
-	search_radius = c.read_double(s, "search_radius", search_radius);
-	submap_keyframes = c.read_uint64_t(s, "submap_keyframes", submap_keyframes);
-	min_score = c.read_double(s, "min_score", min_score);
-	min_conditioning = c.read_double(s, "min_conditioning", min_conditioning);
-	max_drift_ratio = c.read_double(s, "max_drift_ratio", max_drift_ratio);
-	confirm_xy = c.read_double(s, "confirm_xy", confirm_xy);
-	confirm_phi = mrpt::DEG2RAD(c.read_double(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
-	search_sigma_xy = c.read_double(s, "search_sigma_xy", search_sigma_xy);
+	min_keyframe_gap = options::readWhole(c, s, "min_keyframe_gap", min_keyframe_gap);
+	search_radius = options::readNumber(c, s, "search_radius", search_radius);
+	submap_keyframes = options::readWhole(c, s, "submap_keyframes", submap_keyframes);
+	min_score = options::readNumber(c, s, "min_score", min_score);
+	min_conditioning = options::readNumber(c, s, "min_conditioning", min_conditioning);
+	max_drift_ratio = options::readNumber(c, s, "max_drift_ratio", max_drift_ratio);
+	confirm_xy = options::readNumber(c, s, "confirm_xy", confirm_xy);
+	confirm_phi = mrpt::DEG2RAD(
+		options::readNumber(c, s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
+	search_sigma_xy = options::readNumber(c, s, "search_sigma_xy", search_sigma_xy);
 	search_sigma_phi = mrpt::DEG2RAD(
-		c.read_double(s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi)));
-	odom_sigma_xy = c.read_double(s, "odom_sigma_xy", odom_sigma_xy);
+		options::readNumber(c, s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi)));
+	odom_sigma_xy = options::readNumber(c, s, "odom_sigma_xy", odom_sigma_xy);
 	odom_sigma_phi = mrpt::DEG2RAD(
-		c.read_double(s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi)));
-	loop_sigma_xy = c.read_double(s, "loop_sigma_xy", loop_sigma_xy);
+		options::readNumber(c, s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi)));
+	loop_sigma_xy = options::readNumber(c, s, "loop_sigma_xy", loop_sigma_xy);
 	loop_sigma_phi = mrpt::DEG2RAD(
-		c.read_double(s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
-	rebuild_min_correction = c.read_double(s, "rebuild_min_correction", rebuild_min_correction);
-	rebuild_field_min_value = c.read_double(s, "rebuild_field_min_value", rebuild_field_min_value);
+		options::readNumber(c, s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
+	rebuild_min_correction = options::readNumber(
+		c, s, "rebuild_min_correction", rebuild_min_correction);
+	rebuild_field_min_value = options::readNumber(
+		c, s, "rebuild_field_min_value", rebuild_field_min_value);
 	validate();
 }
 
@@ -88,26 +92,30 @@ void TLoopClosureOptions::saveToConfigFile(
 
 void TLoopClosureOptions::validate() const
 {
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[LOOP_CLOSURE] ") + key + ": " + why);
+	using options::requireIn;
+	const std::string S = "LOOP_CLOSURE";
+	const double deg = M_PI / 180;
+	auto positive = [&](const char* key, double v, double hi, const char* unit, double sc = 1) {
+		options::requirePositive(S, key, v, hi, unit, sc);
 	};
-	if (min_keyframe_gap < 2) bad("min_keyframe_gap", "must be >= 2");
-	if (!(search_radius > 0)) bad("search_radius", "must be > 0");
-	if (!(min_score > 0 && min_score <= 1)) bad("min_score", "must be in (0, 1]");
-	if (!(min_conditioning >= 0 && min_conditioning <= 1))
-		bad("min_conditioning", "must be in [0, 1]");
-	if (!(max_drift_ratio >= 0)) bad("max_drift_ratio", "must be >= 0");
-	if (!(confirm_xy > 0)) bad("confirm_xy", "must be > 0");
-	if (!(confirm_phi > 0)) bad("confirm_phi_deg", "must be > 0");
-	if (!(search_sigma_xy >= 0)) bad("search_sigma_xy", "must be >= 0");
-	if (!(search_sigma_phi >= 0)) bad("search_sigma_phi_deg", "must be >= 0");
-	if (!(odom_sigma_xy > 0)) bad("odom_sigma_xy", "must be > 0");
-	if (!(odom_sigma_phi > 0)) bad("odom_sigma_phi_deg", "must be > 0");
-	if (!(loop_sigma_xy > 0)) bad("loop_sigma_xy", "must be > 0");
-	if (!(loop_sigma_phi > 0)) bad("loop_sigma_phi_deg", "must be > 0");
-	if (!(rebuild_min_correction >= 0)) bad("rebuild_min_correction", "must be >= 0");
+	requireIn(S, "min_keyframe_gap", min_keyframe_gap, 2, 1e6);
+	positive("search_radius", search_radius, 1000, "m");
+	requireIn(S, "submap_keyframes", submap_keyframes, 0, 1000);
+	if (!(min_score > 0 && min_score <= 1))
+		throw std::invalid_argument("[LOOP_CLOSURE] min_score: must be in (0, 1]");
+	requireIn(S, "min_conditioning", min_conditioning, 0, 1);
+	requireIn(S, "max_drift_ratio", max_drift_ratio, 0, 1000);
+	positive("confirm_xy", confirm_xy, 1000, "m");
+	positive("confirm_phi_deg", confirm_phi, M_PI, "deg", deg);
+	requireIn(S, "search_sigma_xy", search_sigma_xy, 0, 1000, "m");
+	requireIn(S, "search_sigma_phi_deg", search_sigma_phi, 0, M_PI, "deg", deg);
+	positive("odom_sigma_xy", odom_sigma_xy, 1000, "m");
+	positive("odom_sigma_phi_deg", odom_sigma_phi, M_PI, "deg", deg);
+	positive("loop_sigma_xy", loop_sigma_xy, 1000, "m");
+	positive("loop_sigma_phi_deg", loop_sigma_phi, M_PI, "deg", deg);
+	requireIn(S, "rebuild_min_correction", rebuild_min_correction, 0, 1000, "m");
 	if (!(rebuild_field_min_value > 0 && rebuild_field_min_value <= 1))
-		bad("rebuild_field_min_value", "must be in (0, 1]");
+		throw std::invalid_argument("[LOOP_CLOSURE] rebuild_field_min_value: must be in (0, 1]");
 }
 
 void LoopCloser::setOptions(

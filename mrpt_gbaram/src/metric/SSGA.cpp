@@ -1,4 +1,5 @@
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt/core/bits_math.h>
 #include <mrpt_gbaram/metric/SSGA.h>
 
@@ -10,19 +11,19 @@ namespace mrpt_gbaram
 {
 void TSSGAOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
-	population = c.read_uint64_t(s, "population", population);
-	offspring_per_generation = c.read_uint64_t(
-		s, "offspring_per_generation", offspring_per_generation);
-	max_offspring = c.read_uint64_t(s, "max_offspring", max_offspring);
-	stall_generations = c.read_uint64_t(s, "stall_generations", stall_generations);
-	init_sigma_xy = c.read_double(s, "init_sigma_xy", init_sigma_xy);
+	population = options::readWhole(c, s, "population", population);
+	offspring_per_generation = options::readWhole(
+		c, s, "offspring_per_generation", offspring_per_generation);
+	max_offspring = options::readWhole(c, s, "max_offspring", max_offspring);
+	stall_generations = options::readWhole(c, s, "stall_generations", stall_generations);
+	init_sigma_xy = options::readNumber(c, s, "init_sigma_xy", init_sigma_xy);
 	init_sigma_phi = mrpt::DEG2RAD(
-		c.read_double(s, "init_sigma_phi_deg", mrpt::RAD2DEG(init_sigma_phi)));
-	alpha_xy = c.read_double(s, "alpha_xy", alpha_xy);
-	beta_xy = c.read_double(s, "beta_xy", beta_xy);
-	alpha_phi = mrpt::DEG2RAD(c.read_double(s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi)));
-	beta_phi = mrpt::DEG2RAD(c.read_double(s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi)));
-	crossover_best_prob = c.read_double(s, "crossover_best_prob", crossover_best_prob);
+		options::readNumber(c, s, "init_sigma_phi_deg", mrpt::RAD2DEG(init_sigma_phi)));
+	alpha_xy = options::readNumber(c, s, "alpha_xy", alpha_xy);
+	beta_xy = options::readNumber(c, s, "beta_xy", beta_xy);
+	alpha_phi = mrpt::DEG2RAD(options::readNumber(c, s, "alpha_phi_deg", mrpt::RAD2DEG(alpha_phi)));
+	beta_phi = mrpt::DEG2RAD(options::readNumber(c, s, "beta_phi_deg", mrpt::RAD2DEG(beta_phi)));
+	crossover_best_prob = options::readNumber(c, s, "crossover_best_prob", crossover_best_prob);
 	validate();
 }
 
@@ -59,21 +60,26 @@ void TSSGAOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 
 void TSSGAOptions::validate() const
 {
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[SSGA] ") + key + ": " + why);
-	};
-	if (population < 2) bad("population", "must be at least 2");
-	if (offspring_per_generation < 1) bad("offspring_per_generation", "must be at least 1");
-	if (max_offspring < offspring_per_generation)
-		bad("max_offspring", "must be >= offspring_per_generation");
-	if (!(init_sigma_xy >= 0)) bad("init_sigma_xy", "must be >= 0");
-	if (!(init_sigma_phi >= 0)) bad("init_sigma_phi_deg", "must be >= 0");
-	if (!(alpha_xy >= 0)) bad("alpha_xy", "must be >= 0");
-	if (!(beta_xy >= 0)) bad("beta_xy", "must be >= 0");
-	if (!(alpha_phi >= 0)) bad("alpha_phi_deg", "must be >= 0");
-	if (!(beta_phi >= 0)) bad("beta_phi_deg", "must be >= 0");
-	if (!(crossover_best_prob >= 0 && crossover_best_prob <= 1))
-		bad("crossover_best_prob", "must be in [0, 1]");
+	// Upper bounds: far above any useful value, low enough that nothing
+	// overflows and a scan's work stays bounded. A population of 100 000
+	// individuals (32 bytes each) is 100 times the paper's mu = 1000; one
+	// million offspring per scan is 2000 times its lambda = 500, i.e. a
+	// few seconds per scan at most.
+	using options::requireIn;
+	const std::string S = "SSGA";
+	const double deg = M_PI / 180;
+	requireIn(S, "population", population, 2, kMaxPopulation);
+	requireIn(S, "offspring_per_generation", offspring_per_generation, 1, kMaxOffspring);
+	requireIn(S, "max_offspring", max_offspring, offspring_per_generation, kMaxOffspring);
+	requireIn(S, "stall_generations", stall_generations, 0, kMaxOffspring);
+	// Spreads: 1 km and a half turn are beyond any plausible correction.
+	requireIn(S, "init_sigma_xy", init_sigma_xy, 0, 1000, "m");
+	requireIn(S, "init_sigma_phi_deg", init_sigma_phi, 0, M_PI, "deg", deg);
+	requireIn(S, "alpha_xy", alpha_xy, 0, 1000, "m");
+	requireIn(S, "beta_xy", beta_xy, 0, 1000, "m");
+	requireIn(S, "alpha_phi_deg", alpha_phi, 0, M_PI, "deg", deg);
+	requireIn(S, "beta_phi_deg", beta_phi, 0, M_PI, "deg", deg);
+	requireIn(S, "crossover_best_prob", crossover_best_prob, 0, 1);
 }
 
 TSSGAOptions TSSGAOptions::paperPreset()

@@ -1,4 +1,5 @@
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt/core/bits_math.h>
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/wrap2pi.h>
@@ -15,22 +16,22 @@ void TMatcherOptions::loadFromConfigFile(
 	const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	refine = c.read_bool(s, "refine", refine);
-	refine_iterations = c.read_uint64_t(s, "refine_iterations", refine_iterations);
-	recovery_score = c.read_double(s, "recovery_score", recovery_score);
-	recovery_spread_xy = c.read_double(s, "recovery_spread_xy", recovery_spread_xy);
-	recovery_spread_phi = c.read_double(s, "recovery_spread_phi", recovery_spread_phi);
-	ga_decimation = c.read_uint64_t(s, "ga_decimation", ga_decimation);
-	ga_max_beams = c.read_uint64_t(s, "ga_max_beams", ga_max_beams);
-	prior_weight_xy = c.read_double(s, "prior_weight_xy", prior_weight_xy);
-	prior_weight_phi = c.read_double(s, "prior_weight_phi", prior_weight_phi);
-	odometry_prior_weight_xy = c.read_double(
-		s, "odometry_prior_weight_xy", odometry_prior_weight_xy);
-	odometry_prior_weight_phi = c.read_double(
-		s, "odometry_prior_weight_phi", odometry_prior_weight_phi);
+	refine_iterations = options::readWhole(c, s, "refine_iterations", refine_iterations);
+	recovery_score = options::readNumber(c, s, "recovery_score", recovery_score);
+	recovery_spread_xy = options::readNumber(c, s, "recovery_spread_xy", recovery_spread_xy);
+	recovery_spread_phi = options::readNumber(c, s, "recovery_spread_phi", recovery_spread_phi);
+	ga_decimation = options::readWhole(c, s, "ga_decimation", ga_decimation);
+	ga_max_beams = options::readWhole(c, s, "ga_max_beams", ga_max_beams);
+	prior_weight_xy = options::readNumber(c, s, "prior_weight_xy", prior_weight_xy);
+	prior_weight_phi = options::readNumber(c, s, "prior_weight_phi", prior_weight_phi);
+	odometry_prior_weight_xy = options::readNumber(
+		c, s, "odometry_prior_weight_xy", odometry_prior_weight_xy);
+	odometry_prior_weight_phi = options::readNumber(
+		c, s, "odometry_prior_weight_phi", odometry_prior_weight_phi);
 	seed_rotation_span = mrpt::DEG2RAD(
-		c.read_double(s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
+		options::readNumber(c, s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
 	seed_rotation_step = mrpt::DEG2RAD(
-		c.read_double(s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step)));
+		options::readNumber(c, s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step)));
 	validate();
 }
 
@@ -76,21 +77,28 @@ void TMatcherOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 
 void TMatcherOptions::validate() const
 {
-	auto bad = [](const char* key, const std::string& why) {
-		throw std::invalid_argument(std::string("[MATCHER] ") + key + ": " + why);
-	};
-	if (!(recovery_score >= 0 && recovery_score <= 1)) bad("recovery_score", "must be in [0, 1]");
-	if (!(recovery_spread_xy >= 1)) bad("recovery_spread_xy", "must be >= 1");
-	if (!(recovery_spread_phi >= 1)) bad("recovery_spread_phi", "must be >= 1");
-	if (ga_decimation < 1) bad("ga_decimation", "must be >= 1");
-	if (!(prior_weight_xy >= 0)) bad("prior_weight_xy", "must be >= 0");
-	if (!(prior_weight_phi >= 0)) bad("prior_weight_phi", "must be >= 0");
-	if (!(odometry_prior_weight_xy >= 0)) bad("odometry_prior_weight_xy", "must be >= 0");
-	if (!(odometry_prior_weight_phi >= 0)) bad("odometry_prior_weight_phi", "must be >= 0");
-	if (!(seed_rotation_span >= 0 && seed_rotation_span <= M_PI))
-		bad("seed_rotation_span_deg", "must be in [0, 180]");
-	if (seed_rotation_span > 0 && !(seed_rotation_step > 0))
-		bad("seed_rotation_step_deg", "must be > 0");
+	using options::requireIn;
+	const std::string S = "MATCHER";
+	const double deg = M_PI / 180;
+	requireIn(S, "refine_iterations", refine_iterations, 0, 1000);
+	requireIn(S, "recovery_score", recovery_score, 0, 1);
+	requireIn(S, "recovery_spread_xy", recovery_spread_xy, 1, 1000);
+	requireIn(S, "recovery_spread_phi", recovery_spread_phi, 1, 1000);
+	// A scan has at most 10 000 beams (the readers' bound).
+	requireIn(S, "ga_decimation", ga_decimation, 1, 10000);
+	requireIn(S, "ga_max_beams", ga_max_beams, 0, 10000);
+	// Per-beam costs; 1e9 / m^2 already pins the pose to the prediction.
+	for (const auto& [key, v] :
+		 {std::pair<const char*, double>{"prior_weight_xy", prior_weight_xy},
+		  {"prior_weight_phi", prior_weight_phi},
+		  {"odometry_prior_weight_xy", odometry_prior_weight_xy},
+		  {"odometry_prior_weight_phi", odometry_prior_weight_phi}})
+		requireIn(S, key, v, 0, 1e9);
+	requireIn(S, "seed_rotation_span_deg", seed_rotation_span, 0, M_PI, "deg", deg);
+	// The step: at least 0.01 deg, so a span of 180 deg gives at most
+	// 36 000 rotated seeds (and the seed count fits an int).
+	if (seed_rotation_span > 0)
+		requireIn(S, "seed_rotation_step_deg", seed_rotation_step, 0.01 * deg, M_PI, "deg", deg);
 }
 
 namespace

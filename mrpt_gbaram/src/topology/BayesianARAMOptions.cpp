@@ -1,6 +1,7 @@
 /* mrpt_gbaram — options of the multi-channel Bayesian ARAM: INI section
  * [ARAM], channel keys prefixed with the channel name. See BayesianARAM.h. */
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt/core/format.h>
 #include <mrpt_gbaram/topology/BayesianARAM.h>
 
@@ -61,9 +62,9 @@ std::optional<std::size_t> TARAMOptions::channelIndex(const std::string& name) c
 
 void TARAMOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
-	prior_init = c.read_double(s, "prior_init", prior_init);
-	var_floor_ratio = c.read_double(s, "var_floor_ratio", var_floor_ratio);
-	scan_max_range = c.read_double(s, "scan_max_range", scan_max_range);
+	prior_init = options::readNumber(c, s, "prior_init", prior_init);
+	var_floor_ratio = options::readNumber(c, s, "var_floor_ratio", var_floor_ratio);
+	scan_max_range = options::readNumber(c, s, "scan_max_range", scan_max_range);
 
 	// The channel list: names; each channel starts from the current spec of
 	// the same name (the defaults), or blank for a new one.
@@ -78,10 +79,10 @@ void TARAMOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 		if (auto k = channelIndex(name)) sp = channels[*k];
 		sp.name = name;
 		const std::string p = name + ".";
-		sp.dim = c.read_uint64_t(s, p + "dim", sp.dim);
-		sp.alpha = c.read_double(s, p + "alpha", sp.alpha);
-		sp.s_max = c.read_double(s, p + "s_max", sp.s_max);
-		sp.sigma2_init = c.read_double(s, p + "sigma2_init", sp.sigma2_init);
+		sp.dim = options::readWhole(c, s, p + "dim", sp.dim, kMaxChannelDim);
+		sp.alpha = options::readNumber(c, s, p + "alpha", sp.alpha);
+		sp.s_max = options::readNumber(c, s, p + "s_max", sp.s_max);
+		sp.sigma2_init = options::readNumber(c, s, p + "sigma2_init", sp.sigma2_init);
 		const std::string circ = c.read_string(s, p + "circular", "");
 		if (!circ.empty()) sp.circular = parseCircular(p + "circular", circ);
 		out.push_back(sp);
@@ -137,6 +138,8 @@ void TARAMOptions::validate() const
 		throw std::invalid_argument("[ARAM] " + key + ": " + why);
 	};
 	if (channels.empty()) bad("channels", "at least one channel is needed");
+	if (channels.size() > kMaxChannels)
+		bad("channels", "at most " + std::to_string(kMaxChannels) + " channels");
 	std::set<std::string> seen;
 	double sum_alpha = 0;
 	for (const auto& ch : channels)
@@ -146,11 +149,15 @@ void TARAMOptions::validate() const
 			bad("channels", "name '" + ch.name + "' has a separator character");
 		if (!seen.insert(ch.name).second) bad("channels", "name '" + ch.name + "' is used twice");
 		const std::string p = ch.name + ".";
-		if (ch.dim < 1) bad(p + "dim", "must be >= 1");
+		// A node holds 2 x dim doubles per channel; 1024 is 32 times the
+		// paper's 32 laser sectors, and more sectors than a laser has
+		// beams mean nothing.
+		if (ch.dim < 1 || ch.dim > kMaxChannelDim)
+			bad(p + "dim", "must be in [1, " + std::to_string(kMaxChannelDim) + "]");
 		if (!(ch.alpha >= 0 && ch.alpha <= 1)) bad(p + "alpha", "must be in [0, 1]");
 		if (!(ch.s_max > 0)) bad(p + "s_max", "must be > 0 (inf: no test)");
-		if (!(ch.sigma2_init > 0 && std::isfinite(ch.sigma2_init)))
-			bad(p + "sigma2_init", "must be > 0 and finite");
+		if (!(ch.sigma2_init > 0 && ch.sigma2_init <= 1e6))
+			bad(p + "sigma2_init", "must be in (0, 1e6]");
 		if (!ch.circular.empty() && ch.circular.size() != ch.dim)
 			bad(p + "circular",
 				"needs " + std::to_string(ch.dim) + " entries (or none), has " +
@@ -160,10 +167,10 @@ void TARAMOptions::validate() const
 	if (std::abs(sum_alpha - 1.0) > 1e-6)
 		bad("alpha",
 			"the channel weights alpha_k must sum to 1 (eq. 9), sum = " + fmtDouble(sum_alpha));
-	if (!(prior_init > 0 && std::isfinite(prior_init))) bad("prior_init", "must be > 0 and finite");
+	if (!(prior_init > 0 && prior_init <= 1e6)) bad("prior_init", "must be in (0, 1e6]");
 	if (!(var_floor_ratio > 0 && var_floor_ratio <= 1)) bad("var_floor_ratio", "must be in (0, 1]");
-	if (!(scan_max_range >= 0 && std::isfinite(scan_max_range)))
-		bad("scan_max_range", "must be >= 0 and finite");
+	if (!(scan_max_range >= 0 && scan_max_range <= 1000))
+		bad("scan_max_range", "must be in [0, 1000] m");
 }
 
 }  // namespace mrpt_gbaram

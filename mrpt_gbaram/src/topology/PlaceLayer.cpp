@@ -1,4 +1,5 @@
 #include <mrpt/config/CConfigFileBase.h>
+#include "OptionRead.h"
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/topology/ARAMChannels.h>
 #include <mrpt_gbaram/topology/PlaceLayer.h>
@@ -11,9 +12,9 @@ namespace mrpt_gbaram
 void TPlaceOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	enabled = c.read_bool(s, "enabled", enabled);
-	feed_lin_distance = c.read_double(s, "feed_lin_distance", feed_lin_distance);
+	feed_lin_distance = options::readNumber(c, s, "feed_lin_distance", feed_lin_distance);
 	feed_ang_distance = mrpt::DEG2RAD(
-		c.read_double(s, "feed_ang_distance_deg", mrpt::RAD2DEG(feed_ang_distance)));
+		options::readNumber(c, s, "feed_ang_distance_deg", mrpt::RAD2DEG(feed_ang_distance)));
 	validate();
 }
 
@@ -32,10 +33,9 @@ void TPlaceOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std
 
 void TPlaceOptions::validate() const
 {
-	if (!(feed_lin_distance >= 0))
-		throw std::invalid_argument("[TOPOLOGY] feed_lin_distance: must be >= 0");
-	if (!(feed_ang_distance >= 0))
-		throw std::invalid_argument("[TOPOLOGY] feed_ang_distance_deg: must be >= 0");
+	options::requireIn("TOPOLOGY", "feed_lin_distance", feed_lin_distance, 0, 1000, "m");
+	options::requireIn(
+		"TOPOLOGY", "feed_ang_distance_deg", feed_ang_distance, 0, 2 * M_PI, "deg", M_PI / 180);
 }
 
 PlaceLayer::PlaceLayer() : aram_(paperARAMOptions()) {}

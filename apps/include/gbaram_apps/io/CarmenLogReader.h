@@ -53,7 +53,24 @@ struct CarmenReaderOptions
  * Timestamp: mrpt::Clock::fromDouble(ipc_timestamp). where: "file:line".
  *
  * Invalid ranges (NaN, inf, <= 0, >= maximum_range) are kept in the scan
- * but marked invalid, and counted in stats().invalid_ranges.
+ * but marked invalid, and counted in stats().invalid_ranges (a value that
+ * is not finite as a float is stored as maximum_range).
+ *
+ * Unusable numbers (bounds in src/io/ScanLimits.h) skip the record, with a
+ * warning "<file>:<line>: <message>: <field>: <what> (record skipped)" (the
+ * first 20 by line, then a count "<file>: N records skipped for unusable
+ * numbers"), counted in stats().skipped_records: a pose (laser_*, robot_*,
+ * FLASER x y theta odom_*, ODOM x y theta) not finite or beyond +-1e5 m, an
+ * angle beyond +-1e3 rad (others are wrapped to +-pi), start_angle,
+ * maximum_range not in (0, 1000] m, more than 10 000 readings, an
+ * angular_resolution that is not finite or zero with no usable
+ * field_of_view, an aperture ((N-1) |resolution|) over 2 pi, an
+ * ipc_timestamp not finite or outside [0, 1e11) s. Scan times never go
+ * back: a scan up to 1 s before the previous one gets the previous time
+ * (warned), one further back is skipped. So no non-finite number reaches
+ * MRPT or an output. The numbers the reader does not use (tv, rv, the
+ * safety distances, remissions, logger_timestamp) must be numbers, nothing
+ * more.
  *
  * Errors (std::runtime_error, one line):
  *  - "cannot open '<file>': no such file";

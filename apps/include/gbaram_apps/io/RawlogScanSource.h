@@ -10,8 +10,12 @@
 namespace gbaram_apps
 {
 /** 2D laser scans from an MRPT rawlog (plain or gz), in either format:
- * action-collection / sensory-frame pairs, or observations only. Objects are
- * read one at a time (streamed).
+ * action-collection / sensory-frame pairs, or observations only. The file
+ * is decompressed to memory at open (at most 4 GiB) and its objects are
+ * then deserialized one at a time; before MRPT reads a scan's beam count,
+ * its label length, its pose's matrix size or a sensory frame's
+ * observation count, the length is checked (src/io/RawlogBuffer.h), so a
+ * corrupt length never makes MRPT allocate gigabytes.
  *
  * Selection: CObservation2DRangeScan with sensorLabel == `sensorLabel`; with
  * an empty `sensorLabel` the first 2D scan seen fixes the label. Other
@@ -39,9 +43,20 @@ namespace gbaram_apps
  *    deserialize (thrown by the constructor);
  *  - "<file>: no 2D laser scans (label '<label>')": from next() at the end
  *    of the stream when it returned nothing.
+ *  - "<file>: corrupt entry N: <what>" from next(): entry N declares a
+ *    length no valid object has (e.g. a scan of over 1e6 beams), or one
+ *    too large to allocate; the entries before it were returned, then the
+ *    run is refused (exit 1, no outputs).
  * A file cut in the middle of an entry (or an unreadable entry after the
  * first one) ends the stream: stats().truncated and a warning naming the
- * entry; no throw. */
+ * entry; no throw.
+ *
+ * Unusable scans are skipped with a warning "<file>:#N: 2D scan: <what>
+ * (skipped)" (the first 20, then a count): more than 10 000 beams, an
+ * aperture not in (0, 2 pi], maxRange not in (0, 1000] m, a sensorPose not
+ * finite or beyond 1e5 m, a timestamp outside [0, 1e11) s. Odometry
+ * (CObservationOdometry, an action's increment) that is not finite or
+ * beyond those bounds is ignored the same way. */
 class RawlogScanSource : public ScanSource
 {
    public:

@@ -33,7 +33,9 @@ class SlamApp : public AppBase
 
 	/** Runs the whole log and writes the map folder; returns the exit code
 	 * (0 ok, 130 interrupted by SIGINT/SIGTERM — outputs still written).
-	 * Throws std::runtime_error on bad input. */
+	 * Throws std::runtime_error on bad input, and when the map would grow
+	 * past [GBARAM] memory_limit_mb (after writing the outputs for the
+	 * scans before). */
 	int run() override;
 
 	// ---- results, for tests and for callers ----
@@ -49,6 +51,9 @@ class SlamApp : public AppBase
 	{
 		std::vector<double> ms;
 		double first = 0, last = 0;
+		/** Why the run stopped before the end (the map would outgrow
+		 * [GBARAM] memory_limit_mb), or empty. */
+		std::string stopped;
 	};
 
 	void addOptions(CLI::App& cli) override;

@@ -1,11 +1,38 @@
 /* gbaram_apps — fields of a CARMEN line. See CarmenFields.h. */
 #include "CarmenFields.h"
 
+#include "../ScanLimits.h"
+
+#include <mrpt/math/wrap2pi.h>
+
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace gbaram_apps::carmen
 {
+void skipIf(const std::string& why, const char* msg, const char* name)
+{
+	if (!why.empty()) throw SkipRecord(std::string(msg) + ": " + name + ": " + why);
+}
+
+void checkPose(const double* v, const char* const* names, const char* msg)
+{
+	skipIf(limits::badCoordinate(v[0]), msg, names[0]);
+	skipIf(limits::badCoordinate(v[1]), msg, names[1]);
+	skipIf(limits::badAngle(v[2]), msg, names[2]);
+}
+
+void checkTimestamp(double t, const char* msg, const char* name)
+{
+	skipIf(limits::badTimestamp(t), msg, name);
+}
+
+double wrappedAngle(double a)
+{
+	return std::abs(a) <= M_PI ? a : mrpt::math::wrapToPi(a);
+}
+
 void split(std::string_view s, Tokens& tok)
 {
 	tok.clear();
@@ -102,9 +129,11 @@ std::size_t fillRanges(
 	{
 		const double v = num(t, first + i, msg, "range " + std::to_string(i));
 		const bool ok = std::isfinite(v) && v > 0 && v < maxRange;
-		// Keep finite values as written; NaN/inf become maxRange so that no
-		// consumer ever sees a non-finite float, valid or not.
-		scan.setScanRange(i, static_cast<float>(std::isfinite(v) ? v : maxRange));
+		// Keep finite values as written; the others (NaN, inf, and 1e39,
+		// which is inf as a float) become maxRange, so that no consumer ever
+		// sees a non-finite float, valid or not.
+		const bool keep = std::isfinite(v) && std::abs(v) <= std::numeric_limits<float>::max();
+		scan.setScanRange(i, static_cast<float>(keep ? v : maxRange));
 		scan.setScanRangeValidity(i, ok);
 		if (!ok) ++invalid;
 	}

@@ -21,6 +21,27 @@ struct LineError : std::runtime_error
 	using std::runtime_error::runtime_error;
 };
 
+/** A record whose numbers are unusable (a pose, an angle, a time, a range
+ * out of bounds: ScanLimits.h). Not an error: the reader skips the record
+ * with a warning "file:line: <message>: <field>: <what> (record skipped)".
+ */
+struct SkipRecord : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
+};
+
+/** Throws SkipRecord("msg: name: why") unless `why` is empty. */
+void skipIf(const std::string& why, const char* msg, const char* name);
+
+/** Skips (SkipRecord) unless v[0], v[1] are coordinates and v[2] an angle
+ * within the bounds of ScanLimits.h; names[0..2] name them. */
+void checkPose(const double* v, const char* const* names, const char* msg);
+/** Skips (SkipRecord) unless `t` is a timestamp within ScanLimits.h. */
+void checkTimestamp(double t, const char* msg, const char* name);
+/** An angle within +-pi: left as written when it already is (the usual
+ * logs give the same poses to the bit), else wrapped. */
+double wrappedAngle(double a);
+
 /** The fields of one line; views into the line. */
 using Tokens = std::vector<std::string_view>;
 
@@ -61,7 +82,8 @@ std::array<double, N> numbers(
 }
 
 /** Fills ranges [first, first+n) of the line into the scan; invalid ones
- * (NaN, inf, <= 0, >= maxRange) are marked invalid. Returns how many. */
+ * (NaN, inf, <= 0, >= maxRange) are marked invalid, and those that are not
+ * finite as a float are stored as maxRange. Returns how many are invalid. */
 std::size_t fillRanges(
 	const Tokens& t, std::size_t first, std::size_t n, double maxRange, const char* msg,
 	mrpt::obs::CObservation2DRangeScan& scan);

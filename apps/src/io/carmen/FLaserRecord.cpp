@@ -1,4 +1,5 @@
 /* gbaram_apps — the FLASER record of a CARMEN log. */
+#include "../ScanLimits.h"
 #include "CarmenRecords.h"
 
 #include <mrpt/core/Clock.h>
@@ -27,6 +28,13 @@ bool parseFLaser(
 													 nullptr,
 													 "logger_timestamp"};
 	const auto v = numbers(tok, 2 + n, msg, kTail);
+	checkPose(&v[0], &kTail[0], msg);
+	checkPose(&v[3], &kTail[3], msg);
+	checkTimestamp(v[6], msg, kTail[6]);
+	if (n > limits::kMaxBeams)
+		skipIf(
+			std::to_string(n) + " readings, over " + std::to_string(limits::kMaxBeams), msg,
+			"num_readings");
 	if (n < 2)
 	{
 		st.warnings.push_back(
@@ -44,7 +52,7 @@ bool parseFLaser(
 	st.invalid_ranges += fillRanges(tok, 2, n, maxRange, msg, *scan);
 	// sensorPose stays zero: see CarmenLogReader.h.
 	out.scan = scan;
-	out.odometry = mrpt::poses::CPose2D(v[3], v[4], v[5]);
+	out.odometry = mrpt::poses::CPose2D(v[3], v[4], wrappedAngle(v[5]));
 	out.where = at.str();
 	return true;
 }

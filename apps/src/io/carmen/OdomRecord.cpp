@@ -13,7 +13,9 @@ mrpt::poses::CPose2D parseOdom(const Tokens& tok)
 	static const std::array<const char*, 9> kNames = {
 		"x", "y", "theta", "tv", "rv", "accel", "ipc_timestamp", nullptr, "logger_timestamp"};
 	const auto v = numbers(tok, 1, msg, kNames);
-	return mrpt::poses::CPose2D(v[0], v[1], v[2]);
+	checkPose(&v[0], &kNames[0], msg);
+	checkTimestamp(v[6], msg, kNames[6]);
+	return mrpt::poses::CPose2D(v[0], v[1], wrappedAngle(v[2]));
 }
 
 }  // namespace gbaram_apps::carmen

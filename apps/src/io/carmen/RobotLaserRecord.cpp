@@ -1,5 +1,6 @@
 /* gbaram_apps — the ROBOTLASER1 record of a CARMEN log. */
 #include "CarmenRecords.h"
+#include "../ScanLimits.h"
 
 #include <mrpt/core/Clock.h>
 #include <mrpt/poses/CPose3D.h>
@@ -74,6 +75,24 @@ RobotLaserLine readRobotLaserLine(const Tokens& tok)
 	return l;
 }
 
+/** Skips (SkipRecord) a line whose numbers cannot make a scan: see
+ * ScanLimits.h for the bounds. */
+void checkNumbers(const RobotLaserLine& l)
+{
+	using namespace gbaram_apps::limits;
+	skipIf(badMaxRange(l.maxRange), kMsg, "maximum_range");
+	skipIf(badAngle(l.start), kMsg, "start_angle");
+	if (l.n > kMaxBeams)
+		skipIf(
+			std::to_string(l.n) + " readings, over " + std::to_string(kMaxBeams), kMsg,
+			"num_readings");
+	static const std::array<const char*, 6> kPose = {"laser_x", "laser_y", "laser_theta",
+													 "robot_x", "robot_y", "robot_theta"};
+	checkPose(&l.tail[0], &kPose[0], kMsg);
+	checkPose(&l.tail[3], &kPose[3], kMsg);
+	checkTimestamp(l.tail[11], kMsg, "ipc_timestamp");
+}
+
 /** The scan of a checked line: `res` the resolution used, `aperture`
  * (n-1)*|res|; the readings are parsed here. */
 mrpt::obs::CObservation2DRangeScan::Ptr makeScan(
@@ -83,18 +102,20 @@ mrpt::obs::CObservation2DRangeScan::Ptr makeScan(
 	scan->sensorLabel = "LASER";
 	scan->timestamp = mrpt::Clock::fromDouble(l.tail[11]);
 	scan->maxRange = static_cast<float>(l.maxRange);
-	if (l.accuracy > 0) scan->stdError = static_cast<float>(l.accuracy);
+	if (l.accuracy > 0 && l.accuracy <= limits::kMaxRange)
+		scan->stdError = static_cast<float>(l.accuracy);
 	scan->aperture = static_cast<float>(aperture);
 	scan->rightToLeft = res > 0;
 	st.invalid_ranges += fillRanges(tok, 9, l.n, l.maxRange, kMsg, *scan);
 
 	// MRPT puts beam 0 at -aperture/2 (rightToLeft) or +aperture/2; the
 	// difference to start_angle is a rotation of the scan frame.
-	double yawOffset = res > 0 ? l.start + aperture / 2 : l.start - aperture / 2;
+	const double start = wrappedAngle(l.start);
+	double yawOffset = res > 0 ? start + aperture / 2 : start - aperture / 2;
 	if (std::abs(yawOffset) < kYawOffsetEpsilon) yawOffset = 0;
 	const auto& v = l.tail;
-	const mrpt::poses::CPose2D laser(v[0], v[1], v[2]);
-	const mrpt::poses::CPose2D robot(v[3], v[4], v[5]);
+	const mrpt::poses::CPose2D laser(v[0], v[1], wrappedAngle(v[2]));
+	const mrpt::poses::CPose2D robot(v[3], v[4], wrappedAngle(v[5]));
 	const mrpt::poses::CPose2D mount = laser - robot;  // robot⁻¹ ⊕ laser
 	scan->sensorPose = mrpt::poses::CPose3D(mount + mrpt::poses::CPose2D(0, 0, yawOffset));
 	return scan;
@@ -105,8 +126,7 @@ bool parseRobotLaser1(
 	const Tokens& tok, const LinePlace& at, bool& warnedFov, ScanRecord& out, ScanSourceStats& st)
 {
 	const RobotLaserLine l = readRobotLaserLine(tok);
-	if (!(std::isfinite(l.maxRange) && l.maxRange > 0))
-		throw LineError(std::string(kMsg) + ": field 5 (maximum_range) must be > 0");
+	checkNumbers(l);
 	if (l.n < 2)
 	{
 		st.warnings.push_back(
@@ -115,8 +135,14 @@ bool parseRobotLaser1(
 		return false;
 	}
 	double res = l.res;
-	if (!(std::isfinite(res) && res != 0)) res = l.fov / double(l.n - 1);
+	if (!(std::isfinite(res) && res != 0))
+	{
+		// No usable resolution: from the field of view, if that is usable.
+		skipIf(limits::badAperture(l.fov), kMsg, "field_of_view (angular_resolution unusable)");
+		res = l.fov / double(l.n - 1);
+	}
 	const double aperture = double(l.n - 1) * std::abs(res);
+	skipIf(limits::badAperture(aperture), kMsg, "angular_resolution (times num_readings-1)");
 	if (!warnedFov && std::abs(aperture - l.fov) > 0.5 * std::abs(res))
 	{
 		warnedFov = true;
@@ -126,7 +152,7 @@ bool parseRobotLaser1(
 			"; using the latter (first such line)");
 	}
 	out.scan = makeScan(tok, l, res, aperture, st);
-	out.odometry = mrpt::poses::CPose2D(l.tail[3], l.tail[4], l.tail[5]);
+	out.odometry = mrpt::poses::CPose2D(l.tail[3], l.tail[4], wrappedAngle(l.tail[5]));
 	out.where = at.str();
 	return true;
 }

@@ -9,7 +9,9 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt_gbaram/metric/ScanBeams.h>
 
+#include <cstddef>
 #include <memory>
+#include <stdexcept>
 
 namespace mrpt_gbaram
 {
@@ -29,6 +31,11 @@ enum class FitnessMode
 /** Grid and fitness options. INI section [GRID]. */
 struct TGridOptions : public mrpt::config::CLoadableOptions
 {
+	/** Finest cell size validate() accepts [m]. */
+	static constexpr double kMinResolution = 0.005;
+	/** Largest field_sigma / resolution validate() accepts. */
+	static constexpr double kMaxSigmaCells = 100;
+
 	double resolution = 0.05;  //!< cell size [m]
 	GridUpdateMode grid_update = GridUpdateMode::Bayes;
 	/** Algorithm 1 samples per metre along a beam (alpha_Res); 0: one per
@@ -61,6 +68,19 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 class GridMapper
 {
    public:
+	/** Thrown by insert() when the grid would grow past the memory limit;
+	 * the grid is left as it was. One line, for the user. */
+	struct MemoryLimitExceeded : std::runtime_error
+	{
+		using std::runtime_error::runtime_error;
+	};
+	/** Memory per grid cell [bytes], for the limits: the MRPT grid (1), the
+	 * match field (float + stamp byte: 5), both again while the grid is
+	 * copied into its grown size, and the images written at the end. */
+	static constexpr double kBytesPerCell = 12;
+	/** What a grid of `cells` cells costs, with its match field [bytes]. */
+	static double gridBytes(double cells) { return cells * kBytesPerCell; }
+
 	explicit GridMapper(const TGridOptions& o = {});
 	~GridMapper();
 	/** Copies share the grid (a Ptr) and own a copy of the match field. */
@@ -75,7 +95,12 @@ class GridMapper
 	void setOptions(const TGridOptions& o);
 	const TGridOptions& options() const { return opts_; }
 
-	/** Inserts a scan (its valid beams `beams`) taken at `pose`. */
+	/** Limit on the grid's memory (gridBytes()) [bytes]; 0: none (default). */
+	void setMemoryLimit(double bytes) { memory_limit_ = bytes; }
+
+	/** Inserts a scan (its valid beams `beams`) taken at `pose`. Throws
+	 * MemoryLimitExceeded, before changing anything, if the grid would have
+	 * to grow past the memory limit. */
 	void insert(
 		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams,
 		const mrpt::math::TPose2D& pose);
@@ -102,11 +127,13 @@ class GridMapper
 
    private:
 	void stampEndpoints(const ScanBeams& beams, const mrpt::math::TPose2D& p);
+	void checkGrowth(const ScanBeams& beams, const mrpt::math::TPose2D& p) const;
 
 	TGridOptions opts_;
 	mrpt::maps::COccupancyGridMap2D::Ptr grid_;
 	std::unique_ptr<MatchField> field_;
 	std::size_t inserted_ = 0;
+	double memory_limit_ = 0;
 };
 
 /** The copy of a scan handed to MRPT's grid insertion: beam spacing

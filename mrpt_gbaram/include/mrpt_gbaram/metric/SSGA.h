@@ -23,6 +23,9 @@ namespace mrpt_gbaram
 /** SSGA parameters. INI section [SSGA]; angles in degrees in the file. */
 struct TSSGAOptions : public mrpt::config::CLoadableOptions
 {
+	/** Largest population and offspring budgets validate() accepts. */
+	static constexpr unsigned kMaxPopulation = 100000;
+	static constexpr unsigned kMaxOffspring = 1000000;
 	/** Population size (the paper's mu = 1000 "parent candidates"). */
 	unsigned population = 120;
 	/** Offspring made per generation (steady state: a few). */
@@ -45,7 +48,8 @@ struct TSSGAOptions : public mrpt::config::CLoadableOptions
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
-	/** Throws std::invalid_argument naming the key of an out-of-range value. */
+	/** Throws std::invalid_argument naming the key of an out-of-range value
+	 * (every value has a lower and an upper bound). */
 	void validate() const;
 	/** The paper's values (mu = 1000, lambda = 500). */
 	static TSSGAOptions paperPreset();

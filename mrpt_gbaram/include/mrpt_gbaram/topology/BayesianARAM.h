@@ -67,6 +67,9 @@ struct ARAMChannelSpec
  * channel name, e.g. `laser.alpha`. */
 struct TARAMOptions : public mrpt::config::CLoadableOptions
 {
+	/** Largest channel length and channel count validate() accepts. */
+	static constexpr std::size_t kMaxChannelDim = 1024;
+	static constexpr std::size_t kMaxChannels = 16;
 	/** No channels by default: the user of the ARAM lists them (the SLAM
 	 * place layer starts from paperARAMOptions() of ARAMChannels.h, the
 	 * paper's pose and laser channels). loadFromConfigFile() starts each

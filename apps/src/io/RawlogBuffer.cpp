@@ -1,0 +1,217 @@
+/* gbaram_apps — a rawlog in memory and its guarded archive. See
+ * RawlogBuffer.h. */
+#include "RawlogBuffer.h"
+
+#include <mrpt/core/format.h>
+#include <mrpt/io/CFileGZInputStream.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string_view>
+
+namespace gbaram_apps::rawlog
+{
+namespace
+{
+/** MRPT's end-of-object byte. */
+constexpr std::uint8_t kEndFlag = 0x88;
+/** The lengths a header may declare before it is taken as corrupt. Below
+ * them MRPT may allocate (9 MB for a scan, at most), and a length the bytes
+ * left cannot hold is a truncated file, which MRPT reports. The reader then
+ * skips scans of more than ScanLimits.h's kMaxBeams. */
+constexpr std::uint32_t kMaxDeclaredBeams = 1000000;
+constexpr std::uint32_t kMaxLabel = 1 << 20;
+constexpr double kMaxMatrixBytes = 64 << 20;
+constexpr std::uint32_t kMaxFrameObservations = 1000000;
+
+/** A cursor over the data for the header checks: every step fails (false)
+ * rather than go past the end. */
+struct Cursor
+{
+	const std::vector<std::uint8_t>& d;
+	std::size_t p;
+	std::size_t left() const { return d.size() - p; }
+	bool skip(std::size_t n)
+	{
+		if (left() < n) return false;
+		p += n;
+		return true;
+	}
+	bool u8(std::uint8_t& v)
+	{
+		if (left() < 1) return false;
+		v = d[p++];
+		return true;
+	}
+	bool u32(std::uint32_t& v)
+	{
+		if (left() < 4) return false;
+		v = std::uint32_t(d[p]) | std::uint32_t(d[p + 1]) << 8 | std::uint32_t(d[p + 2]) << 16 |
+			std::uint32_t(d[p + 3]) << 24;
+		p += 4;
+		return true;
+	}
+	/** An object header: (0x80 | length) name version; the name without
+	 * its "mrpt::<module>::" prefix. */
+	bool header(std::string& name, std::uint8_t& version)
+	{
+		std::uint8_t m = 0;
+		if (!u8(m) || !(m & 0x80) || left() < (m & 0x7fu)) return false;
+		name.assign(reinterpret_cast<const char*>(&d[p]), m & 0x7fu);
+		p += m & 0x7fu;
+		if (const auto c = name.rfind("::"); c != std::string::npos) name = name.substr(c + 2);
+		return u8(version);
+	}
+};
+
+using Marks = std::map<std::size_t, std::string>;
+
+/** A CMatrix/CMatrixF/CMatrixD object (rows, cols, data, end flag). */
+bool skipMatrix(Cursor& c, Marks& bad)
+{
+	std::string name;
+	std::uint8_t v = 0;
+	if (!c.header(name, v) || name.rfind("CMatrix", 0) != 0) return false;
+	const std::size_t at = c.p;
+	std::uint32_t rows = 0, cols = 0;
+	if (!c.u32(rows) || !c.u32(cols)) return false;
+	const double bytes = double(rows) * cols * (name == "CMatrixD" ? 8 : 4);
+	if (bytes > kMaxMatrixBytes)
+	{
+		bad[at] = mrpt::format("a %u x %u matrix", rows, cols);
+		return false;
+	}
+	std::uint8_t end = 0;
+	return c.skip(std::size_t(bytes)) && c.u8(end) && end == kEndFlag;
+}
+
+/** The sensor pose of a scan: a CPose3D object, versions 0 to 3. */
+bool skipPose3D(Cursor& c, Marks& bad)
+{
+	std::string name;
+	std::uint8_t v = 0;
+	if (!c.header(name, v) || name != "CPose3D") return false;
+	bool ok = false;
+	if (v == 3)
+		ok = c.skip(12 * 8);
+	else if (v == 2)
+		ok = c.skip(7 * 8);
+	else if (v <= 1)
+		ok = skipMatrix(c, bad);
+	std::uint8_t end = 0;
+	return ok && c.u8(end) && end == kEndFlag;
+}
+
+/** A CObservation2DRangeScan body from its version byte on (versions 0 to
+ * 7, as MRPT 2.5 reads them). */
+void checkScan(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0;
+	if (!c.u8(v) || v > 7 || !c.skip(4 + 1 + 4) || !skipPose3D(c, bad)) return;
+	if (v < 6 && !skipMatrix(c, bad)) return;
+	const std::size_t at = c.p;
+	std::uint32_t n = 0;
+	if (!c.u32(n)) return;
+	const std::size_t perBeam = v >= 1 ? 5 : 4;
+	if (n > kMaxDeclaredBeams)
+	{
+		bad[at] = mrpt::format("a scan of %u beams, over %u", n, kMaxDeclaredBeams);
+		return;
+	}
+	if (v < 5 || !c.skip(std::size_t(n) * perBeam + 4 + 8 + 4)) return;
+	const std::size_t labelAt = c.p;
+	std::uint32_t len = 0;
+	if (c.u32(len) && len > kMaxLabel)
+		bad[labelAt] = mrpt::format("a sensor label of %u bytes, over %u", len, kMaxLabel);
+}
+
+/** A CSensoryFrame body (version 2: the observation count first). */
+void checkFrame(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0;
+	std::uint32_t n = 0;
+	const std::size_t at = c.p + 1;
+	if (c.u8(v) && v == 2 && c.u32(n) && n > kMaxFrameObservations)
+		bad[at] = mrpt::format(
+			"a sensory frame of %u observations, over %u", n, kMaxFrameObservations);
+}
+
+/** Calls f(cursor after the name) at each object header named `name`. */
+template <typename F>
+void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
+{
+	const std::string_view all(reinterpret_cast<const char*>(d.data()), d.size());
+	for (std::size_t i = all.find(name); i != std::string_view::npos; i = all.find(name, i + 1))
+	{
+		const std::size_t len = name.size();
+		const bool bare = i >= 1 && d[i - 1] == (0x80 | len);
+		const bool ns = i >= 12 && all.substr(i - 11, 11) == "mrpt::obs::" &&
+			d[i - 12] == (0x80 | (len + 11));
+		if (bare || ns) f(Cursor{d, i + len});
+	}
+}
+}  // namespace
+
+std::vector<std::uint8_t> readAll(const std::string& path)
+{
+	mrpt::io::CFileGZInputStream in;
+	if (!in.open(path)) throw std::runtime_error("cannot open '" + path + "': no such file");
+	std::vector<std::uint8_t> data;
+	constexpr std::size_t kChunk = 1 << 20;
+	for (;;)
+	{
+		const std::size_t at = data.size();
+		if (at >= kMaxRawlogBytes)
+			throw std::runtime_error(mrpt::format(
+				"%s: more than %llu MiB uncompressed: too large for a rawlog", path.c_str(),
+				static_cast<unsigned long long>(kMaxRawlogBytes >> 20)));
+		data.resize(at + kChunk);
+		std::size_t n = 0;
+		try
+		{
+			n = in.Read(data.data() + at, kChunk);
+		}
+		catch (const std::exception&)
+		{
+			n = 0;	// a corrupt gz stream: what was read so far
+		}
+		data.resize(at + n);
+		if (n == 0) break;
+	}
+	data.shrink_to_fit();
+	return data;
+}
+
+std::map<std::size_t, std::string> findImplausibleHeaders(const std::vector<std::uint8_t>& data)
+{
+	Marks bad;
+	eachHeader(data, "CObservation2DRangeScan", [&](Cursor c) { checkScan(c, bad); });
+	eachHeader(data, "CSensoryFrame", [&](Cursor c) { checkFrame(c, bad); });
+	return bad;
+}
+
+GuardedArchive::GuardedArchive(const std::vector<std::uint8_t>& data, std::string description)
+	: data_(data), guards_(findImplausibleHeaders(data)), description_(std::move(description))
+{
+}
+
+size_t GuardedArchive::write(const void*, size_t)
+{
+	throw std::logic_error("GuardedArchive is read-only");
+}
+
+size_t GuardedArchive::read(void* buf, size_t len)
+{
+	if (const auto g = guards_.lower_bound(pos_); g != guards_.end() && g->first < pos_ + len)
+	{
+		corruption_ = g->second;
+		throw CorruptEntry(g->second);
+	}
+	const std::size_t n = std::min(len, data_.size() - pos_);
+	if (n > 0) std::memcpy(buf, data_.data() + pos_, n);
+	pos_ += n;
+	if (n < len) hitEnd_ = true;
+	return n;
+}
+
+}  // namespace gbaram_apps::rawlog

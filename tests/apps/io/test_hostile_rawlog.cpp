@@ -1,0 +1,199 @@
+/* Hostile rawlogs (issue 12, items 1 and 2): a corrupt length in a scan
+ * header (a few flipped bytes) must not make MRPT allocate gigabytes, and
+ * scans whose numbers are unusable are skipped with a warning naming the
+ * entry. The allocation bound is proved in a child process limited to
+ * 2 GiB of address space: the reader must end with its one-line error, not
+ * die of allocation. */
+#include <TempDir.h>
+#include <gbaram_apps/io/RawlogScanSource.h>
+#include <gtest/gtest.h>
+#include <mrpt/core/Clock.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+
+using gbaram_apps::RawlogScanSource;
+using gbaram_apps::ScanRecord;
+using gbaram_test::TempDir;
+
+namespace
+{
+using Bytes = std::vector<std::uint8_t>;
+using Tweak = std::function<void(mrpt::obs::CObservation2DRangeScan&)>;
+
+mrpt::obs::CObservation2DRangeScan::Ptr makeScan(int i)
+{
+	auto s = mrpt::obs::CObservation2DRangeScan::Create();
+	s->sensorLabel = "LASER";
+	s->aperture = static_cast<float>(M_PI);
+	s->maxRange = 30;
+	s->resizeScan(10);
+	for (std::size_t k = 0; k < 10; k++)
+	{
+		s->setScanRange(k, 2.0f + 0.1f * static_cast<float>(k));
+		s->setScanRangeValidity(k, true);
+	}
+	s->timestamp = mrpt::Clock::fromDouble(1000.0 + i);
+	return s;
+}
+
+/** The uncompressed bytes of an observations-format rawlog of `n` scans;
+ * `tweak` changes scan `which`. */
+Bytes rawlogBytes(int n, int which = -1, const Tweak& tweak = {})
+{
+	mrpt::io::CMemoryStream m;
+	auto a = mrpt::serialization::archiveFrom(m);
+	for (int i = 0; i < n; i++)
+	{
+		auto s = makeScan(i);
+		if (i == which && tweak) tweak(*s);
+		a << *s;
+	}
+	const auto* p = static_cast<const std::uint8_t*>(m.getRawBufferData());
+	return Bytes(p, p + m.getTotalBytesCount());
+}
+
+std::string writeGz(const TempDir& tmp, const std::string& name, const Bytes& b)
+{
+	const std::string path = tmp.path(name);
+	mrpt::io::CFileGZOutputStream f(path);
+	f.Write(b.data(), b.size());
+	return path;
+}
+
+/** Offset of the beam count of the k-th scan (MRPT 2.5 layout: the count
+ * follows the sensor pose, a CPose3D object of version 3). */
+std::size_t beamCountOffset(const Bytes& b, int k)
+{
+	const std::string all(b.begin(), b.end());
+	std::size_t p = 0;
+	for (int i = 0; i <= k; i++) p = all.find("CPose3D", p + 1);
+	return p + 7 + 1 + 12 * 8 + 1;
+}
+
+void putU32(Bytes& b, std::size_t at, std::uint32_t v)
+{
+	for (int i = 0; i < 4; i++) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+/** Reads the whole file; the std::runtime_error's message, or "". */
+std::string readError(
+	const std::string& path, std::vector<ScanRecord>* got = nullptr,
+	gbaram_apps::ScanSourceStats* stats = nullptr)
+{
+	try
+	{
+		RawlogScanSource src(path);
+		ScanRecord r;
+		while (src.next(r))
+			if (got) got->push_back(r);
+		if (stats) *stats = src.stats();
+	}
+	catch (const std::runtime_error& e)
+	{
+		return e.what();
+	}
+	return {};
+}
+
+/** Limits this (child) process to 2 GiB of address space. */
+void limitTo2GiB()
+{
+	const rlimit lim{2ull << 30, 2ull << 30};
+	setrlimit(RLIMIT_AS, &lim);
+}
+}  // namespace
+
+TEST(HostileRawlog, CorruptBeamCountIsACorruptEntryNotAnAllocation)
+{
+	TempDir tmp("hostile_rawlog");
+	Bytes b = rawlogBytes(5);
+	putU32(b, beamCountOffset(b, 2), 4283172260u);	// the count the probe found
+	const std::string p = writeGz(tmp, "bad.rawlog", b);
+	std::vector<ScanRecord> got;
+	const std::string msg = readError(p, &got);
+	EXPECT_EQ(msg.rfind(p + ": corrupt entry 2: a scan of 4283172260 beams", 0), 0u) << msg;
+	EXPECT_EQ(msg.find('\n'), std::string::npos);
+	EXPECT_EQ(got.size(), 2u);	// the entries before it were read
+	// The same in a process limited to 2 GiB: it must not die.
+	EXPECT_EXIT(
+		{
+			limitTo2GiB();
+			const std::string m = readError(p);
+			std::exit(m.find("corrupt entry 2") != std::string::npos ? 0 : 3);
+		},
+		::testing::ExitedWithCode(0), "");
+}
+
+TEST(HostileRawlog, CorruptLabelLengthIsACorruptEntry)
+{
+	TempDir tmp("hostile_rawlog");
+	Bytes b = rawlogBytes(3);
+	// The label's length follows the beams (10 x 5 bytes), stdError,
+	// timestamp and beamAperture.
+	putU32(b, beamCountOffset(b, 1) + 4 + 50 + 4 + 8 + 4, 0xfffffff0u);
+	const std::string p = writeGz(tmp, "label.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_EQ(msg.rfind(p + ": corrupt entry 1: a sensor label of 4294967280 bytes", 0), 0u)
+		<< msg;
+}
+
+TEST(HostileRawlog, FlippedBytesNeverCrashOrExhaustMemory)
+{
+	TempDir tmp("hostile_rawlog");
+	const Bytes good = rawlogBytes(6);
+	// In a child limited to 2 GiB: 300 files with 1 to 4 random bytes
+	// changed; each is read or refused with one line, nothing else.
+	EXPECT_EXIT(
+		{
+			limitTo2GiB();
+			std::mt19937 rng(12);
+			for (int trial = 0; trial < 300; trial++)
+			{
+				Bytes b = good;
+				const int flips = 1 + static_cast<int>(rng() % 4);
+				for (int f = 0; f < flips; f++)
+					b[rng() % b.size()] = static_cast<std::uint8_t>(rng());
+				const std::string p = writeGz(tmp, "flip.rawlog", b);
+				const std::string m = readError(p);
+				if (m.find('\n') != std::string::npos) std::exit(4);
+			}
+			std::exit(0);
+		},
+		::testing::ExitedWithCode(0), "");
+}
+
+TEST(HostileRawlog, ScansWithUnusableNumbersAreSkippedNamingTheEntry)
+{
+	TempDir tmp("hostile_rawlog");
+	const std::vector<std::pair<std::string, Tweak>> cases = {
+		{"aperture", [](auto& s) { s.aperture = NAN; }},
+		{"aperture", [](auto& s) { s.aperture = 100.0f; }},
+		{"maxRange", [](auto& s) { s.maxRange = INFINITY; }},
+		{"sensorPose", [](auto& s) { s.sensorPose = mrpt::poses::CPose3D(1e9, 0, 0, 0, 0, 0); }},
+		{"timestamp", [](auto& s) { s.timestamp = mrpt::Clock::fromDouble(2e11); }},
+		{"20000 beams", [](auto& s) { s.resizeScanAndAssign(20000, 1.0f, true); }}};
+	for (const auto& [what, tweak] : cases)
+	{
+		SCOPED_TRACE(what);
+		const std::string p = writeGz(tmp, "s.rawlog", rawlogBytes(4, 1, tweak));
+		std::vector<ScanRecord> got;
+		gbaram_apps::ScanSourceStats st;
+		EXPECT_EQ(readError(p, &got, &st), "");
+		EXPECT_EQ(got.size(), 3u);
+		EXPECT_EQ(st.skipped_records, 1u);
+		bool named = false;
+		for (const auto& w : st.warnings) named |= w.rfind(p + ":#1: 2D scan: " + what, 0) == 0;
+		EXPECT_TRUE(named) << (st.warnings.empty() ? "no warning" : st.warnings[0]);
+	}
+}
