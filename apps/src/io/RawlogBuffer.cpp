@@ -136,6 +136,17 @@ void checkFrame(Cursor c, Marks& bad)
 			"a sensory frame of %u observations, over %u", n, kMaxFrameObservations);
 }
 
+/** A CActionCollection body (version 0: the action count first). */
+void checkActions(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0;
+	std::uint32_t n = 0;
+	const std::size_t at = c.p + 1;
+	if (c.u8(v) && v == 0 && c.u32(n) && n > kMaxFrameObservations)
+		bad[at] = mrpt::format(
+			"an action collection of %u actions, over %u", n, kMaxFrameObservations);
+}
+
 /** Calls f(cursor after the name) at each object header named `name`. */
 template <typename F>
 void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
@@ -187,6 +198,7 @@ std::map<std::size_t, std::string> findImplausibleHeaders(const std::vector<std:
 	Marks bad;
 	eachHeader(data, "CObservation2DRangeScan", [&](Cursor c) { checkScan(c, bad); });
 	eachHeader(data, "CSensoryFrame", [&](Cursor c) { checkFrame(c, bad); });
+	eachHeader(data, "CActionCollection", [&](Cursor c) { checkActions(c, bad); });
 	return bad;
 }
 

@@ -7,7 +7,7 @@
  * CObservation2DRangeScan of 4 283 172 260 beams, i.e. 38 GB of zeros
  * written before the read fails. So the file is first decompressed to
  * memory (at most kMaxRawlogBytes), and every CObservation2DRangeScan,
- * and CSensoryFrame header in it is checked beforehand
+ * CSensoryFrame and CActionCollection header in it is checked beforehand
  * (findImplausibleHeaders()): a length no valid object has (over 1e6 beams
  * or observations, a label over 1 MiB, a matrix over 64 MiB) is marked,
  * and the archive throws CorruptEntry as soon as MRPT reads up to a marked

@@ -5,9 +5,11 @@
  * 2 GiB of address space: the reader must end with its one-line error, not
  * die of allocation. */
 #include <TempDir.h>
+#include <TestData.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
 #include <gtest/gtest.h>
 #include <mrpt/core/Clock.h>
+#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -144,33 +146,63 @@ TEST(HostileRawlog, CorruptLabelLengthIsACorruptEntry)
 	putU32(b, beamCountOffset(b, 1) + 4 + 50 + 4 + 8 + 4, 0xfffffff0u);
 	const std::string p = writeGz(tmp, "label.rawlog", b);
 	const std::string msg = readError(p);
-	EXPECT_EQ(msg.rfind(p + ": corrupt entry 1: a sensor label of 4294967280 bytes", 0), 0u)
-		<< msg;
+	EXPECT_EQ(msg.rfind(p + ": corrupt entry 1: a sensor label of 4294967280 bytes", 0), 0u) << msg;
 }
 
-TEST(HostileRawlog, FlippedBytesNeverCrashOrExhaustMemory)
+TEST(HostileRawlog, CorruptFrameCountIsACorruptEntry)
 {
 	TempDir tmp("hostile_rawlog");
-	const Bytes good = rawlogBytes(6);
-	// In a child limited to 2 GiB: 300 files with 1 to 4 random bytes
-	// changed; each is read or refused with one line, nothing else.
+	// The SENA rawlog (sensory frames and actions, MRPT of 2006): the count
+	// of observations of its first sensory frame set to 4e9.
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
+	mrpt::io::CFileGZInputStream in(sena);
+	Bytes b(4 << 20);
+	b.resize(in.Read(b.data(), b.size()));
+	const std::string all(b.begin(), b.end());
+	const std::size_t at = all.find("CSensoryFrame");
+	ASSERT_NE(at, std::string::npos);
+	ASSERT_EQ(b[at + 13], 2) << "SENA's frames are of version 2";
+	putU32(b, at + 14, 4000000000u);
+	const std::string p = writeGz(tmp, "frame.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
+	EXPECT_NE(msg.find("a sensory frame of 4000000000 observations"), std::string::npos) << msg;
+}
+
+/** In a child limited to 2 GiB: `trials` copies of `good` with 1 to 4
+ * random bytes changed; each is read or refused with one line. */
+void expectFlipsAreHarmless(const TempDir& tmp, const Bytes& good, int trials, unsigned seed)
+{
 	EXPECT_EXIT(
 		{
 			limitTo2GiB();
-			std::mt19937 rng(12);
-			for (int trial = 0; trial < 300; trial++)
+			std::mt19937 rng(seed);
+			for (int trial = 0; trial < trials; trial++)
 			{
 				Bytes b = good;
 				const int flips = 1 + static_cast<int>(rng() % 4);
 				for (int f = 0; f < flips; f++)
 					b[rng() % b.size()] = static_cast<std::uint8_t>(rng());
-				const std::string p = writeGz(tmp, "flip.rawlog", b);
-				const std::string m = readError(p);
+				const std::string m = readError(writeGz(tmp, "flip.rawlog", b));
 				if (m.find('\n') != std::string::npos) std::exit(4);
 			}
 			std::exit(0);
 		},
 		::testing::ExitedWithCode(0), "");
+}
+
+TEST(HostileRawlog, FlippedBytesNeverCrashOrExhaustMemory)
+{
+	TempDir tmp("hostile_rawlog");
+	expectFlipsAreHarmless(tmp, rawlogBytes(6), 300, 12);
+	// Sensory frames with MRPT 2006's scans (CPose3D as a 4 x 4 matrix).
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
+	mrpt::io::CFileGZInputStream in(sena);
+	Bytes b(40000);
+	b.resize(in.Read(b.data(), b.size()));
+	expectFlipsAreHarmless(tmp, b, 200, 13);
 }
 
 TEST(HostileRawlog, ScansWithUnusableNumbersAreSkippedNamingTheEntry)
