@@ -163,33 +163,49 @@ void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
 }
 }  // namespace
 
-std::vector<std::uint8_t> readAll(const std::string& path)
+namespace
+{
+/** Reads `path` (decompressed) into `out`, or only counts its bytes when
+ * `out` is null; stops at kMaxRawlogBytes + 1 or at a corrupt gz stream. */
+std::uint64_t decompress(const std::string& path, std::uint8_t* out, std::uint64_t room)
 {
 	mrpt::io::CFileGZInputStream in;
 	if (!in.open(path)) throw std::runtime_error("cannot open '" + path + "': no such file");
-	std::vector<std::uint8_t> data;
 	constexpr std::size_t kChunk = 1 << 20;
-	for (;;)
+	std::vector<std::uint8_t> scratch(out ? 0 : kChunk);
+	std::uint64_t total = 0;
+	while (total <= room)
 	{
-		const std::size_t at = data.size();
-		if (at >= kMaxRawlogBytes)
-			throw std::runtime_error(mrpt::format(
-				"%s: more than %llu MiB uncompressed: too large for a rawlog", path.c_str(),
-				static_cast<unsigned long long>(kMaxRawlogBytes >> 20)));
-		data.resize(at + kChunk);
+		const std::size_t want = static_cast<std::size_t>(
+			std::min<std::uint64_t>(kChunk, out ? room - total : kChunk));
+		if (want == 0) break;
 		std::size_t n = 0;
 		try
 		{
-			n = in.Read(data.data() + at, kChunk);
+			n = in.Read(out ? out + total : scratch.data(), want);
 		}
 		catch (const std::exception&)
 		{
 			n = 0;	// a corrupt gz stream: what was read so far
 		}
-		data.resize(at + n);
 		if (n == 0) break;
+		total += n;
 	}
-	data.shrink_to_fit();
+	return total;
+}
+}  // namespace
+
+std::vector<std::uint8_t> readAll(const std::string& path)
+{
+	// Twice: once to size the buffer exactly (a growing vector would hold
+	// two copies while it moves), once to fill it.
+	const std::uint64_t size = decompress(path, nullptr, kMaxRawlogBytes);
+	if (size > kMaxRawlogBytes)
+		throw std::runtime_error(mrpt::format(
+			"%s: more than %llu MiB uncompressed: too large for a rawlog", path.c_str(),
+			static_cast<unsigned long long>(kMaxRawlogBytes >> 20)));
+	std::vector<std::uint8_t> data(static_cast<std::size_t>(size));
+	data.resize(static_cast<std::size_t>(decompress(path, data.data(), size)));
 	return data;
 }
 
