@@ -33,6 +33,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl
   src/io/carmen/FLaserRecord.cpp
   src/io/carmen/OdomRecord.cpp
   src/io/RawlogScanSource.cpp
+  src/io/RawlogBuffer.cpp
   src/io/RelationsFile.cpp
   src/io/TrajectoryFile.cpp
   src/io/AtomicFile.cpp
@@ -40,6 +41,8 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl
   src/io/OutputFolder.cpp
   src/io/HybridMap.cpp
   src/io/JsonText.cpp
+  src/io/ErrorText.cpp
+  src/io/ScanLimits.cpp
   src/io/RunSummary.cpp
   src/io/RosMapExport.cpp
   src/io/TumTrajectory.cpp

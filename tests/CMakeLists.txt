@@ -33,10 +33,11 @@ foreach(t
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
     apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp
+    apps/io/test_hostile_carmen.cpp apps/io/test_hostile_rawlog.cpp apps/io/test_error_text.cpp
     apps/plan/test_route_planning.cpp
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
     apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
-    apps/run/test_full_disk.cpp
+    apps/run/test_full_disk.cpp apps/run/test_hostile_config.cpp
     apps/bench/test_bench.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
@@ -49,6 +50,7 @@ add_dependencies(test_rawlog_out gbaram-slam)
 add_dependencies(test_icp_slam_config gbaram-slam)
 add_dependencies(test_full_disk gbaram-slam)
 add_dependencies(test_mrpt_tools_open gbaram-slam)
+add_dependencies(test_hostile_config gbaram-slam)
 if(GBARAM_BUILD_BENCH)
   add_dependencies(test_app_cli gbaram-bench)
 endif()
