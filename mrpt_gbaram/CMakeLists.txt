@@ -14,6 +14,8 @@ add_library(mrpt_gbaram
   src/CSSGAMatcher.cpp
   src/metric/LoopCloser.cpp
   src/eval/MapImage.cpp
+  src/eval/MapPicture.cpp
+  src/eval/MapPicturePanel.cpp
   src/BuilderOptions.cpp
   src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp

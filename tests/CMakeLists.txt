@@ -27,8 +27,8 @@ foreach(t
     metric/test_scan_matcher.cpp metric/test_ssga_matcher.cpp
     topology/test_aram_learning.cpp topology/test_aram_competition.cpp
     topology/test_aram_options.cpp topology/test_topological_map.cpp
-    topology/test_topology_io.cpp topology/test_places_sim.cpp
-    eval/test_evaluation.cpp eval/test_relations.cpp
+    topology/test_topology_io.cpp topology/test_topology_dot.cpp topology/test_places_sim.cpp
+    eval/test_evaluation.cpp eval/test_relations.cpp eval/test_map_picture.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/plan/test_route_planning.cpp

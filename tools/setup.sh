@@ -12,6 +12,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-graphslam-dev \
   libmrpt-io-dev libmrpt-img-dev libmrpt-hwdrivers-dev libmrpt-gui-dev mrpt-common \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
-  libcli11-dev nlohmann-json3-dev > /dev/null
+  libcli11-dev nlohmann-json3-dev graphviz > /dev/null
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"

@@ -11,7 +11,7 @@
 #include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 
 #include <cmath>
 #include <sstream>
@@ -340,8 +340,7 @@ void CMetricMapBuilderGBARAM::saveCurrentEstimationToImage(
 {
 	// The base class makes this builder's one file output; the format
 	// follows the file extension (EMF is a Windows-only format: not made).
-	auto img = gridImage(mapper_.grid());
-	drawTrajectory(img, mapper_.grid(), trajectory_, mrpt::img::TColor(255, 0, 0), 1);
+	const auto img = trajectoryPicture(mapper_.grid(), trajectory_).image();
 	if (!img.saveToFile(file))
 		THROW_EXCEPTION_FMT("saveCurrentEstimationToImage: cannot write '%s'", file.c_str());
 }

@@ -15,9 +15,11 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 #include <mrpt_gbaram/eval/RelationMetric.h>
 #include <mrpt_gbaram/eval/TrajectoryError.h>
 
+#include <Pixels.h>
 #include <SimWorld.h>
 #include <TestData.h>
 
@@ -330,7 +332,7 @@ TEST(BuilderSim, GridHasWallsAndFreeCorridor)
 	EXPECT_GE(wallsSeen, walls * 9 / 10) << wallsSeen << " of " << walls << " wall cells occupied";
 }
 
-TEST(BuilderSim, SavesImageOfGridSize)
+TEST(BuilderSim, SavesTheTrajectoryPicture)
 {
 	const fs::path dir = gbaram_test::makeTempDir("buildersim");
 	const std::string file = (dir / "estimate.png").string();
@@ -339,8 +341,19 @@ TEST(BuilderSim, SavesImageOfGridSize)
 	ASSERT_TRUE(fs::is_regular_file(file));
 	mrpt::img::CImage img;
 	ASSERT_TRUE(img.loadFromFile(file));
-	EXPECT_EQ(img.getWidth(), b->grid().getSizeX());
-	EXPECT_EQ(img.getHeight(), b->grid().getSizeY());
+	// trajectory.png's picture: cropped and scaled like it, start and end
+	// marked at the first and last poses.
+	const auto pic = mrpt_gbaram::trajectoryPicture(b->grid(), b->trajectory());
+	EXPECT_EQ(img.getWidth(), pic.image().getWidth());
+	EXPECT_EQ(img.getHeight(), pic.image().getHeight());
+	EXPECT_LE(std::max(img.getWidth(), img.getHeight()), 2000u);
+	const auto& m = pic.mapper();
+	const auto& first = b->trajectory().front().pose;
+	const auto& last = b->trajectory().back().pose;
+	EXPECT_TRUE(gbaram_test::sameColor(
+		gbaram_test::colorAt(img, m.px(first.x), m.py(first.y)), mrpt_gbaram::MapPicture::kStart));
+	EXPECT_TRUE(gbaram_test::sameColor(
+		gbaram_test::colorAt(img, m.px(last.x), m.py(last.y)), mrpt_gbaram::MapPicture::kEnd));
 	std::error_code ec;
 	fs::remove_all(dir, ec);
 }

@@ -283,7 +283,7 @@ TEST(TopologyDot, ContainsEveryNodeAndEdge)
 	EXPECT_NE(
 		dot.find(
 			std::to_string(id) + "[label=\"" + std::to_string(id) +
-			" (7)\", pos=\"3.000,-4.500!\"]"),
+			" (7)\", pos=\"216.00,-324.00!\"]"),
 		std::string::npos)
 		<< dot;
 	for (const auto& l : m.edges()) EXPECT_TRUE(dotHasEdge(dot, l.source, l.target)) << dot;

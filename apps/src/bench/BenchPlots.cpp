@@ -1,6 +1,6 @@
 #include <gbaram_apps/bench/BenchPlots.h>
 #include <gbaram_apps/run/Percentile.h>
-#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,17 +43,24 @@ mrpt::img::CImage trajectoriesImage(
 	const mrpt::maps::COccupancyGridMap2D& grid, const std::vector<LabelledTrajectory>& runs,
 	const std::string& title)
 {
-	auto img = mrpt_gbaram::gridImage(grid);
-	std::vector<std::string> labels;
-	for (std::size_t i = 0; i < runs.size(); i++)
+	std::vector<mrpt::math::TPoint2D> extent;
+	for (const auto& r : runs)
 	{
-		mrpt_gbaram::drawTrajectory(img, grid, runs[i].trajectory, benchColor(i), 1);
-		labels.push_back(runs[i].label);
+		const auto pts = mrpt_gbaram::MapPicture::pointsOf(r.trajectory);
+		extent.insert(extent.end(), pts.begin(), pts.end());
 	}
-	img.selectTextFont("9x15");
-	legend(img, labels, 4, 4);
-	img.textOut(4, 10 + kLine * static_cast<int>(labels.size()), title, kBlack);
-	return img;
+	mrpt_gbaram::MapPictureOptions o;
+	o.title = title;
+	mrpt_gbaram::MapPicture pic(grid, extent, o);
+	for (std::size_t i = 0; i < runs.size(); i++)
+		pic.drawPath(runs[i].trajectory, benchColor(i), runs[i].label, 2);
+	for (const auto& r : runs)
+		if (!r.trajectory.empty())
+		{
+			pic.drawStart(r.trajectory.front().pose);
+			break;
+		}
+	return pic.image();
 }
 
 namespace

@@ -5,7 +5,6 @@
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
-#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <filesystem>
 #include <fstream>
@@ -80,18 +79,41 @@ const std::vector<std::string>& hybridMapFiles()
 	return names;
 }
 
-mrpt::img::CImage hybridImage(
-	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt_gbaram::TopologicalMap& topology)
+mrpt_gbaram::MapPicture hybridPicture(
+	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt_gbaram::TopologicalMap& topology,
+	const mrpt_gbaram::Trajectory* path, const std::vector<mrpt::math::TPoint2D>& extent,
+	mrpt_gbaram::MapPictureOptions options)
 {
-	auto img = mrpt_gbaram::gridImage(grid);
+	using mrpt_gbaram::MapPicture;
 	std::vector<mrpt::math::TPoint2D> pts;
 	pts.reserve(topology.numPlaces());
 	for (std::size_t i = 0; i < topology.numPlaces(); i++)
 		pts.push_back({topology.place(i).x, topology.place(i).y});
 	std::vector<std::pair<std::size_t, std::size_t>> links;
 	for (const auto& l : topology.edges()) links.emplace_back(l.source, l.target);
-	mrpt_gbaram::drawPlaces(img, grid, pts, links);
-	return img;
+	auto framed = pts;
+	framed.insert(framed.end(), extent.begin(), extent.end());
+	if (path)
+		for (const auto& p : *path) framed.emplace_back(p.pose.x, p.pose.y);
+	if (options.title.empty())
+		options.title = "hybrid map: " + std::to_string(pts.size()) + " places, " +
+			std::to_string(links.size()) + " links";
+	MapPicture pic(grid, framed, options);
+	if (path && !path->empty()) pic.drawPath(*path, MapPicture::kPath, "path");
+	pic.drawLinks(pts, links, MapPicture::kLink, "links");
+	pic.drawPlaces(pts);
+	if (path && !path->empty())
+	{
+		pic.drawStart(path->front().pose);
+		pic.drawEnd(path->back().pose);
+	}
+	return pic;
+}
+
+mrpt::img::CImage hybridImage(
+	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt_gbaram::TopologicalMap& topology)
+{
+	return hybridPicture(grid, topology).image();
 }
 
 void saveImageAtomically(const std::string& path, const mrpt::img::CImage& img)

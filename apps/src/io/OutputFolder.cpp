@@ -3,7 +3,7 @@
 #include <gbaram_apps/io/OutputFolder.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
-#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -31,18 +31,13 @@ std::vector<std::string> writeMapFolder(
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
 	writeGzAtomically(path("map.simplemap"), sm);
-	writeAtomically(path("grid.png"), [&](const std::string& tmp) {
-		if (!mrpt_gbaram::gridImage(grid).saveToFile(tmp + ".png"))
-			throw std::runtime_error("image write failed");
-		fs::rename(tmp + ".png", tmp);
-	});
-	writeAtomically(path("trajectory.png"), [&](const std::string& tmp) {
-		auto img = mrpt_gbaram::gridImage(grid);
-		mrpt_gbaram::drawTrajectory(
-			img, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
-		if (!img.saveToFile(tmp + ".png")) throw std::runtime_error("image write failed");
-		fs::rename(tmp + ".png", tmp);
-	});
+	saveImageAtomically(path("grid.png"), mrpt_gbaram::gridPicture(grid).image());
+	const auto& traj = builder.trajectory();
+	saveImageAtomically(
+		path("trajectory.png"),
+		mrpt_gbaram::trajectoryPicture(
+			grid, traj, "trajectory, " + std::to_string(traj.size()) + " poses")
+			.image());
 	writeTextAtomically(path("config.ini"), configText);
 	writeTextAtomically(path("summary.json"), summary.toJson());
 	return written;

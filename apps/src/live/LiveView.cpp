@@ -1,6 +1,5 @@
 #include <gbaram_apps/live/LiveView.h>
 #include <mrpt/gui/CDisplayWindow.h>
-#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -59,10 +58,15 @@ bool LiveView::show(const HybridMap& map)
 	try
 	{
 		if (!impl_->win || !impl_->win->isOpen()) return false;
-		auto img = hybridImage(map.grid, map.topology);
-		mrpt_gbaram::drawTrajectory(
-			img, map.grid, map.trajectory, mrpt::img::TColor(30, 30, 230), 1);
-		impl_->win->showImage(img);
+		// Sized for the 800 x 600 window.
+		mrpt_gbaram::MapPictureOptions o;
+		o.max_side_px = 800;
+		o.small_side_px = 560;
+		o.panel_width_px = 220;
+		o.scale_bar_max_px = 160;
+		o.title = "gbaram-slam-live: " + std::to_string(map.trajectory.size()) + " scans";
+		impl_->win->showImage(
+			hybridPicture(map.grid, map.topology, &map.trajectory, {}, o).image());
 		return true;
 	}
 	catch (const std::exception&)

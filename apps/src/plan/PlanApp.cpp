@@ -1,7 +1,6 @@
 /* gbaram_apps — gbaram-plan. See PlanApp.h. */
 #include <gbaram_apps/plan/PlanApp.h>
 #include <gbaram_apps/run/CliOptions.h>
-#include <mrpt_gbaram/eval/MapImage.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -113,9 +112,9 @@ void PlanApp::addOptions(CLI::App& cli)
 	addParsedOption(cli, "--to-place", a.to_place, "ID", "goal place id", id("--to-place"));
 	addTextOption(
 		cli, "--out", a.out_file, "FILE.png",
-		"picture of the route (default MAPDIR/route.png): the grid, places\n"
-		"and links as in hybrid.png, the route in thick blue, the start\n"
-		"place green, the goal magenta");
+		"picture of the route (default MAPDIR/route.png): hybrid.png's\n"
+		"picture with the route in thick orange, the start place green,\n"
+		"the goal red, and a legend");
 }
 
 void PlanApp::configure()
@@ -129,38 +128,46 @@ void PlanApp::configure()
 	map_ = loadHybridMap(a.map_dir);
 }
 
+mrpt_gbaram::MapPicture routePicture(
+	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
+	const RouteEnd& to)
+{
+	using mrpt_gbaram::MapPicture;
+	const auto& topo = map.topology;
+	auto valid = [&](const RouteEnd& e) {
+		return e.place >= 0 && static_cast<std::size_t>(e.place) < topo.numPlaces();
+	};
+	std::vector<mrpt::math::TPoint2D> queries;
+	for (const auto* e : {&from, &to})
+		if (e->query) queries.push_back(*e->query);
+	mrpt_gbaram::MapPictureOptions o;
+	o.title = "route: " + std::to_string(route.places.size()) + " places, " +
+		fmt1("%.1f m", route.length);
+	auto pic = hybridPicture(map.grid, topo, nullptr, queries, o);
+	std::vector<mrpt::math::TPoint2D> pts;
+	for (const auto id : route.places) pts.push_back({topo.place(id).x, topo.place(id).y});
+	std::vector<std::pair<std::size_t, std::size_t>> legs;
+	for (std::size_t k = 1; k < pts.size(); k++) legs.emplace_back(k - 1, k);
+	pic.drawLinks(pts, legs, MapPicture::kRoute, "route", 5);
+	pic.drawPlaces(pts, "places (id)", false);
+	for (const auto* e : {&from, &to})
+	{
+		if (!valid(*e)) continue;
+		const bool start = (e == &from);
+		const auto& color = start ? MapPicture::kStart : MapPicture::kEnd;
+		const auto& p = topo.place(static_cast<std::size_t>(e->place));
+		const std::string what = start ? "from" : "to";
+		if (e->query) pic.drawSnap(*e->query, {p.x, p.y}, color, what + " X,Y (snapped)");
+		pic.drawDisc({p.x, p.y}, color, what + ": place " + std::to_string(e->place), 8);
+	}
+	return pic;
+}
+
 mrpt::img::CImage routeImage(
 	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
 	const RouteEnd& to)
 {
-	const auto& grid = map.grid;
-	const auto& topo = map.topology;
-	auto img = hybridImage(grid, topo);
-	const mrpt_gbaram::PixelMapper m{grid};
-	const unsigned w = std::max(1u, static_cast<unsigned>(0.05 / grid.getResolution()));
-	const mrpt::img::TColor blue(20, 90, 255), green(0, 170, 0), magenta(210, 0, 210);
-	auto at = [&](long id) { return topo.place(static_cast<std::size_t>(id)); };
-	for (std::size_t k = 1; k < route.places.size(); k++)
-	{
-		const auto& a = topo.place(route.places[k - 1]);
-		const auto& b = topo.place(route.places[k]);
-		img.line(m.px(a.x), m.py(a.y), m.px(b.x), m.py(b.y), blue, 4 * w);
-	}
-	const int r = std::max(3, static_cast<int>(0.4 / grid.getResolution()));
-	for (const auto* e : {&from, &to})
-	{
-		if (e->place < 0 || static_cast<std::size_t>(e->place) >= topo.numPlaces()) continue;
-		const auto& color = (e == &from) ? green : magenta;
-		const auto& p = at(e->place);
-		if (e->query)
-		{
-			img.line(m.px(e->query->x), m.py(e->query->y), m.px(p.x), m.py(p.y), color, w);
-			img.drawMark(m.px(e->query->x), m.py(e->query->y), color, 'x', r, 2 * w);
-		}
-		for (int rr = r; rr > 0; rr -= static_cast<int>(2 * w))
-			img.drawCircle(m.px(p.x), m.py(p.y), rr, color, 2 * w);
-	}
-	return img;
+	return routePicture(map, route, from, to).image();
 }
 
 bool PlanApp::resolve(

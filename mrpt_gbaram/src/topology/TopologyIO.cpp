@@ -348,12 +348,17 @@ void writeDot(const TopologicalMap& map, std::ostream& out)
 		out, g,
 		[&](std::ostream& o, Vertex v) {
 		o << "[label=\"" << v << " (" << fmt("%g", g[v].count) << ")\", pos=\""
-		  << fmt("%.3f", g[v].x) << "," << fmt("%.3f", g[v].y) << "!\"]";
+		  << fmt("%.2f", g[v].x * kDotPointsPerMetre) << ","
+		  << fmt("%.2f", g[v].y * kDotPointsPerMetre) << "!\"]";
 		},
 		[&](std::ostream& o, Edge e) {
 		o << "[label=\"" << fmt("%.2f", g[e].length) << " m x" << g[e].count << "\"]";
 	},
-		[](std::ostream& o) { o << "node [shape=circle];\n"; });
+		[](std::ostream& o) {
+		o << "// pos in points, " << kDotPointsPerMetre
+		  << " points per metre (1 m = 1 inch): draw with `neato -n`\n"
+		  << "node [shape=circle];\n";
+		});
 }
 
 // ------------------------------------------- TopologicalMap's members

@@ -4,6 +4,7 @@
 // Route planning on it: tests/apps/plan/test_route_planning.cpp.
 #include <ErrorOf.h>
 #include <HybridMaps.h>
+#include <Pixels.h>
 #include <TempDir.h>
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/io/OutputFolder.h>
@@ -20,9 +21,11 @@
 
 using namespace gbaram_apps;
 using namespace mrpt_gbaram;
+using gbaram_test::colorAt;
 using gbaram_test::errorOf;
 using gbaram_test::loopRun;
 using gbaram_test::readFile;
+using gbaram_test::sameColor;
 using gbaram_test::smallHybridMap;
 using gbaram_test::TempDir;
 using gbaram_test::writeFile;
@@ -95,11 +98,35 @@ TEST(HybridMap, SaveLoadRoundTrip)
 	EXPECT_EQ(readFile(d1 + "/trajectory.txt"), readFile(d2 + "/trajectory.txt"));
 	EXPECT_EQ(readFile(d1 + "/topology.dot"), readFile(d2 + "/topology.dot"));
 
-	// hybrid.png: the grid's size, with red places and black links on it.
+	// hybrid.png: hybridPicture's framing, every place a disc of the place
+	// colour at its pixel, links in their colour between places.
 	mrpt::img::CImage img;
 	ASSERT_TRUE(img.loadFromFile(d1 + "/hybrid.png"));
-	EXPECT_EQ(img.getWidth(), m.grid.getSizeX());
-	EXPECT_EQ(img.getHeight(), m.grid.getSizeY());
+	const auto pic = hybridPicture(m.grid, m.topology);
+	EXPECT_EQ(img.getWidth(), pic.image().getWidth());
+	EXPECT_EQ(img.getHeight(), pic.image().getHeight());
+	EXPECT_LE(std::max(img.getWidth(), img.getHeight()), 2000u);
+	const auto& px = pic.mapper();
+	std::size_t placed = 0;
+	for (std::size_t i = 0; i < m.topology.numPlaces(); i++)
+	{
+		const auto& p = m.topology.place(i);
+		placed += sameColor(colorAt(img, px.px(p.x), px.py(p.y)), MapPicture::kPlace);
+	}
+	EXPECT_EQ(placed, m.topology.numPlaces());
+	std::size_t linked = 0, long_links = 0;
+	for (const auto& l : m.topology.edges())
+	{
+		const auto& a = m.topology.place(l.source);
+		const auto& b = m.topology.place(l.target);
+		if (std::hypot(a.x - b.x, a.y - b.y) < 12 * pic.metresPerPixel()) continue;
+		long_links++;  // a midpoint clear of the place discs
+		const int x = px.px(0.5 * (a.x + b.x)), y = px.py(0.5 * (a.y + b.y));
+		linked += sameColor(colorAt(img, x, y), MapPicture::kLink) ||
+			sameColor(colorAt(img, x, y), MapPicture::kPlace);
+	}
+	ASSERT_GT(long_links, 5u);
+	EXPECT_GE(linked, long_links * 9 / 10);
 }
 
 TEST(HybridMap, PartialPlaceColumnRoundTrips)

@@ -4,12 +4,13 @@
 // binary) end to end.
 #include <ErrorOf.h>
 #include <HybridMaps.h>
+#include <Pixels.h>
 #include <TempDir.h>
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/plan/PlanApp.h>
 #include <gtest/gtest.h>
 #include <mrpt/img/CImage.h>
-#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,10 +26,12 @@
 
 using namespace gbaram_apps;
 using namespace mrpt_gbaram;
+using gbaram_test::colorAt;
 using gbaram_test::errorOf;
 using gbaram_test::LoopRun;
 using gbaram_test::loopRun;
 using gbaram_test::readFile;
+using gbaram_test::sameColor;
 using gbaram_test::smallHybridMap;
 using gbaram_test::TempDir;
 namespace fs = std::filesystem;
@@ -108,14 +111,6 @@ std::unique_ptr<PlanRun> plan(const std::vector<std::string>& args)
 	r->initialized = r->app->initialize(static_cast<int>(argv.size()), argv.data());
 	if (r->initialized) r->rc = r->app->run();
 	return r;
-}
-
-/** The colour of pixel (x, y) of an RGB/BGR image. */
-mrpt::img::TColor pixel(const mrpt::img::CImage& img, int x, int y)
-{
-	const auto* p = img.ptr<uint8_t>(static_cast<unsigned>(x), static_cast<unsigned>(y));
-	if (img.getChannelsOrder() == "RGB") return {p[0], p[1], p[2]};
-	return {p[2], p[1], p[0]};
 }
 
 std::string xy(double x, double y)
@@ -208,31 +203,38 @@ TEST(PlanApp, ByCoordinatesWritesRoutePng)
 	EXPECT_NE(text.find("route:" + seq.str()), std::string::npos) << text;
 	EXPECT_TRUE(p->err.str().empty());
 
-	// route.png: in MAPDIR, the grid's size, the route in blue.
+	// route.png: in MAPDIR, routePicture's framing, the route in its colour,
+	// the start place green, the goal red.
 	EXPECT_EQ(app.routeImageFile(), (fs::path(d) / "route.png").string());
 	mrpt::img::CImage img;
 	ASSERT_TRUE(img.loadFromFile(app.routeImageFile()));
-	ASSERT_EQ(img.getWidth(), run.map.grid.getSizeX());
-	ASSERT_EQ(img.getHeight(), run.map.grid.getSizeY());
-	const mrpt_gbaram::PixelMapper m{run.map.grid};
-	std::size_t blue = 0, checked = 0;
+	const auto pic = routePicture(run.map, app.route(), app.from(), app.to());
+	ASSERT_EQ(img.getWidth(), pic.image().getWidth());
+	ASSERT_EQ(img.getHeight(), pic.image().getHeight());
+	EXPECT_LE(std::max(img.getWidth(), img.getHeight()), 2000u);
+	const auto& m = pic.mapper();
+	using mrpt_gbaram::MapPicture;
+	const auto& pt = topo.place(static_cast<std::size_t>(app.to().place));
+	EXPECT_TRUE(sameColor(colorAt(img, m.px(pf.x), m.py(pf.y)), MapPicture::kStart));
+	EXPECT_TRUE(sameColor(colorAt(img, m.px(pt.x), m.py(pt.y)), MapPicture::kEnd));
+	std::size_t routed = 0, checked = 0;
 	for (std::size_t k = 1; k < expect.places.size(); k++)
 	{
 		const auto& a = topo.place(expect.places[k - 1]);
 		const auto& b = topo.place(expect.places[k]);
 		const double x = 0.5 * (a.x + b.x), y = 0.5 * (a.y + b.y);
-		const auto c = pixel(img, m.px(x), m.py(y));
 		checked++;
-		if (c.B > 200 && c.R < 60 && c.G < 130) blue++;
+		routed += sameColor(colorAt(img, m.px(x), m.py(y)), MapPicture::kRoute);
 	}
-	EXPECT_GE(blue, checked * 9 / 10) << "route links not drawn in blue";
-	// and hybrid.png has no blue there (the route is route.png's own)
+	EXPECT_GE(routed, checked * 9 / 10) << "route links not drawn in the route colour";
+	// and hybrid.png has no route colour there (the route is route.png's own)
 	mrpt::img::CImage hy;
 	ASSERT_TRUE(hy.loadFromFile(d + "/hybrid.png"));
+	const auto hm = hybridPicture(run.map.grid, topo).mapper();
 	const auto& a = topo.place(expect.places[0]);
 	const auto& b = topo.place(expect.places[1]);
-	const auto c = pixel(hy, m.px(0.5 * (a.x + b.x)), m.py(0.5 * (a.y + b.y)));
-	EXPECT_FALSE(c.B > 200 && c.R < 60);
+	const auto c = colorAt(hy, hm.px(0.5 * (a.x + b.x)), hm.py(0.5 * (a.y + b.y)));
+	EXPECT_FALSE(sameColor(c, MapPicture::kRoute));
 }
 
 TEST(PlanApp, ByPlaceIdsWithOut)

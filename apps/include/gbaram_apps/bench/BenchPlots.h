@@ -28,8 +28,9 @@ struct ErrorSeries
 /** The colour of the i-th run in both pictures. */
 mrpt::img::TColor benchColor(std::size_t i);
 
-/** The grid with every trajectory drawn on it, a legend at the top left,
- * and `title` under it. */
+/** The grid with every trajectory drawn on it in benchColor(i) and the
+ * first one's start, in MapPicture.h's style (cropped, scale bar, legend
+ * naming the runs, `title` at the top of the panel). */
 mrpt::img::CImage trajectoriesImage(
 	const mrpt::maps::COccupancyGridMap2D& grid, const std::vector<LabelledTrajectory>& runs,
 	const std::string& title);

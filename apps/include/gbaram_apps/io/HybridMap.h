@@ -9,7 +9,8 @@
  *   trajectory.txt    `t x y theta place` per scan (TrajectoryFile.h; -1 =
  *                     no place yet); lines after the last entry of
  *                     scan_places have 4 columns
- *   hybrid.png        grid + places (red circles) + links (black lines)
+ *   hybrid.png        hybridImage(): the cropped grid, links, places with
+ *                     ids, scale bar and legend (MapPicture.h)
  * The order of the writes keeps the folder loadable after a kill at any
  * moment, as long as places are never removed (a live run rewrites the
  * folder while it maps): topology.graphml before trajectory.txt, whose
@@ -21,6 +22,7 @@
 
 #include <mrpt/img/CImage.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 #include <mrpt_gbaram/topology/TopologicalMap.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
 
@@ -69,8 +71,18 @@ HybridMap loadHybridMap(const std::string& dir);
  * (grid.gridmap.gz). Throws std::runtime_error "<path>: <what>". */
 mrpt::maps::COccupancyGridMap2D loadGridFile(const std::string& path);
 
-/** hybrid.png's picture: the grid (gridImage) with every place and link
- * drawn as drawPlaces does. */
+/** hybrid.png's picture (MapPicture.h's style): the grid, the links in
+ * blue, the places as purple discs with their ids; with a `path`, also the
+ * trajectory (under the links) with its start and end. The crop keeps the
+ * places, the path and the `extent` points. An empty options.title becomes
+ * "hybrid map: N places, M links". */
+mrpt_gbaram::MapPicture hybridPicture(
+	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt_gbaram::TopologicalMap& topology,
+	const mrpt_gbaram::Trajectory* path = nullptr,
+	const std::vector<mrpt::math::TPoint2D>& extent = {},
+	mrpt_gbaram::MapPictureOptions options = mrpt_gbaram::MapPictureOptions());
+
+/** hybridPicture(grid, topology).image(). */
 mrpt::img::CImage hybridImage(
 	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt_gbaram::TopologicalMap& topology);
 

@@ -47,9 +47,15 @@ struct RouteEnd
 	double snap_distance = 0;  //!< |query - place| [m] (0 when by id)
 };
 
-/** route.png's picture: hybridImage() with the route's links thicker in
- * blue, the start place in green, the goal place in magenta, and the X,Y
- * queries (when given) as crosses joined to their places. */
+/** route.png's picture: hybridPicture() (cropped to keep the queries too)
+ * with the route's links thick in MapPicture::kRoute, the start place a
+ * green disc, the goal a red one, and the X,Y queries (when given) as
+ * crosses joined to their places; the legend names them. */
+mrpt_gbaram::MapPicture routePicture(
+	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
+	const RouteEnd& to);
+
+/** routePicture(...).image(). */
 mrpt::img::CImage routeImage(
 	const HybridMap& map, const mrpt_gbaram::PlanResult& route, const RouteEnd& from,
 	const RouteEnd& to);

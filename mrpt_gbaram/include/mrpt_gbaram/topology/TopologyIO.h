@@ -33,10 +33,14 @@ void writeGraphML(const TopologicalMap& map, std::ostream& out);
  * names no declared node (it gets default attributes). */
 TopologicalMap readGraphML(std::istream& in);
 
-/** Graphviz DOT (boost::write_graphviz): node label "id (N)", pos="x,y!"
- * in metres, pinned. neato reads input pos in inches, so `neato -Tpng`
- * draws the places at their metric positions with 1 m = 1 in (rescale
- * with neato's -s flag). Edge label "<length> m x<count>". */
+/** Scale of writeDot's positions: points (1/72 inch) per metre. */
+constexpr double kDotPointsPerMetre = 72.0;
+
+/** Graphviz DOT (boost::write_graphviz): a comment line stating the scale,
+ * node label "id (N)", pos="X,Y!" in points (X = x * kDotPointsPerMetre,
+ * two decimals), pinned; edge label "<length> m x<count>". `neato -n -Tpng
+ * topology.dot` draws the places at their metric positions, 1 m = 1 inch
+ * (-n: positions given, in points). */
 void writeDot(const TopologicalMap& map, std::ostream& out);
 
 }  // namespace mrpt_gbaram
