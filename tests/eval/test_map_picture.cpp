@@ -58,6 +58,16 @@ double cellY(const COccupancyGridMap2D& g, double y)
 		<< ")";
 }
 
+/** Free cells are white (MRPT's 254 or 255). */
+::testing::AssertionResult whiteAt(
+	const mrpt::img::CImage& img, const PixelMapper& m, double x, double y)
+{
+	const auto c = colorAt(img, m.px(x), m.py(y));
+	if (c.R >= 250 && c.G >= 250 && c.B >= 250) return ::testing::AssertionSuccess();
+	return ::testing::AssertionFailure() << "pixel of (" << x << ", " << y << ") is (" << int(c.R)
+										 << "," << int(c.G) << "," << int(c.B) << "), not white";
+}
+
 /** The scale bar is a round length, as long as its label says, and drawn
  * black exactly over [x0, x0 + length_px) on its row. */
 void expectScaleBar(const MapPicture& pic, const mrpt::img::CImage& img)
@@ -102,13 +112,12 @@ TEST(MapPicture, CropsToTheMappedRoom)
 	EXPECT_NEAR(pic.mapWidth() * pic.metresPerPixel(), 42.05, 0.11);
 	EXPECT_NEAR(pic.mapHeight() * pic.metresPerPixel(), 22.05, 0.11);
 	const auto& m = pic.mapper();
-	const TColor white(255, 255, 255);
 	// Walls dark, inside white, the margin unknown grey.
 	for (const double x : {-20.0, 20.0})
 		EXPECT_LT(colorAt(img, m.px(cellX(g, x)), m.py(3.3)).R, 40) << x;
 	EXPECT_LT(colorAt(img, m.px(1.7), m.py(cellY(g, -10))).G, 40);
-	EXPECT_TRUE(colorIs(img, m, 0.1, 0.1, white));
-	EXPECT_TRUE(colorIs(img, m, -12.3, 7.7, white));
+	EXPECT_TRUE(whiteAt(img, m, 0.1, 0.1));
+	EXPECT_TRUE(whiteAt(img, m, -12.3, 7.7));
 	const auto unk = colorAt(img, m.px(-20.6), m.py(0));
 	EXPECT_NEAR(unk.R, 128, 2);
 	EXPECT_TRUE(hasLegend(pic, "free") && hasLegend(pic, "occupied") && hasLegend(pic, "unknown"));
@@ -123,13 +132,13 @@ TEST(MapPicture, LargeMapIsScaledDownWithWallsKept)
 	EXPECT_LE(std::max(img.getWidth(), img.getHeight()), 2000u);
 	EXPECT_GE(img.getWidth(), 1900u);  // not shrunk further than needed
 	EXPECT_LT(pic.cellScale(), 1.0);
-	EXPECT_NEAR(pic.metresPerPixel(), 0.05 / pic.cellScale(), 1e-12);
+	EXPECT_NEAR(pic.metresPerPixel(), g.getResolution() / pic.cellScale(), 1e-12);
 	const auto& m = pic.mapper();
 	// One-cell walls survive the reduction; free stays white.
 	for (const double y : {-20.0, 0.0, 13.0})
 		EXPECT_LT(colorAt(img, m.px(cellX(g, -75)), m.py(y)).R, 40) << y;
 	EXPECT_LT(colorAt(img, m.px(33.0), m.py(cellY(g, 30))).R, 40);
-	EXPECT_TRUE(colorIs(img, m, 10, 5, TColor(255, 255, 255)));
+	EXPECT_TRUE(whiteAt(img, m, 10, 5));
 	expectScaleBar(pic, img);
 }
 
@@ -143,7 +152,7 @@ TEST(MapPicture, SmallMapIsScaledUp)
 	EXPECT_GE(pic.mapWidth(), 700);
 	const auto& m = pic.mapper();
 	EXPECT_LT(colorAt(img, m.px(cellX(g, -2)), m.py(0.5)).R, 40);
-	EXPECT_TRUE(colorIs(img, m, 0.3, -0.4, TColor(255, 255, 255)));
+	EXPECT_TRUE(whiteAt(img, m, 0.3, -0.4));
 	expectScaleBar(pic, img);
 }
 
@@ -160,7 +169,7 @@ TEST(MapPicture, PathStartAndEndColours)
 	EXPECT_TRUE(colorIs(img, m, -15, -5, MapPicture::kStart));
 	EXPECT_TRUE(colorIs(img, m, 30, 0, MapPicture::kEnd));
 	EXPECT_TRUE(colorIs(img, m, 0, 0, MapPicture::kPath));
-	EXPECT_TRUE(colorIs(img, m, 0, 3, TColor(255, 255, 255)));	// away from the path
+	EXPECT_TRUE(whiteAt(img, m, 0, 3));	 // away from the path
 	EXPECT_LT(m.px(30), pic.mapWidth());
 	EXPECT_GE(m.px(30) + 10, 0);
 	EXPECT_TRUE(hasLegend(pic, "path") && hasLegend(pic, "start") && hasLegend(pic, "end"));

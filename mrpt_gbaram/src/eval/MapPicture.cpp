@@ -74,14 +74,15 @@ double chooseScale(int cw, int ch, const MapPictureOptions& o)
 	return std::clamp(k, 1, std::max(1, o.max_upscale));
 }
 
-/** For each of n pixels, the first cell and one past the last it covers. */
+/** For each of n pixels, the first cell and one past the last it overlaps
+ * (a cell on a pixel border counts for both pixels). */
 std::vector<std::pair<int, int>> cellRanges(int n, int cells, double scale)
 {
 	std::vector<std::pair<int, int>> r(static_cast<std::size_t>(n));
 	for (int i = 0; i < n; i++)
 	{
 		const int a = std::min(cells - 1, static_cast<int>(std::floor(i / scale)));
-		const int b = std::min(cells, static_cast<int>(std::floor((i + 1) / scale)));
+		const int b = std::min(cells, static_cast<int>(std::ceil((i + 1) / scale - 1e-9)));
 		r[static_cast<std::size_t>(i)] = {a, std::max(a + 1, b)};
 	}
 	return r;
@@ -189,7 +190,7 @@ void MapPicture::drawEnd(const mrpt::math::TPose2D& pose, const std::string& lab
 	const double len = 16;	// heading tick [px]
 	map_.line(
 		x, y, x + static_cast<int>(std::lround(len * std::cos(pose.phi))),
-		y - static_cast<int>(std::lround(len * std::sin(pose.phi))), kEnd, 3);
+		y - static_cast<int>(std::lround(len * std::sin(pose.phi))), TColor(120, 0, 0), 3);
 	picture_draw::disc(map_, x, y, 6, kEnd);
 	addLegend(LegendEntry::Symbol::Disc, kEnd, label);
 }
@@ -218,11 +219,31 @@ void MapPicture::drawPlaces(
 		picture_draw::disc(map_, mapper_.px(p.x), mapper_.py(p.y), r, kPlace);
 	if (ids)
 	{
+		// Font 6x13; an id that would cover a place or an id already written
+		// is left out.
 		map_.selectTextFont("6x13");
+		struct Box
+		{
+			int x0, y0, x1, y1;	 // [x0, x1) x [y0, y1)
+		};
+		std::vector<Box> written;
+		for (const auto& p : points)
+		{
+			const int x = mapper_.px(p.x), y = mapper_.py(p.y);
+			written.push_back({x - r, y - r, x + r + 1, y + r + 1});
+		}
 		for (std::size_t i = 0; i < points.size(); i++)
-			picture_draw::haloText(
-				map_, mapper_.px(points[i].x) + r + 1, mapper_.py(points[i].y) - r - 11,
-				std::to_string(i), kText);
+		{
+			const std::string id = std::to_string(i);
+			const int x = mapper_.px(points[i].x) + r + 2, y = mapper_.py(points[i].y) - r - 11;
+			const Box b{x - 1, y - 1, x + 6 * static_cast<int>(id.size()) + 1, y + 14};
+			auto overlaps = [&](const Box& o) {
+				return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
+			};
+			if (std::any_of(written.begin(), written.end(), overlaps)) continue;
+			written.push_back(b);
+			picture_draw::haloText(map_, x, y, id, kText);
+		}
 	}
 	addLegend(LegendEntry::Symbol::Disc, kPlace, label);
 }

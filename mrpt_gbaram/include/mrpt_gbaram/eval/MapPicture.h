@@ -103,7 +103,7 @@ class MapPicture
 		unsigned width = 2);
 	/** Green disc at the first pose ("start"). */
 	void drawStart(const mrpt::math::TPose2D& pose, const std::string& label = "start");
-	/** Red disc with a heading tick at the last pose ("end"). */
+	/** Red disc with a dark red heading tick at the last pose ("end"). */
 	void drawEnd(const mrpt::math::TPose2D& pose, const std::string& label = "end");
 	/** Segments between points[a] and points[b] for each (a, b); pairs
 	 * naming a missing point are skipped. */
@@ -111,7 +111,8 @@ class MapPicture
 		const std::vector<mrpt::math::TPoint2D>& points,
 		const std::vector<std::pair<std::size_t, std::size_t>>& links,
 		const mrpt::img::TColor& color, const std::string& label, unsigned width = 2);
-	/** A disc per point, labelled with its index when `ids`. */
+	/** A disc per point, labelled with its index when `ids` (an id that
+	 * would cover a place or an id already written is left out). */
 	void drawPlaces(
 		const std::vector<mrpt::math::TPoint2D>& points, const std::string& label = "places (id)",
 		bool ids = true);
