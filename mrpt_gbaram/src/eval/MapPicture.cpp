@@ -180,7 +180,8 @@ void MapPicture::drawPath(
 
 void MapPicture::drawStart(const mrpt::math::TPose2D& pose, const std::string& label)
 {
-	picture_draw::disc(map_, mapper_.px(pose.x), mapper_.py(pose.y), 6, kStart);
+	// Larger than the end's disc: a loop's end leaves a green ring around it.
+	picture_draw::disc(map_, mapper_.px(pose.x), mapper_.py(pose.y), 8, kStart);
 	addLegend(LegendEntry::Symbol::Disc, kStart, label);
 }
 
@@ -191,7 +192,7 @@ void MapPicture::drawEnd(const mrpt::math::TPose2D& pose, const std::string& lab
 	map_.line(
 		x, y, x + static_cast<int>(std::lround(len * std::cos(pose.phi))),
 		y - static_cast<int>(std::lround(len * std::sin(pose.phi))), TColor(120, 0, 0), 3);
-	picture_draw::disc(map_, x, y, 6, kEnd);
+	picture_draw::disc(map_, x, y, 5, kEnd);
 	addLegend(LegendEntry::Symbol::Disc, kEnd, label);
 }
 

@@ -130,7 +130,13 @@ void MapPicture::drawPanel(mrpt::img::CImage& img) const
 				picture_draw::disc(img, x + kSymbolW / 2, cy, 6, e.color);
 				break;
 		}
-		img.textOut(x + kSymbolW + 8, cy - 7, e.label.substr(0, maxChars), black);
+		// A label too long for 9x15 is written in 6x13 (cut if still too long).
+		const bool small = e.label.size() > maxChars;
+		img.selectTextFont(small ? "6x13" : "9x15");
+		const std::size_t most = small ? maxChars * kCharW / 6 : maxChars;
+		const std::string text = e.label.size() > most ? e.label.substr(0, most - 2) + ".."
+													   : e.label;
+		img.textOut(x + kSymbolW + 8, cy - (small ? 6 : 7), text, black);
 	}
 }
 

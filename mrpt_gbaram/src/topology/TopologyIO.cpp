@@ -357,7 +357,7 @@ void writeDot(const TopologicalMap& map, std::ostream& out)
 		[](std::ostream& o) {
 		o << "// pos in points, " << kDotPointsPerMetre
 		  << " points per metre (1 m = 1 inch): draw with `neato -n`\n"
-		  << "node [shape=circle];\n";
+		  << "node [shape=circle, fontsize=8, margin=0];\nedge [fontsize=6];\n";
 		});
 }
 

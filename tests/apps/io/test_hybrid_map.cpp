@@ -168,6 +168,33 @@ TEST(HybridMap, WriteMapFolderWritesTheHybridMap)
 	EXPECT_TRUE(back.topology == run.map.topology);
 	EXPECT_EQ(back.scan_places, run.map.scan_places);
 	expectSameTrajectory(back.trajectory, run.map.trajectory);
+
+	// grid.png and trajectory.png: cropped and scaled like their pictures,
+	// much smaller than the whole grid; the path's start and end marked.
+	const auto& grid = run.builder->grid();
+	const auto& traj = run.builder->trajectory();
+	const auto pic = trajectoryPicture(grid, traj);
+	for (const char* f : {"grid.png", "trajectory.png"})
+	{
+		mrpt::img::CImage img;
+		ASSERT_TRUE(img.loadFromFile(tmp.path("out/") + f)) << f;
+		EXPECT_EQ(img.getWidth(), pic.image().getWidth()) << f;
+		EXPECT_LE(std::max(img.getWidth(), img.getHeight()), 2000u) << f;
+		if (std::string(f) != "trajectory.png") continue;
+		const auto& m = pic.mapper();
+		const auto& a = traj.front().pose;
+		const auto& b = traj.back().pose;
+		EXPECT_TRUE(sameColor(colorAt(img, m.px(b.x), m.py(b.y)), MapPicture::kEnd));
+		// A loop ends near its start: the start's larger disc shows around
+		// the end's, within 7 px of the start.
+		int green = 0;
+		for (int dy = -7; dy <= 7; dy++)
+			for (int dx = -7; dx <= 7; dx++)
+				if (dx * dx + dy * dy <= 49)
+					green += sameColor(
+						colorAt(img, m.px(a.x) + dx, m.py(a.y) + dy), MapPicture::kStart);
+		EXPECT_GT(green, 20) << "start not marked";
+	}
 }
 
 TEST(HybridMap, LoadErrorsNameFileAndLine)

@@ -11,14 +11,16 @@
  *    or taller than max_side_px is scaled down to fit; a crop whose long
  *    side is under small_side_px is scaled up by the largest integer factor
  *    (at most max_upscale) that keeps it within small_side_px; otherwise one
- *    pixel per cell. Scaled down, a pixel shows the darkest of its cells
- *    when that one is occupied (walls stay visible), else their mean.
+ *    pixel per cell. Scaled down, a pixel shows the darkest of the cells
+ *    it overlaps when that one is occupied (walls stay visible), else
+ *    their mean.
  *  - Grey levels are MRPT's (COccupancyGridMap2D::getAsImage): white free,
  *    black occupied, grey unknown.
  *  - Panel, top to bottom: the title, the scale bar (a round length 1, 2, 5
  *    x 10^k m, at most scale_bar_max_px long) with its label, the
- *    resolution ("0.050 m/px, cells 0.05 m"), the legend (free, occupied,
- *    unknown, then each layer drawn, in drawing order).
+ *    resolution ("1 px = 0.05 m", "grid cell = 0.05 m"), the legend
+ *    (free, occupied, unknown, then each layer drawn, in drawing order; a
+ *    long label in a smaller font).
  * Every overlay goes through mapper() (world -> pixel of the map area,
  * which starts at pixel (0, 0) of image()). */
 #pragma once
@@ -101,9 +103,11 @@ class MapPicture
 	void drawPath(
 		const Trajectory& path, const mrpt::img::TColor& color, const std::string& label,
 		unsigned width = 2);
-	/** Green disc at the first pose ("start"). */
+	/** Green disc (radius 8 px) at the first pose ("start"); the end's
+	 * disc is smaller, so an end drawn over it leaves a green ring. */
 	void drawStart(const mrpt::math::TPose2D& pose, const std::string& label = "start");
-	/** Red disc with a dark red heading tick at the last pose ("end"). */
+	/** Red disc (radius 5 px) with a dark red heading tick at the last
+	 * pose ("end"). */
 	void drawEnd(const mrpt::math::TPose2D& pose, const std::string& label = "end");
 	/** Segments between points[a] and points[b] for each (a, b); pairs
 	 * naming a missing point are skipped. */

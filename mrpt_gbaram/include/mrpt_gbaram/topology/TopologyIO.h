@@ -38,7 +38,8 @@ constexpr double kDotPointsPerMetre = 72.0;
 
 /** Graphviz DOT (boost::write_graphviz): a comment line stating the scale,
  * node label "id (N)", pos="X,Y!" in points (X = x * kDotPointsPerMetre,
- * two decimals), pinned; edge label "<length> m x<count>". `neato -n -Tpng
+ * two decimals), pinned; edge label "<length> m x<count>"; small fonts
+ * (places are about a metre apart, an inch in the drawing). `neato -n -Tpng
  * topology.dot` draws the places at their metric positions, 1 m = 1 inch
  * (-n: positions given, in points). */
 void writeDot(const TopologicalMap& map, std::ostream& out);
