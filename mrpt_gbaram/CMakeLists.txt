@@ -15,6 +15,8 @@ add_library(mrpt_gbaram
   src/metric/LoopCloser.cpp
   src/eval/MapImage.cpp
   src/OptionRead.cpp
+  src/eval/MapPicture.cpp
+  src/eval/MapPicturePanel.cpp
   src/BuilderOptions.cpp
   src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp

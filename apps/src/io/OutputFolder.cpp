@@ -4,7 +4,7 @@
 #include <gbaram_apps/io/OutputFolder.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/serialization/CArchive.h>
-#include <mrpt_gbaram/eval/MapImage.h>
+#include <mrpt_gbaram/eval/MapPicture.h>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -39,11 +39,13 @@ std::vector<std::string> writeMapFolder(
 	mrpt::maps::CSimpleMap sm;
 	builder.getCurrentlyBuiltMap(sm);
 	writeGzAtomically(path("map.simplemap"), sm);
-	saveImageAtomically(path("grid.png"), mrpt_gbaram::gridImage(grid));
-	auto trajImg = mrpt_gbaram::gridImage(grid);
-	mrpt_gbaram::drawTrajectory(
-		trajImg, grid, builder.trajectory(), mrpt::img::TColor(230, 30, 30), 1);
-	saveImageAtomically(path("trajectory.png"), trajImg);
+	saveImageAtomically(path("grid.png"), mrpt_gbaram::gridPicture(grid).image());
+	const auto& traj = builder.trajectory();
+	saveImageAtomically(
+		path("trajectory.png"),
+		mrpt_gbaram::trajectoryPicture(
+			grid, traj, "trajectory, " + std::to_string(traj.size()) + " poses")
+			.image());
 	// map.pgm + map.yaml, trajectory.tum, map.3Dscene (MapExports.h).
 	const auto exports = writeExports(dir, map, allExportFormats());
 	written.insert(written.end(), exports.begin(), exports.end());
