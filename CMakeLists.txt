@@ -15,6 +15,7 @@ set(GBARAM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder holding datasets/radish (the project's shared data)")
 
 include(GNUInstallDirs)
+include(cmake/Sanitizers.cmake)
 
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-graphslam REQUIRED)

@@ -47,6 +47,11 @@ endif()
 
 add_subdirectory(consumer_check)
 
+# libFuzzer harnesses: a Clang sanitizer build with GBARAM_FUZZ=ON only.
+if(GBARAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # ---- gbaram-slam-live and the SCIP 2.0 emulator ----
 add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
 target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/live)

@@ -12,6 +12,7 @@ add_test(NAME consumer_find_package
     -DCONSUMER_GENERATOR=${CMAKE_GENERATOR}
     -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DCONSUMER_CONFIG=$<CONFIG>
+    "-DCONSUMER_CXX_FLAGS=${GBARAM_SANITIZE_FLAGS_STRING}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/RunConsumerCheck.cmake
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # Each step in the script has its own timeout; this bounds the whole test.

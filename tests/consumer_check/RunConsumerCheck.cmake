@@ -40,6 +40,10 @@ run_step("configure consumer" 120
   "-DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER}"
   "-DCMAKE_BUILD_TYPE=${CONSUMER_CONFIG}"
   "-DCMAKE_PREFIX_PATH=${CONSUMER_PREFIX}"
+  # A sanitizer build (GBARAM_SANITIZE) installs an instrumented library: the
+  # consumer is then compiled and linked with the same flags (empty otherwise).
+  "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_CXX_FLAGS}"
   # find the installed package, never the build tree's export/registry
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 

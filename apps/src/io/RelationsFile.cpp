@@ -23,12 +23,9 @@ namespace
  * with every whitespace-separated field parsed as a finite double and the
  * field count checked against [minFields, maxFields]. */
 void forEachRow(
-	const std::string& path, std::size_t minFields, std::size_t maxFields,
+	std::istream& in, const std::string& path, std::size_t minFields, std::size_t maxFields,
 	const std::function<void(std::size_t, const std::vector<double>&)>& onRow)
 {
-	std::ifstream in(path);
-	if (!in) throw std::runtime_error(path + ": cannot open file");
-
 	std::string text;
 	std::vector<double> fields;
 	for (std::size_t lineNo = 1; std::getline(in, text); ++lineNo)
@@ -70,21 +67,35 @@ void forEachRow(
 }
 
 /** `t x y theta ...` rows into a trajectory, time must not go backwards. */
-mrpt_gbaram::Trajectory loadPoses(const std::string& path, std::size_t maxFields)
+mrpt_gbaram::Trajectory loadPoses(std::istream& in, const std::string& path, std::size_t maxFields)
 {
 	mrpt_gbaram::Trajectory traj;
-	forEachRow(path, 4, maxFields, [&](std::size_t lineNo, const std::vector<double>& f) {
+	forEachRow(in, path, 4, maxFields, [&](std::size_t lineNo, const std::vector<double>& f) {
 		if (!traj.empty() && f[0] < traj.back().t) fail(path, lineNo, "timestamp goes backwards");
 		traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
 	});
 	return traj;
 }
+
+/** The file `path` opened for reading; "<path>: cannot open file" if not. */
+std::ifstream openText(const std::string& path)
+{
+	std::ifstream in(path);
+	if (!in) throw std::runtime_error(path + ": cannot open file");
+	return in;
+}
 }  // namespace
 
 std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path)
 {
+	std::ifstream in = openText(path);
+	return loadRelations(in, path);
+}
+
+std::vector<mrpt_gbaram::Relation> loadRelations(std::istream& in, const std::string& path)
+{
 	std::vector<mrpt_gbaram::Relation> rels;
-	forEachRow(path, 8, 8, [&](std::size_t, const std::vector<double>& f) {
+	forEachRow(in, path, 8, 8, [&](std::size_t, const std::vector<double>& f) {
 		// t1 t2 x y z roll pitch yaw: z, roll, pitch dropped (2D).
 		rels.push_back({f[0], f[1], mrpt::math::TPose2D(f[2], f[3], f[7])});
 	});
@@ -93,8 +104,14 @@ std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path)
 
 mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path)
 {
+	std::ifstream in = openText(path);
+	return loadGroundTruthPath(in, path);
+}
+
+mrpt_gbaram::Trajectory loadGroundTruthPath(std::istream& in, const std::string& path)
+{
 	// Extra columns allowed and ignored; a large cap keeps forEachRow simple.
-	return loadPoses(path, 64);
+	return loadPoses(in, path, 64);
 }
 
 }  // namespace gbaram_apps

@@ -13,6 +13,7 @@
 #include <mrpt_gbaram/eval/RelationMetric.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ namespace gbaram_apps
  * seconds, metres, radians). Only x, y and yaw are kept (delta). Order is
  * kept as in the file (relations need not be sorted). */
 std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path);
+/** As loadRelations(path), from a stream; `name` stands for the file in
+ * messages ("<name>:<line>: <what>"). */
+std::vector<mrpt_gbaram::Relation> loadRelations(std::istream& in, const std::string& name);
 
 /** MRPT simulated ground truth (`<dataset>.rawlog.GT.txt` of
  * graphslam-engine-demos): `timestamp x y phi` per line (seconds, metres,
@@ -30,5 +34,7 @@ std::vector<mrpt_gbaram::Relation> loadRelations(const std::string& path);
  * simul.rawlog.GT.txt and range_030_bearing_015.rawlog.GT.txt of MRPT 2.5:
  * both have exactly these 4 columns, no header. */
 mrpt_gbaram::Trajectory loadGroundTruthPath(const std::string& path);
+/** As loadGroundTruthPath(path), from a stream named `name` in messages. */
+mrpt_gbaram::Trajectory loadGroundTruthPath(std::istream& in, const std::string& name);
 
 }  // namespace gbaram_apps

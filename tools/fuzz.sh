@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer harnesses of tests/fuzz for SECONDS each (default 60).
+#   tools/fuzz.sh [SECONDS] [TARGET...]      targets: carmen rawlog relations
+#                                            graphml ini scip (default: all)
+# Needs a Clang build with -DGBARAM_FUZZ=ON in ./build-asan (GBARAM_FUZZ_BUILD
+# to use another folder; .ci/run makes it). New inputs go to
+# <build>/fuzz/<target>/corpus (kept between runs), crashes, leaks, timeouts
+# and OOMs to <build>/fuzz/<target>/artifacts/ (copy them to
+# tests/fuzz/regressions/<target>/). Exit 1 if a target failed, except those
+# named in GBARAM_FUZZ_ALLOW_FAIL (space-separated; reported, not fatal).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-60}
+[[ "$secs" =~ ^[0-9]+$ ]] || { echo "usage: tools/fuzz.sh [SECONDS] [TARGET...]" >&2; exit 2; }
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(carmen rawlog relations graphml ini scip)
+build=${GBARAM_FUZZ_BUILD:-build-asan}
+# shellcheck source=tools/sanitizers/env.sh
+source tools/sanitizers/env.sh
+allow=" ${GBARAM_FUZZ_ALLOW_FAIL:-} "
+
+failed=0
+summary=()
+for t in "${targets[@]}"; do
+  exe="$build/tests/fuzz/fuzz_$t"
+  [ -x "$exe" ] || { echo "fuzz.sh: $exe not built (cmake -DGBARAM_FUZZ=ON, target gbaram_fuzzers)" >&2; exit 2; }
+  work="$build/fuzz/$t"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  log="$work/last.log"
+  echo "== fuzz $t for ${secs}s"
+  rc=0
+  # First folder: where new inputs go; second: the seeds (read only).
+  "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+    -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
+  grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
+  if [ "$rc" = 0 ]; then
+    summary+=("$t ok")
+    continue
+  fi
+  what=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-z-]+|runtime error: .*|gbaram fuzz property failed: .*' "$log" || echo "exit $rc")
+  echo "--- fuzz $t FAILED ($what); the input is in $work/artifacts/:"
+  ls "$work/artifacts/" | tail -n 3
+  grep -B2 -A25 -m1 -E 'ERROR: |runtime error:|property failed' "$log" | head -n 40
+  if [[ "$allow" == *" $t "* ]]; then
+    summary+=("$t FAILED (allowed: GBARAM_FUZZ_ALLOW_FAIL)")
+  else
+    summary+=("$t FAILED")
+    failed=1
+  fi
+done
+echo "== fuzz summary: ${summary[*]/%/;}"
+exit "$failed"
