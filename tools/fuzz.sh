@@ -6,8 +6,10 @@
 # to use another folder; .ci/run makes it). New inputs go to
 # <build>/fuzz/<target>/corpus (kept between runs), crashes, leaks, timeouts
 # and OOMs to <build>/fuzz/<target>/artifacts/ (copy them to
-# tests/fuzz/regressions/<target>/). Exit 1 if a target failed, except those
-# named in GBARAM_FUZZ_ALLOW_FAIL (space-separated; reported, not fatal).
+# tests/fuzz/regressions/<target>/). tests/fuzz/dict/<target>.dict, if there,
+# is the target's libFuzzer dictionary (keywords it mutates with). Exit 1 if
+# a target failed, except those named in GBARAM_FUZZ_ALLOW_FAIL
+# (space-separated; reported, not fatal).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-60}
@@ -29,11 +31,13 @@ for t in "${targets[@]}"; do
   mkdir -p "$work/corpus" "$work/artifacts"
   log="$work/last.log"
   echo "== fuzz $t for ${secs}s"
+  dict=()
+  [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
   rc=0
   # First folder: where new inputs go; second: the seeds (read only).
   "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
-  grep -E '^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
+    "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
+  grep -E '^(#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
   if [ "$rc" = 0 ]; then
     summary+=("$t ok")
     continue

@@ -4,7 +4,10 @@
 add_library(gbaram_fuzz_support STATIC FuzzSupport.cpp)
 target_link_libraries(gbaram_fuzz_support PUBLIC gbaram_io PRIVATE gbaram_warnings)
 
-set(GBARAM_FUZZERS)
+# Targets whose kept crashes (regressions/<target>/) are not fixed yet: their
+# seeds replay in the suite, their crashes do not. Remove a name once its
+# parser is fixed, so that the crashes become regression tests.
+set(GBARAM_FUZZ_KNOWN_CRASHES carmen rawlog ini)
 function(gbaram_add_fuzzer name)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE gbaram_fuzz_support ${ARGN} gbaram_warnings)
@@ -12,8 +15,9 @@ function(gbaram_add_fuzzer name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   # In the suite: every seed (and kept regression) runs once, no fuzzing.
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/fixed)
-    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/fixed)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}
+     AND NOT name IN_LIST GBARAM_FUZZ_KNOWN_CRASHES)
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
   add_test(NAME fuzz_${name}_corpus COMMAND fuzz_${name} -runs=0 -rss_limit_mb=2048 ${inputs})
   set_tests_properties(fuzz_${name}_corpus PROPERTIES TIMEOUT 300 LABELS fuzz)

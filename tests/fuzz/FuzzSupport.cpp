@@ -42,6 +42,10 @@ mrpt_gbaram::TGBARAMParams smallParams()
 	p.ssga.offspring_per_generation = 4;
 	p.ssga.max_offspring = 48;
 	p.ssga.stall_generations = 4;
+	// Coarse cells and short beams keep the grid small (a few 10^4 cells);
+	// the poses, which decide where the grid grows, are left as read.
+	p.grid.resolution = 0.2;
+	p.grid.max_insert_range = 20;
 	return p;
 }
 

@@ -33,8 +33,8 @@ class MemFile
 	std::string path_;
 };
 
-/** Parameters of gbaram-slam, with a small GA budget so one input takes
- * milliseconds. */
+/** Parameters of gbaram-slam, with a small GA budget and a coarse grid so
+ * that one input takes milliseconds. */
 mrpt_gbaram::TGBARAMParams smallParams();
 
 /** Reads up to `maxScans` scans from `src` into a builder made with
