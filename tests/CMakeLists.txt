@@ -14,12 +14,23 @@ target_compile_definitions(gbaram_test_support PUBLIC
   GBARAM_SHARED_DIR="${GBARAM_SHARED_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Dataset-scale accuracy tests (whole Radish logs through gbaram-slam's
+# pipeline, with bounds on the relation error): label `heavy`. The GCC run of
+# .ci/run runs them; its sanitizer run leaves them out (ctest -LE heavy),
+# since under ASan they would take most of CI's time and exercise no code the
+# rest of the suite does not reach on smaller inputs.
+set(GBARAM_HEAVY_TESTS test_datasets)
+
 # One executable per file; each test is discovered and run by CTest.
 function(gbaram_add_test path support timeout)
   get_filename_component(name ${path} NAME_WE)
   add_executable(${name} ${path})
   target_link_libraries(${name} PRIVATE ${support} GTest::gtest_main gbaram_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
+  set(labels)
+  if(name IN_LIST GBARAM_HEAVY_TESTS)
+    set(labels LABELS heavy)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${labels})
 endfunction()
 
 foreach(t
@@ -28,7 +39,7 @@ foreach(t
     topology/test_aram_learning.cpp topology/test_aram_competition.cpp
     topology/test_aram_options.cpp topology/test_topological_map.cpp
     topology/test_topology_io.cpp topology/test_places_sim.cpp
-    eval/test_evaluation.cpp eval/test_relations.cpp
+    eval/test_evaluation.cpp eval/test_relations.cpp eval/test_relations_streams.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/plan/test_route_planning.cpp

@@ -18,9 +18,16 @@ void scoreAgainst(const mrpt_gbaram::Trajectory& traj)
 		{0.0, 1.0, {1.0, 0.0, 0.1}}, {0.5, 2.5, {2.0, 0.5, -0.2}}, {1e9, 1e9 + 1, {0, 0, 0}}};
 	const auto rep = mrpt_gbaram::evaluateRelations(traj, rels, 0.5);
 	gbaram_fuzz::require(rep.relations == rels.size(), "evaluateRelations lost relations");
+	// An error can overflow (two poses 1e308 m apart), but the statistics of
+	// finite errors must be finite.
+	bool finite = true;
+	for (double v : rep.per_relation_trans) finite = finite && std::isfinite(v);
+	for (double v : rep.per_relation_rot_deg) finite = finite && std::isfinite(v);
+	if (!finite) return;
 	gbaram_fuzz::require(
-		std::isfinite(rep.trans_m.mean) && std::isfinite(rep.rot_deg.mean),
-		"evaluateRelations: non-finite error from finite input");
+		std::isfinite(rep.trans_m.mean) && std::isfinite(rep.trans_m.std) &&
+			std::isfinite(rep.rot_deg.mean) && std::isfinite(rep.rot_deg.std),
+		"evaluateRelations: non-finite statistics of finite errors");
 }
 }  // namespace
 

@@ -18,16 +18,26 @@ ErrorStats computeErrorStats(const std::vector<double>& values)
 	ErrorStats s;
 	s.count = values.size();
 	if (values.empty()) return s;
-	double sum = 0;
+	double maxAbs = 0;
 	for (double v : values)
 	{
-		sum += v;
 		s.max = std::max(s.max, v);
+		maxAbs = std::max(maxAbs, std::abs(v));
 	}
-	s.mean = sum / static_cast<double>(s.count);
+	// Sums of values near DBL_MAX overflow to inf although their mean and std
+	// are finite: such values are scaled down by a power of two first (exact,
+	// so values of ordinary size, scale 1, give the same bits as without it).
+	const double scale = std::isfinite(maxAbs) && maxAbs > 1e150
+		? std::ldexp(1.0, -std::ilogb(maxAbs))
+		: 1.0;
+	const double n = static_cast<double>(s.count);
+	double sum = 0;
+	for (double v : values) sum += v * scale;
+	const double meanScaled = sum / n;
 	double sq = 0;
-	for (double v : values) sq += (v - s.mean) * (v - s.mean);
-	s.std = std::sqrt(sq / static_cast<double>(s.count));  // population std
+	for (double v : values) sq += (v * scale - meanScaled) * (v * scale - meanScaled);
+	s.mean = meanScaled / scale;
+	s.std = std::sqrt(sq / n) / scale;	// population std
 	return s;
 }
 

@@ -60,7 +60,8 @@ struct RelationReport
 RelationReport evaluateRelations(
 	const Trajectory& est, const std::vector<Relation>& rels, double maxTimeGap = 0.05);
 
-/** Mean, population std and max of `values` (zeros if empty). */
+/** Mean, population std and max of `values` (zeros if empty). Finite for
+ * finite values, even near DBL_MAX (the sums do not overflow). */
 ErrorStats computeErrorStats(const std::vector<double>& values);
 
 }  // namespace mrpt_gbaram
