@@ -17,8 +17,9 @@ target_compile_definitions(gbaram_test_support PUBLIC
 # Dataset-scale accuracy tests (whole Radish logs through gbaram-slam's
 # pipeline, with bounds on the relation error): label `heavy`. The GCC run of
 # .ci/run runs them; its sanitizer run leaves them out (ctest -LE heavy),
-# since under ASan they would take most of CI's time and exercise no code the
-# rest of the suite does not reach on smaller inputs.
+# to keep .ci/run under 30 minutes (Intel alone takes 24 s under ASan, the
+# loop-closure runs about 4x that); they exercise no code that the rest of
+# the suite does not reach on smaller inputs.
 set(GBARAM_HEAVY_TESTS test_datasets)
 
 # One executable per file; each test is discovered and run by CTest.

@@ -4,9 +4,8 @@
 # tests spawn (gbaram-slam, scip-emulator, ...) inherit them.
 #   halt_on_error=1       the first report ends the program (with
 #                         -fno-sanitize-recover=all UBSan does so anyway)
-#   detect_leaks=1        LeakSanitizer at exit (works in this sandbox: it
-#                         needs ptrace-free thread suspension, checked by
-#                         tools/fuzz.sh's leak self-test)
+#   detect_leaks=1        LeakSanitizer at exit (checked to work on this
+#                         machine: a deliberate leak is reported, exit 1)
 #   strict_string_checks, detect_stack_use_after_return: cheap extra checks
 # GBARAM_SAN_DIR: this folder (suppression files for MRPT/Boost, if any).
 GBARAM_SAN_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
