@@ -16,6 +16,7 @@ set(GBARAM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/datasets" CACHE PATH
     "Folder holding radish/ (the Radish logs and their relations)")
 
 include(GNUInstallDirs)
+include(cmake/Sanitizers.cmake)
 
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-graphslam REQUIRED)

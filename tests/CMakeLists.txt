@@ -14,12 +14,24 @@ target_compile_definitions(gbaram_test_support PUBLIC
   GBARAM_DATA_DIR="${GBARAM_DATA_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# Dataset-scale accuracy tests (whole Radish logs through gbaram-slam's
+# pipeline, with bounds on the relation error): label `heavy`. The GCC run of
+# .ci/run runs them; its sanitizer run leaves them out (ctest -LE heavy),
+# to keep .ci/run under 30 minutes (Intel alone takes 24 s under ASan, the
+# loop-closure runs about 4x that); they exercise no code that the rest of
+# the suite does not reach on smaller inputs.
+set(GBARAM_HEAVY_TESTS test_datasets)
+
 # One executable per file; each test is discovered and run by CTest.
 function(gbaram_add_test path support timeout)
   get_filename_component(name ${path} NAME_WE)
   add_executable(${name} ${path})
   target_link_libraries(${name} PRIVATE ${support} GTest::gtest_main gbaram_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
+  set(labels)
+  if(name IN_LIST GBARAM_HEAVY_TESTS)
+    set(labels LABELS heavy)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${labels})
 endfunction()
 
 foreach(t
@@ -29,6 +41,7 @@ foreach(t
     topology/test_aram_options.cpp topology/test_topological_map.cpp
     topology/test_topology_io.cpp topology/test_topology_dot.cpp topology/test_places_sim.cpp
     eval/test_evaluation.cpp eval/test_relations.cpp eval/test_map_picture.cpp
+    eval/test_relations_streams.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
@@ -56,6 +69,11 @@ if(GBARAM_BUILD_BENCH)
 endif()
 
 add_subdirectory(consumer_check)
+
+# libFuzzer harnesses: a Clang sanitizer build with GBARAM_FUZZ=ON only.
+if(GBARAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # ---- gbaram-slam-live and the SCIP 2.0 emulator ----
 add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
