@@ -17,7 +17,7 @@ endif()
 if(GBARAM_SANITIZE)
   set(GBARAM_SANITIZE_FLAGS
     -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-    -fno-omit-frame-pointer -g -O1)
+    -fno-omit-frame-pointer -gline-tables-only -O1)
   if(GBARAM_FUZZ)
     list(APPEND GBARAM_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
   endif()

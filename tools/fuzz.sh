@@ -34,9 +34,11 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
   rc=0
+  seed=()
+  [ -n "${GBARAM_FUZZ_SEED:-}" ] && seed=(-seed="$GBARAM_FUZZ_SEED")
   # First folder: where new inputs go; second: the seeds (read only).
   "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
+    "${seed[@]}" "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
   grep -E '^(#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
   if [ "$rc" = 0 ]; then
     summary+=("$t ok")
