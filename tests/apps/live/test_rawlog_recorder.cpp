@@ -111,7 +111,8 @@ TEST(RawlogRecorder, StopsAtTheFirstFailedWriteAndEndsOnACompleteEntry)
 TEST(RawlogRecorder, LiveProgramWarnsOnceKeepsMappingAndWritesTheMap)
 {
 	const auto dev = gbaram_test::smallDevice(181);
-	const auto log = gbaram_test::corridorLog(dev, 30, 0.5, 10.0);	// 300 scans
+	// 600 scans over a short stretch: a small map, a long rawlog.
+	const auto log = gbaram_test::corridorLog(dev, 60, 0.25, 10.0);
 	gbaram_scip::EmulatorOptions o;
 	o.device = dev;
 	o.rate_hz = 60;
@@ -121,11 +122,12 @@ TEST(RawlogRecorder, LiveProgramWarnsOnceKeepsMappingAndWritesTheMap)
 	const std::string ini = (t.dir / "live.ini").string();
 	gbaram_test::writeFile(ini, gbaram_test::liveIni(emu.port(), "save_period_s = 0\n"));
 	const fs::path out = t.dir / "out", logFile = t.dir / "log.txt";
-	// No file may grow past 120 kB: the map files fit, the rawlog (~1 kB a
-	// scan) fills up after ~120 scans.
+	// No file may grow past 450 kB: the map files fit (the largest,
+	// map.pgm, is ~340 kB), the rawlog (~1.1 kB a scan) fills up after ~400
+	// of the 600 scans.
 	pid_t pid;
 	{
-		gbaram_test::FileSizeLimit full(120000);  // inherited by the child
+		gbaram_test::FileSizeLimit full(450000);  // inherited by the child
 		pid = gbaram_test::spawn(
 			{gbaram_test::binary("apps/gbaram-slam-live"), ini, "--out", out.string(), "--quiet"},
 			logFile.string());
