@@ -191,20 +191,10 @@ void GridMapper::setGrid(const mrpt::maps::COccupancyGridMap2D& g)
 	field_->rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
 }
 
-void GridMapper::checkGrowth(const ScanBeams& b, const mrpt::math::TPose2D& p) const
+void GridMapper::checkGrowth(const ScanExtent& e) const
 {
-	if (memory_limit_ <= 0 || b.empty()) return;
-	const double c = std::cos(p.phi), s = std::sin(p.phi);
-	double x0 = p.x, x1 = p.x, y0 = p.y, y1 = p.y;
-	for (std::size_t i = 0; i < b.size(); i++)
-	{
-		const double wx = p.x + c * b.x[i] - s * b.y[i];
-		const double wy = p.y + s * b.x[i] + c * b.y[i];
-		x0 = std::min(x0, wx);
-		x1 = std::max(x1, wx);
-		y0 = std::min(y0, wy);
-		y1 = std::max(y1, wy);
-	}
+	if (memory_limit_ <= 0) return;
+	const double x0 = e.x0, x1 = e.x1, y0 = e.y0, y1 = e.y1;
 	const auto& g = *grid_;
 	if (x0 >= g.getXMin() && x1 <= g.getXMax() && y0 >= g.getYMin() && y1 <= g.getYMax()) return;
 	// MRPT grows a grid with a margin of a few metres: count 5 m per side.
@@ -226,11 +216,12 @@ void GridMapper::insert(
 	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams,
 	const mrpt::math::TPose2D& pose)
 {
-	checkGrowth(beams, pose);
+	const ScanExtent extent = scanExtent(beams, pose);
+	if (!beams.empty()) checkGrowth(extent);
 	if (opts_.grid_update == GridUpdateMode::TableI)
 	{
 		const double ar = opts_.alpha_res > 0 ? opts_.alpha_res : 1.0 / opts_.resolution;
-		insertScanTableI(*grid_, beams, pose, ar);
+		insertScanTableI(*grid_, beams, pose, ar, extent);
 	}
 	else
 	{

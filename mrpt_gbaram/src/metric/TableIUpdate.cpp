@@ -5,25 +5,26 @@
 
 namespace mrpt_gbaram
 {
-void growGridToFit(
-	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams, const mrpt::math::TPose2D& p,
-	double margin)
+ScanExtent scanExtent(const ScanBeams& beams, const mrpt::math::TPose2D& p)
 {
 	const double c = std::cos(p.phi), s = std::sin(p.phi);
-	double x0 = p.x, x1 = p.x, y0 = p.y, y1 = p.y;
+	ScanExtent e{p.x, p.x, p.y, p.y};
 	for (std::size_t i = 0; i < beams.size(); i++)
 	{
 		const double wx = p.x + c * beams.x[i] - s * beams.y[i];
 		const double wy = p.y + s * beams.x[i] + c * beams.y[i];
-		x0 = std::min(x0, wx);
-		x1 = std::max(x1, wx);
-		y0 = std::min(y0, wy);
-		y1 = std::max(y1, wy);
+		e.x0 = std::min(e.x0, wx);
+		e.x1 = std::max(e.x1, wx);
+		e.y0 = std::min(e.y0, wy);
+		e.y1 = std::max(e.y1, wy);
 	}
-	x0 -= margin;
-	y0 -= margin;
-	x1 += margin;
-	y1 += margin;
+	return e;
+}
+
+void growGridToFit(mrpt::maps::COccupancyGridMap2D& grid, const ScanExtent& e, double margin)
+{
+	const double x0 = e.x0 - margin, y0 = e.y0 - margin;
+	const double x1 = e.x1 + margin, y1 = e.y1 + margin;
 	if (x0 < grid.getXMin() || x1 > grid.getXMax() || y0 < grid.getYMin() || y1 > grid.getYMax())
 	{
 		grid.resizeGrid(
@@ -38,8 +39,15 @@ std::size_t insertScanTableI(
 	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams, const mrpt::math::TPose2D& p,
 	double alpha_res)
 {
+	return insertScanTableI(grid, beams, p, alpha_res, scanExtent(beams, p));
+}
+
+std::size_t insertScanTableI(
+	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams, const mrpt::math::TPose2D& p,
+	double alpha_res, const ScanExtent& extent)
+{
 	if (beams.empty()) return 0;
-	growGridToFit(grid, beams, p, 2.0 * grid.getResolution());
+	growGridToFit(grid, extent, 2.0 * grid.getResolution());
 
 	const auto& lut = RawCellTables::instance();
 	const double res = grid.getResolution();

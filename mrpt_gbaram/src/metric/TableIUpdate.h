@@ -35,6 +35,15 @@ inline int paperCellIndex(double u, double origin, double resolution)
 	return static_cast<int>(std::ceil((u - origin) / resolution)) - 1;
 }
 
+/** World-frame bounding box of a scan: its endpoints and the robot. */
+struct ScanExtent
+{
+	double x0, x1, y0, y1;
+};
+
+/** The extent of the endpoints of `beams` seen from `robotPose`. */
+ScanExtent scanExtent(const ScanBeams& beams, const mrpt::math::TPose2D& robotPose);
+
 /** Algorithm 1: inserts the valid beams of a scan taken at `robotPose`.
  * Beam i is walked in L_i = ceil(alpha_res * d_i) samples (alpha_res in
  * samples per metre); each sample's cell goes through Table I. Samples
@@ -46,10 +55,13 @@ std::size_t insertScanTableI(
 	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams,
 	const mrpt::math::TPose2D& robotPose, double alpha_res);
 
-/** Grows `grid` (new cells unknown, v = 0) so that it holds every endpoint
- * of `beams` at `robotPose` plus `margin` metres. */
-void growGridToFit(
+/** The same, with the scan's extent already known (scanExtent()). */
+std::size_t insertScanTableI(
 	mrpt::maps::COccupancyGridMap2D& grid, const ScanBeams& beams,
-	const mrpt::math::TPose2D& robotPose, double margin);
+	const mrpt::math::TPose2D& robotPose, double alpha_res, const ScanExtent& extent);
+
+/** Grows `grid` (new cells unknown, v = 0) so that it holds `extent` plus
+ * `margin` metres on each side. */
+void growGridToFit(mrpt::maps::COccupancyGridMap2D& grid, const ScanExtent& extent, double margin);
 
 }  // namespace mrpt_gbaram

@@ -16,6 +16,7 @@
 namespace mrpt_gbaram
 {
 class MatchField;  // internal (src/metric/MatchField.h)
+struct ScanExtent;	// internal (src/metric/TableIUpdate.h)
 
 enum class GridUpdateMode
 {
@@ -127,7 +128,7 @@ class GridMapper
 
    private:
 	void stampEndpoints(const ScanBeams& beams, const mrpt::math::TPose2D& p);
-	void checkGrowth(const ScanBeams& beams, const mrpt::math::TPose2D& p) const;
+	void checkGrowth(const ScanExtent& extent) const;
 
 	TGridOptions opts_;
 	mrpt::maps::COccupancyGridMap2D::Ptr grid_;
