@@ -5,9 +5,11 @@
 #include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/system/CTicTac.h>
 #include <mrpt_gbaram/CSSGAMatcher.h>
+#include <mrpt_gbaram/OptionRead.h>
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -43,7 +45,7 @@ void CSSGAMatcher::TOptions::loadFromConfigFile(
 		ssga.loadFromConfigFile(c, section);
 		matcher.loadFromConfigFile(c, section);
 	});
-	seed = c.read_uint64_t(section, "seed", seed);
+	seed = options::readWhole(c, section, "seed", seed, std::numeric_limits<std::uint64_t>::max());
 }
 
 void CSSGAMatcher::TOptions::saveToConfigFile(

@@ -70,7 +70,10 @@ std::uint64_t readWhole(
 	if (!exact && v < 0)
 		throw std::invalid_argument(
 			"[" + s + "] " + key + ": must be a whole number >= 0, got '" + shown(text) + "'");
-	if (!exact && !(std::isfinite(v) && v == std::floor(v) && v <= static_cast<double>(max)))
+	// 2^64 is where a double stops fitting in uint64 (UINT64_MAX rounds up to it).
+	if (!exact &&
+		!(std::isfinite(v) && v == std::floor(v) && v <= static_cast<double>(max) &&
+		  v < 18446744073709551616.0))
 		throw std::invalid_argument(
 			"[" + s + "] " + key + ": must be a whole number in [0, " + std::to_string(max) +
 			"], got '" + shown(text) + "'");

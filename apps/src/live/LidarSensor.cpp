@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/hwdrivers/CGenericSensor.h>
 #include <mrpt/system/COutputLogger.h>
+#include <mrpt_gbaram/OptionRead.h>
 
 #include <algorithm>
 #include <atomic>
@@ -262,7 +263,15 @@ LidarSensor::LidarSensor(
 	if (s.driverClass.empty())
 		throw std::runtime_error(
 			iniName + ": [" + sec + "] driver: missing (e.g. driver = CHokuyoURG)");
-	const double rate = ini.read_double(sec, "process_rate", 80.0);
+	double rate = 0;
+	try
+	{
+		rate = mrpt_gbaram::options::readNumber(ini, sec, "process_rate", 80.0);
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(iniName + ": " + e.what());
+	}
 	if (!(rate > 0) || rate > 10000)
 		throw std::runtime_error(
 			iniName + ": [" + sec + "] process_rate: must be in (0, 10000] Hz");

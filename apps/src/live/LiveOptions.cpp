@@ -1,5 +1,6 @@
 #include <gbaram_apps/live/LiveOptions.h>
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt_gbaram/OptionRead.h>
 
 #include <ostream>
 #include <stdexcept>
@@ -12,7 +13,7 @@ double nonNeg(
 	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& k, double def,
 	bool strictlyPositive = false)
 {
-	const double v = c.read_double(s, k, def);
+	const double v = mrpt_gbaram::options::readNumber(c, s, k, def);
 	if (!(v >= 0) || (strictlyPositive && v <= 0))
 		throw std::invalid_argument(
 			"[" + s + "] " + k + ": must be " + (strictlyPositive ? "> 0" : ">= 0") + ", got " +
@@ -33,9 +34,8 @@ void TLiveOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	{
 		throw std::invalid_argument("[" + s + "] backlog_policy: " + e.what());
 	}
-	const long q = c.read_int(s, "queue_max", static_cast<int>(queue_max));
-	if (q < 1) throw std::invalid_argument("[" + s + "] queue_max: must be >= 1");
-	queue_max = static_cast<std::size_t>(q);
+	queue_max = mrpt_gbaram::options::readWhole(c, s, "queue_max", queue_max);
+	if (queue_max < 1) throw std::invalid_argument("[" + s + "] queue_max: must be >= 1");
 	no_scan_timeout_s = nonNeg(c, s, "no_scan_timeout_s", no_scan_timeout_s, true);
 	reconnect_backoff_min_s = nonNeg(
 		c, s, "reconnect_backoff_min_s", reconnect_backoff_min_s, true);

@@ -7,6 +7,7 @@
 #include <gbaram_apps/run/SlamApp.h>
 #include <gbaram_apps/run/StopSignals.h>
 #include <mrpt/system/datetime.h>
+#include <mrpt_gbaram/OptionRead.h>
 
 #include <cctype>
 #include <chrono>
@@ -86,14 +87,16 @@ void SlamApp::configure()
 	params_ = readConfig(cfg, args_.overrides);
 
 	const std::string app = "MappingApplication";
-	const long offset = ini_.read_int(app, "rawlog_offset", 0);
-	if (offset < 0)
-		throw std::runtime_error(cfg + ": [MappingApplication] rawlog_offset: must be >= 0");
-	rawlog_offset_ = static_cast<std::size_t>(offset);
-	const long maxScans = ini_.read_int(app, "max_scans", 0);
-	if (maxScans < 0)
-		throw std::runtime_error(cfg + ": [MappingApplication] max_scans: must be >= 0");
-	max_scans_ = args_.max_scans ? *args_.max_scans : static_cast<std::size_t>(maxScans);
+	try
+	{
+		rawlog_offset_ = mrpt_gbaram::options::readWhole(ini_, app, "rawlog_offset", 0);
+		const std::size_t maxScans = mrpt_gbaram::options::readWhole(ini_, app, "max_scans", 0);
+		max_scans_ = args_.max_scans ? *args_.max_scans : maxScans;
+	}
+	catch (const std::invalid_argument& e)
+	{
+		throw std::runtime_error(cfg + ": " + e.what());
+	}
 
 	dataset_ = args_.dataset;
 	if (dataset_.empty())

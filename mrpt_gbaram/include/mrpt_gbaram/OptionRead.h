@@ -1,8 +1,8 @@
-/* mrpt_gbaram — internal: checked reading of INI values for the options
- * structs. MRPT's read_uint64_t() turns "-1" into 2^64-1 and "1e9" into 1,
- * and read_double() turns "12abc" into 12: these read the text and refuse
- * what is not a number, naming the key. The range checks are the options'
- * validate(), with requireIn(). */
+/* mrpt_gbaram — checked reading of INI values, for the options structs and
+ * the apps. MRPT's read_uint64_t() turns "-1" into 2^64-1 and "1e9" into 1,
+ * and read_int() / read_double() turn "12abc" into 12: these read the text
+ * and refuse what is not a number, naming the key. The range checks are the
+ * options' validate(), with requireIn(). */
 #pragma once
 
 #include <mrpt/config/CConfigFileBase.h>

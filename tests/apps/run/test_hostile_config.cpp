@@ -125,6 +125,11 @@ TEST(HostileConfig, ValuesThatWouldExhaustTheMachineAreRefusedNamingTheKey)
 		{"[GBARAM]\nseed = -1\n", "[GBARAM] seed"},
 		{"[GBARAM]\ncv_max_speed = inf\n", "[GBARAM] cv_max_speed"},
 		{"[LOOP_CLOSURE]\nsearch_radius = 1e300\n", "[LOOP_CLOSURE] search_radius"},
+		// MRPT's read_int() would read these as 12 and as a wrapped value.
+		{"[MappingApplication]\nmax_scans = 12abc\n",
+		 "[MappingApplication] max_scans: '12abc' is not a number"},
+		{"[MappingApplication]\nrawlog_offset = -1\n", "[MappingApplication] rawlog_offset"},
+		{"[MappingApplication]\nrawlog_offset = 1e30\n", "[MappingApplication] rawlog_offset"},
 		// Allowed alone, but the first grid (2000 x 2000 cells) is over a
 		// 16 MiB budget.
 		{"[GBARAM]\nmemory_limit_mb = 16\n[GRID]\nresolution = 0.005\n",
