@@ -74,9 +74,11 @@ gbaram_app_library(gbaram_export DEPS gbaram_run SOURCES
 gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
   src/bench/BenchSuite.cpp
   src/bench/BenchRun.cpp
+  src/bench/BenchRbpf.cpp
   src/bench/BenchProcess.cpp
   src/bench/BenchPlan.cpp
   src/bench/BenchReport.cpp
+  src/bench/BenchHeadline.cpp
   src/bench/BenchPlots.cpp
   src/bench/BenchApp.cpp
   src/bench/BenchArgs.cpp

@@ -51,7 +51,7 @@ foreach(t
     apps/run/test_slam_app.cpp apps/run/test_slam_app_cli.cpp apps/run/test_app_cli.cpp
     apps/run/test_bad_input.cpp apps/run/test_datasets.cpp apps/run/test_icp_slam_config.cpp
     apps/run/test_full_disk.cpp apps/run/test_hostile_config.cpp
-    apps/bench/test_bench.cpp)
+    apps/bench/test_bench.cpp apps/bench/test_bench_peers.cpp)
   gbaram_add_test(${t} gbaram_test_support 900)
 endforeach()
 # The command-line tests run the real programs.

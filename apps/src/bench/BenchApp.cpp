@@ -65,7 +65,14 @@ BenchRow scoreRun(
 	r.method = run.config.method;
 	r.config = run.config.name;
 	r.odometry = run.odometry;
+	r.seed = run.seed;
 	r.status = res.status;
+	r.note = res.note;
+	if (res.status.rfind("timeout", 0) == 0)
+		r.note = std::string(run.config.method == "gbaram" ? "run_timeout_s" : "peer_timeout_s") +
+			" reached: the run was killed (the method is too slow on this log for the budget)";
+	else if (res.status != "ok" && r.note.empty())
+		r.note = "the run failed; status says why";
 	r.scans = res.scans;
 	r.wall_s = res.wall_s;
 	r.scan_median_ms = res.scan_median_ms;
@@ -150,11 +157,12 @@ void printFinished(
 }
 
 /** DIR/<log>-trajectories.png and, with relations, DIR/<log>-error.png of
- * the runs that finished ok. */
+ * the runs that finished ok, with the suite's first seed (so that the
+ * pictures stay readable with many seeds). */
 void writeLogPictures(
 	const std::string& outDir, const BenchLog& log, const std::vector<PlannedRun>& plan,
 	const std::vector<std::optional<BenchChildResult>>& results,
-	const std::vector<mrpt_gbaram::RelationReport>& reports, bool haveRelations)
+	const std::vector<mrpt_gbaram::RelationReport>& reports, bool haveRelations, uint64_t firstSeed)
 {
 	std::vector<LabelledTrajectory> trajs;
 	std::vector<ErrorSeries> errors;
@@ -162,6 +170,7 @@ void writeLogPictures(
 	for (std::size_t i = 0; i < plan.size(); i++)
 	{
 		if (!results[i] || results[i]->status != "ok") continue;
+		if (plan[i].seed && *plan[i].seed != firstSeed) continue;
 		const auto& res = *results[i];
 		if (!grid && fs::exists(plan[i].dir + "/grid.gridmap.gz"))
 			grid = loadGridFile(plan[i].dir + "/grid.gridmap.gz");
@@ -240,7 +249,9 @@ void BenchApp::runLog(const BenchLog& log)
 			printFinished(log, ++done, plan.size(), plan[i], rows_.back(), !ref.rels.empty());
 			writeTables();
 		});
-	if (finished) writeLogPictures(args_.out_dir, log, plan, results, reports, !ref.rels.empty());
+	if (finished)
+		writeLogPictures(
+			args_.out_dir, log, plan, results, reports, !ref.rels.empty(), suite_.seeds.front());
 }
 
 int BenchApp::run()

@@ -10,17 +10,20 @@ AppHelp benchHelp()
 		"gbaram-bench [options] SUITE.ini\n"
 		"gbaram-bench [--benchmark_filter=REGEX] [other --benchmark_* options]";
 	h.description =
-		"Suite mode: runs this plugin and MRPT's ICP-SLAM on the suite's logs, with and\n"
+		"Suite mode: runs this plugin (once per seed), MRPT's ICP-SLAM and MRPT's RBPF\n"
+		"grid mapping (once per seed, with odometry) on the suite's logs, with and\n"
 		"without odometry, each run in its own process, and scores them with the\n"
 		"Kuemmerle relation metric (or the ATE against a ground-truth path).";
-	h.footer = R"(SUITE.ini: [BENCH] logs, gbaram, icp_slam, headline, odometry, seed, jobs,
-quick_max_scans, run_timeout_s; per log [LOG_<name>] file, relations,
-ground_truth, sensor_label; per configuration [GBARAM_<name>] config and
-[ICP_<name>] config. See config/bench-radish.ini.
-Writes into DIR (atomically, the tables after every run): results.csv,
-results.md, <log>-trajectories.png, <log>-error.png, and each run's
-trajectory.txt, run.ini and grid.gridmap.gz in
-runs/<log>_<method>_<config>_odo-<on|off>/.
+	h.footer = R"(SUITE.ini: [BENCH] logs, gbaram, icp_slam, rbpf_slam, headline, odometry,
+seeds, jobs, quick_max_scans, run_timeout_s, peer_timeout_s; per log
+[LOG_<name>] file, relations, ground_truth, sensor_label; per configuration
+[GBARAM_<name>], [ICP_<name>] and [RBPF_<name>] config.
+See config/bench-radish.ini.
+Writes into DIR (atomically, the tables after every run): results.csv (one
+row per run, with its seed), results.md (the headline: mean and worst seed),
+<log>-trajectories.png, <log>-error.png, and each run's trajectory.txt,
+run.ini and grid.gridmap.gz in
+runs/<log>_<method>_<config>_odo-<on|off>[_seed-<n>]/.
 Exit code: 0 every run finished, 1 bad suite or a run failed (its row says
 why), 2 bad command line, 130 interrupted (the tables hold the runs done).
 

@@ -14,14 +14,28 @@ std::vector<PlannedRun> planRuns(
 {
 	std::vector<PlannedRun> plan;
 	for (const auto& c : suite.configs)
-		for (bool odo : suite.odometry)
-		{
-			PlannedRun p{c, odo, {}, {}};
-			p.label = c.method + " " + c.name + " odo " + (odo ? "on" : "off");
-			p.dir = outDir + "/runs/" + log.name + "_" + c.method + "_" + c.name + "_odo-" +
-				(odo ? "on" : "off");
-			plan.push_back(p);
-		}
+	{
+		const bool rbpf = c.method == "rbpf-slam";
+		const auto modes = rbpf ? std::vector<bool>{true} : suite.odometry;
+		std::vector<std::optional<uint64_t>> seeds = {std::nullopt};
+		if (methodTakesSeed(c.method)) seeds.assign(suite.seeds.begin(), suite.seeds.end());
+		for (bool odo : modes)
+			for (const auto& seed : seeds)
+			{
+				PlannedRun p;
+				p.config = c;
+				p.odometry = odo;
+				p.seed = seed;
+				p.timeout_s = c.method == "gbaram" ? suite.run_timeout_s : suite.peer_timeout_s;
+				const std::string odoStr = odo ? "on" : "off";
+				const std::string seedStr = seed ? std::to_string(*seed) : "";
+				p.label = c.method + " " + c.name + " odo " + odoStr +
+					(seed ? " seed " + seedStr : std::string());
+				p.dir = outDir + "/runs/" + log.name + "_" + c.method + "_" + c.name + "_odo-" +
+					odoStr + (seed ? "_seed-" + seedStr : std::string());
+				plan.push_back(p);
+			}
+	}
 	return plan;
 }
 
@@ -43,13 +57,14 @@ bool runPlanned(
 		while (next < plan.size() && active.size() < suite.jobs)
 		{
 			BenchRunSpec spec{
-				plan[next].config.method, plan[next].config.file, plan[next].odometry, suite.seed};
+				plan[next].config.method, plan[next].config.file, plan[next].odometry,
+				plan[next].seed.value_or(1)};
 			active.emplace_back(next, startBenchChild(scans, spec, plan[next].dir));
 			next++;
 		}
 		for (auto it = active.begin(); it != active.end();)
 		{
-			auto res = pollBenchChild(it->second, suite.run_timeout_s);
+			auto res = pollBenchChild(it->second, plan[it->first].timeout_s);
 			if (!res)
 			{
 				++it;

@@ -1,4 +1,5 @@
 #include <gbaram_apps/io/AtomicFile.h>
+#include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/bench/BenchProcess.h>
 #include <gbaram_apps/io/TrajectoryFile.h>
 #include <gbaram_apps/run/Percentile.h>
@@ -36,6 +37,7 @@ void writeChildOutputs(const BenchRunOutput& out, const std::string& dir)
 	ini.write(S, "scan_p95_ms", percentile(out.scan_ms, 0.95));
 	if (out.nodes) ini.write(S, "nodes", static_cast<uint64_t>(*out.nodes));
 	if (out.edges) ini.write(S, "edges", static_cast<uint64_t>(*out.edges));
+	if (!out.note.empty()) ini.write(S, "note", out.note);
 	writeTextAtomically(dir + "/run.ini", ini.getContent());
 }
 
@@ -52,9 +54,7 @@ void writeChildOutputs(const BenchRunOutput& out, const std::string& dir)
 	}
 	catch (const std::exception& e)
 	{
-		std::string what = e.what();
-		const auto nl = what.find('\n');  // MRPT messages carry a stack trace
-		if (nl != std::string::npos) what.resize(nl);
+		const std::string what = oneLineError(e);  // MRPT messages carry a stack trace
 		try
 		{
 			writeTextAtomically(dir + "/error.txt", what + "\n");
@@ -100,6 +100,7 @@ BenchChildResult readChild(const std::string& dir)
 		r.nodes = static_cast<std::size_t>(ini.read_uint64_t(S, "nodes", 0));
 	if (ini.keyExists(S, "edges"))
 		r.edges = static_cast<std::size_t>(ini.read_uint64_t(S, "edges", 0));
+	r.note = ini.read_string(S, "note", "");
 	r.trajectory = loadTrajectoryTxt(dir + "/trajectory.txt");
 	return r;
 }

@@ -1,3 +1,4 @@
+#include <gbaram_apps/bench/BenchHeadline.h>
 #include <gbaram_apps/bench/BenchReport.h>
 
 #include <cmath>
@@ -58,39 +59,47 @@ std::string firstConfig(const std::vector<BenchRow>& rows, const std::string& me
 	return {};
 }
 
+std::string mdText(std::string s)
+{
+	for (std::size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.insert(i, "\\");
+	return s;
+}
+
 std::string mdRow(const BenchRow& r, const BenchRow* peer)
 {
 	std::ostringstream o;
 	o << "| " << r.log << " | " << r.method << " | " << r.config << " | "
-	  << (r.odometry ? "on" : "off") << " | " << fmt(r.trans_mean_m) << " ± " << fmt(r.trans_std_m)
-	  << " | " << fmt(r.rot_mean_deg, "%.3f") << " ± " << fmt(r.rot_std_deg, "%.3f") << " | "
-	  << (r.relations - r.missing) << "/" << r.relations << " | " << fmt(r.wall_s, "%.1f") << " | "
+	  << (r.odometry ? "on" : "off") << " | " << (r.seed ? std::to_string(*r.seed) : "–") << " | "
+	  << fmt(r.trans_mean_m) << " ± " << fmt(r.trans_std_m) << " | " << fmt(r.rot_mean_deg, "%.3f")
+	  << " ± " << fmt(r.rot_std_deg, "%.3f") << " | " << (r.relations - r.missing) << "/"
+	  << r.relations << " | " << fmt(r.wall_s, "%.1f") << " | "
 	  << (peer && peer->wall_s > 0 ? fmt(r.wall_s / peer->wall_s, "%.2f") : std::string("–"))
 	  << " | " << fmt(r.scan_median_ms, "%.2f") << " / " << fmt(r.scan_p95_ms, "%.2f") << " | "
 	  << fmt(r.realtime_factor, "%.0f") << " | " << fmt(r.peak_rss_mb, "%.0f") << " | "
 	  << (r.nodes ? std::to_string(*r.nodes) + " / " + std::to_string(r.edges.value_or(0))
 				  : std::string("–"));
-	o << " | " << (r.ate_rmse_m ? fmt(*r.ate_rmse_m) : std::string("–")) << " |";
-	if (r.status != "ok") o << " **" << r.status << "**";
-	o << "\n";
+	o << " | " << (r.ate_rmse_m ? fmt(*r.ate_rmse_m) : std::string("–")) << " | ";
+	if (r.status != "ok") o << "**" << mdText(r.status) << "** ";
+	o << mdText(r.note) << " |\n";
 	return o.str();
 }
 
 const char* kHeader =
-	"| log | method | config | odometry | trans. error (m) | rot. error (deg) | relations "
+	"| log | method | config | odometry | seed | trans. error (m) | rot. error (deg) | relations "
 	"| wall (s) | wall ÷ ICP | scan median / p95 (ms) | real time × | peak RSS (MB) "
-	"| places / links | ATE rmse (m) |\n"
-	"|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+	"| places / links | ATE rmse (m) | status / note |\n"
+	"|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }  // namespace
 
 const std::vector<std::string>& benchCsvColumns()
 {
 	static const std::vector<std::string> cols = {
-		"log",	   "method",		 "config",		"odometry",		   "relations",
-		"missing", "trans_mean_m",	 "trans_std_m", "rot_mean_deg",	   "rot_std_deg",
-		"wall_s",  "scan_median_ms", "scan_p95_ms", "realtime_factor", "peak_rss_mb",
-		"nodes",   "edges",			 "trans_max_m", "rot_max_deg",	   "ate_rmse_m",
-		"scans",   "status"};
+		"log",			"method",		   "config",	   "odometry",
+		"relations",	"missing",		   "trans_mean_m", "trans_std_m",
+		"rot_mean_deg", "rot_std_deg",	   "wall_s",	   "scan_median_ms",
+		"scan_p95_ms",	"realtime_factor", "peak_rss_mb",  "nodes",
+		"edges",		"trans_max_m",	   "rot_max_deg",  "ate_rmse_m",
+		"scans",		"status",		   "seed",		   "note"};
 	return cols;
 }
 
@@ -110,7 +119,8 @@ std::string benchCsv(const std::vector<BenchRow>& rows)
 		  << fmt(r.scan_p95_ms, "%.4f") << "," << fmt(r.realtime_factor, "%.2f") << ","
 		  << fmt(r.peak_rss_mb, "%.1f") << "," << opt(r.nodes, "") << "," << opt(r.edges, "") << ","
 		  << fmt(r.trans_max_m, "%.6f") << "," << fmt(r.rot_max_deg, "%.5f") << ","
-		  << opt(r.ate_rmse_m, "%.6f") << "," << r.scans << "," << csvField(r.status) << "\n";
+		  << opt(r.ate_rmse_m, "%.6f") << "," << r.scans << "," << csvField(r.status) << ","
+		  << opt(r.seed, "") << "," << csvField(r.note) << "\n";
 	}
 	return o.str();
 }
@@ -133,8 +143,6 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 	const std::string icp = firstConfig(rows, "icp-slam");
 	std::vector<std::string> gbs = ctx.headline;
 	if (gbs.empty()) gbs.push_back(firstConfig(rows, "gbaram"));
-	std::string gbList;
-	for (const auto& g : gbs) gbList += (gbList.empty() ? "`" : ", `") + g + "`";
 
 	std::ostringstream o;
 	o << "# gbaram-bench results\n\n"
@@ -150,20 +158,7 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 	  << "- Peak RSS: the maximum resident set of the run's process (wait4 ru_maxrss); it "
 		 "includes the log's scans, read once and shared by all runs of the log.\n\n";
 
-	o << "## Headline: one row per log × method × odometry\n\n"
-	  << "This plugin with its " << gbList << " configuration; ICP-SLAM with its most accurate "
-	  << "configuration for that log and odometry mode.\n\n"
-	  << kHeader;
-	for (const auto& log : logs)
-	{
-		const BenchRow* peer = find(rows, log, "icp-slam", true, icp);
-		for (const auto& g : gbs)
-			for (bool odo : {false, true})
-				if (const BenchRow* r = find(rows, log, "gbaram", odo, g)) o << mdRow(*r, peer);
-		for (bool odo : {false, true})
-			if (const BenchRow* r = find(rows, log, "icp-slam", odo)) o << mdRow(*r, peer);
-	}
-
+	o << headlineMarkdown(rows, gbs);
 	o << "\n## Every run\n\n" << kHeader;
 	for (const auto& r : rows) o << mdRow(r, find(rows, r.log, "icp-slam", true, icp));
 

@@ -1,3 +1,4 @@
+#include <gbaram_apps/bench/BenchRbpf.h>
 #include <gbaram_apps/bench/BenchRun.h>
 #include <gbaram_apps/run/GbaramConfig.h>
 #include <mrpt/config/CConfigFile.h>
@@ -19,14 +20,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0)
 {
 	return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-void finishTiming(BenchRunOutput& out)
-{
-	double total = 0;
-	for (double ms : out.scan_ms) total += ms;
-	out.wall_s = total / 1000.0;
-	if (!out.trajectory.empty()) out.data_s = out.trajectory.back().t - out.trajectory.front().t;
 }
 
 mrpt::config::CConfigFile openIni(const std::string& file)
@@ -57,7 +50,7 @@ BenchRunOutput runGbaram(const std::vector<ScanRecord>& scans, const BenchRunSpe
 	out.nodes = builder.places().topology().numPlaces();
 	out.edges = builder.places().topology().numEdges();
 	out.grid = builder.grid();
-	finishTiming(out);
+	finishBenchTiming(out);
 	return out;
 }
 
@@ -99,10 +92,18 @@ BenchRunOutput runIcpSlam(const std::vector<ScanRecord>& scans, const BenchRunSp
 			{mrpt::Clock::toDouble(rec.scan->timestamp),
 			 mrpt::math::TPose2D(pose.x(), pose.y(), pose.yaw())});
 	}
-	finishTiming(out);
+	finishBenchTiming(out);
 	return out;
 }
 }  // namespace
+
+void finishBenchTiming(BenchRunOutput& out)
+{
+	double total = 0;
+	for (double ms : out.scan_ms) total += ms;
+	out.wall_s = total / 1000.0;
+	if (!out.trajectory.empty()) out.data_s = out.trajectory.back().t - out.trajectory.front().t;
+}
 
 std::vector<ScanRecord> loadScans(
 	const std::string& file, const std::string& sensorLabel, std::size_t maxScans)
@@ -119,6 +120,7 @@ BenchRunOutput runBench(const std::vector<ScanRecord>& scans, const BenchRunSpec
 {
 	if (spec.method == "gbaram") return runGbaram(scans, spec);
 	if (spec.method == "icp-slam") return runIcpSlam(scans, spec);
+	if (spec.method == "rbpf-slam") return runRbpfSlam(scans, spec);
 	throw std::invalid_argument("unknown method '" + spec.method + "'");
 }
 

@@ -116,6 +116,25 @@ std::vector<BenchLog> readLogs(const SuiteReader& r, const std::string& B)
 	return logs;
 }
 
+/** [BENCH] seeds (or the older single `seed`): whole numbers 0..2^32-1. */
+std::vector<uint64_t> readSeeds(const SuiteReader& r, const std::string& B)
+{
+	const bool many = !r.str(B, "seeds", false).empty(), one = !r.str(B, "seed", false).empty();
+	if (many && one) r.fail(B, "seed", "give either seeds or seed (the older key), not both");
+	const std::string key = one ? "seed" : "seeds";
+	std::vector<uint64_t> seeds;
+	for (const auto& w : r.list(B, key))
+	{
+		const bool digits = w.find_first_not_of("0123456789") == std::string::npos;
+		if (!digits || w.size() > 10 || std::stoull(w) > 4294967295ULL)
+			r.fail(B, key, "expected whole numbers 0..4294967295, got '" + w + "'");
+		seeds.push_back(std::stoull(w));
+	}
+	if (one && seeds.size() != 1) r.fail(B, key, "one seed only; use seeds = for a list");
+	if (seeds.empty()) seeds = {1};
+	return seeds;
+}
+
 /** [BENCH] odometry: "on" and/or "off". */
 std::vector<bool> readOdometryModes(const SuiteReader& r, const std::string& B)
 {
@@ -143,21 +162,23 @@ BenchSuite loadBenchSuite(const std::string& path)
 	const std::string B = "BENCH";
 	r.onlyKeys(
 		B,
-		{"logs", "gbaram", "icp_slam", "odometry", "headline", "seed", "jobs", "quick_max_scans",
-		 "run_timeout_s"});
+		{"logs", "gbaram", "icp_slam", "rbpf_slam", "odometry", "headline", "seed", "seeds", "jobs",
+		 "quick_max_scans", "run_timeout_s", "peer_timeout_s"});
 
 	s.logs = readLogs(r, B);
 	if (s.logs.empty()) r.fail(B, "logs", "no logs listed");
 
 	for (const auto& [key, method, prefix] :
 		 {std::tuple<std::string, std::string, std::string>{"gbaram", "gbaram", "GBARAM_"},
-		  {"icp_slam", "icp-slam", "ICP_"}})
+		  {"icp_slam", "icp-slam", "ICP_"},
+		  {"rbpf_slam", "rbpf-slam", "RBPF_"}})
 		for (const auto& name : r.list(B, key))
 		{
 			r.onlyKeys(prefix + name, {"config"});
 			s.configs.push_back({method, name, r.file(prefix + name, "config", true)});
 		}
-	if (s.configs.empty()) r.fail(B, "gbaram", "no configurations listed (gbaram, icp_slam)");
+	if (s.configs.empty())
+		r.fail(B, "gbaram", "no configurations listed (gbaram, icp_slam, rbpf_slam)");
 
 	for (const auto& h : r.list(B, "headline"))
 	{
@@ -169,11 +190,17 @@ BenchSuite loadBenchSuite(const std::string& path)
 	s.odometry = readOdometryModes(r, B);
 	if (s.odometry.empty()) s.odometry = {false};
 
-	s.seed = static_cast<uint64_t>(r.number(B, "seed", 1, 0, 4294967295.0));
+	s.seeds = readSeeds(r, B);
 	s.jobs = static_cast<unsigned>(r.number(B, "jobs", 1, 1, 64));
 	s.quick_max_scans = static_cast<std::size_t>(r.number(B, "quick_max_scans", 1500, 1, 1e9));
 	s.run_timeout_s = r.number(B, "run_timeout_s", 1200, 1, 1e6);
+	s.peer_timeout_s = r.number(B, "peer_timeout_s", s.run_timeout_s, 1, 1e6);
 	return s;
+}
+
+bool methodTakesSeed(const std::string& method)
+{
+	return method == "gbaram" || method == "rbpf-slam";
 }
 
 }  // namespace gbaram_apps

@@ -11,6 +11,8 @@
 
 #include <TestData.h>
 
+#include "BenchTestFiles.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,29 +23,10 @@
 
 namespace fs = std::filesystem;
 using namespace gbaram_apps;
+using namespace bench_test;
 
 namespace
 {
-const std::string kSimDir =
-	"/usr/share/mrpt/datasets/graphslam-engine-demos/action_observations_map/";
-const std::string kIcpDir = "/usr/share/mrpt/config_files/icp-slam/";
-
-struct TempDir
-{
-	fs::path dir = gbaram_test::makeTempDir("bench");
-	~TempDir()
-	{
-		std::error_code ec;
-		fs::remove_all(dir, ec);
-	}
-	std::string write(const std::string& name, const std::string& text) const
-	{
-		std::ofstream(dir / name, std::ios::binary) << text;
-		return (dir / name).string();
-	}
-	std::string path(const std::string& name) const { return (dir / name).string(); }
-};
-
 /** A suite over the simulated rawlog; `extra` is appended to [BENCH]. */
 std::string simSuite(const std::string& gbaramIni, const std::string& extra = {})
 {
@@ -65,30 +48,6 @@ std::string loadError(const std::string& path)
 		return e.what();
 	}
 	return "(no error)";
-}
-
-std::vector<std::map<std::string, std::string>> readCsv(const std::string& path)
-{
-	std::ifstream f(path);
-	std::string line;
-	std::vector<std::string> header;
-	std::vector<std::map<std::string, std::string>> rows;
-	auto split = [](const std::string& l) {
-		std::vector<std::string> v;
-		std::stringstream ss(l);
-		for (std::string x; std::getline(ss, x, ',');) v.push_back(x);
-		if (!l.empty() && l.back() == ',') v.push_back("");
-		return v;
-	};
-	if (std::getline(f, line)) header = split(line);
-	while (std::getline(f, line))
-	{
-		const auto v = split(line);
-		std::map<std::string, std::string> row;
-		for (std::size_t i = 0; i < header.size() && i < v.size(); i++) row[header[i]] = v[i];
-		rows.push_back(row);
-	}
-	return rows;
 }
 
 bool haveSimData()
@@ -115,7 +74,7 @@ TEST(BenchSuite, ReadsLogsConfigsAndModes)
 	ASSERT_EQ(s.configs.size(), 1u);
 	EXPECT_EQ(s.configs[0].method, "gbaram");
 	EXPECT_EQ(s.odometry, (std::vector<bool>{true, false}));
-	EXPECT_EQ(s.seed, 7u);
+	EXPECT_EQ(s.seeds, (std::vector<uint64_t>{7}));	 // the older single-seed key
 	EXPECT_EQ(s.jobs, 2u);
 }
 
@@ -196,12 +155,16 @@ TEST(BenchReport, HeadlinePicksTheBestIcpConfigAndDividesWallByClassicWithOdomet
 		row("icp-slam", "classic", false, 0.8, 10.0)};
 	const std::string md = benchMarkdown(rows, BenchContext{});
 	const std::string headline = md.substr(0, md.find("## Every run"));
-	// gbaram: its first config, not its most accurate one; 5 s / 20 s.
-	EXPECT_NE(headline.find("| intel | gbaram | default | off | 0.1000"), std::string::npos);
+	// gbaram: its first config, not its most accurate one; 0.1 m / 0.4 m
+	// (the best peer, 'grid'); 5 s / 20 s (ICP-SLAM classic with odometry).
+	EXPECT_NE(
+		headline.find("| intel | gbaram | default | off | 1/1 | 0.1000 / 0.1000 | 0.25 / 0.25 |"),
+		std::string::npos)
+		<< headline;
 	EXPECT_EQ(headline.find("| gbaram | paper |"), std::string::npos);
-	EXPECT_NE(headline.find("| 5.0 | 0.25 |"), std::string::npos) << headline;
+	EXPECT_NE(headline.find("| 5.0 / 5.0 | 0.25 / 0.25 |"), std::string::npos) << headline;
 	// ICP-SLAM with odometry: the more accurate 'grid' config.
-	EXPECT_NE(headline.find("| icp-slam | grid | on | 0.4000"), std::string::npos);
+	EXPECT_NE(headline.find("| icp-slam | grid | on | 1/1 | 0.4000 / 0.4000"), std::string::npos);
 	EXPECT_EQ(headline.find("| icp-slam | classic | on |"), std::string::npos);
 	// Every run is listed below, and the published figures for intel.
 	EXPECT_NE(md.find("| intel | gbaram | paper | off |"), std::string::npos);
@@ -293,8 +256,10 @@ TEST(BenchApp, SimulatedLogBothMethodsBothOdometryModes)
 		EXPECT_GT(std::stod(r.at("wall_s")), 0.0);
 		EXPECT_GT(std::stod(r.at("peak_rss_mb")), 1.0);
 		EXPECT_EQ(r.at("nodes").empty(), r.at("method") == "icp-slam");
+		// gbaram runs once per seed (here: seed 1), ICP-SLAM once.
+		EXPECT_EQ(r.at("seed"), r.at("method") == "gbaram" ? "1" : "");
 		const std::string dir = out + "/runs/sim_" + r.at("method") + "_" + r.at("config") +
-			"_odo-" + r.at("odometry");
+			"_odo-" + r.at("odometry") + (r.at("method") == "gbaram" ? "_seed-1" : "");
 		// The run's own trajectory: one pose per scan, at the scans' times.
 		const auto traj = loadTrajectoryTxt(dir + "/trajectory.txt");
 		ASSERT_EQ(traj.size(), 400u);

@@ -6,7 +6,7 @@
  * The child writes into its run folder:
  *   trajectory.txt   `t x y theta` per scan (TrajectoryFile.h)
  *   run.ini          [RUN] scans, wall_s, data_s, scan_median_ms,
- *                    scan_p95_ms, nodes, edges (gbaram)
+ *                    scan_p95_ms, nodes, edges (gbaram), note
  *   grid.gridmap.gz  this plugin's grid (gbaram only)
  *   error.txt        the one-line error, when the run failed
  * each atomically, then exits. */
@@ -43,6 +43,7 @@ struct BenchChildResult
 	double wall_s = 0, data_s = 0, scan_median_ms = 0, scan_p95_ms = 0;
 	double peak_rss_mb = 0;
 	std::optional<std::size_t> nodes, edges;
+	std::string note;  //!< the run's remark, or why it timed out
 };
 
 /** Non-blocking: the result if the child has ended, nullopt if it still

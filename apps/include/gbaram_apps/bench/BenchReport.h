@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,10 +25,13 @@ struct BenchRow
 	std::optional<std::size_t> nodes, edges;  //!< gbaram only
 	std::size_t scans = 0;
 	std::string status = "ok";	//!< "ok", or what went wrong (then errors are NaN)
+	std::optional<uint64_t> seed;  //!< gbaram and rbpf-slam runs
+	std::string note;  //!< why a run failed, or the method's remark on it
 };
 
 /** The columns of results.csv, in order: the ones issue #4 names, then
- * edges, trans_max_m, rot_max_deg, ate_rmse_m, scans, status. */
+ * edges, trans_max_m, rot_max_deg, ate_rmse_m, scans, status, seed,
+ * note. */
 const std::vector<std::string>& benchCsvColumns();
 
 /** results.csv: a header line, then one line per row; empty fields for
@@ -46,10 +50,10 @@ struct BenchContext
 	std::vector<std::string> headline;
 };
 
-/** results.md. The headline table has one row per log x method x
- * odometry: this plugin's ctx.headline configurations (or its first), and
- * ICP-SLAM's most accurate one (named). `wall ÷ ICP` divides a row's wall time by that of
- * the first ICP-SLAM configuration with odometry on, for the same log. */
+/** results.md: the headline table (BenchHeadline.h, over seeds) for this
+ * plugin's ctx.headline configurations (or its first), then every run,
+ * where `wall ÷ ICP` divides a run's wall time by that of the first
+ * ICP-SLAM configuration with odometry on, for the same log. */
 std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext& ctx);
 
 /** The published translational errors (docs/DESIGN.md §6) for a log named
