@@ -187,6 +187,7 @@ std::string headlineMarkdown(
 
 	std::string gbList;
 	for (const auto& g : gbaramConfigs) gbList += (gbList.empty() ? "`" : ", `") + g + "`";
+	if (gbList.empty()) gbList = "(none run)";
 	return "## Headline: one row per log × method × configuration × odometry\n\n"
 		   "This plugin with its " +
 		gbList +

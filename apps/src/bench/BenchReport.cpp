@@ -142,7 +142,8 @@ std::string benchMarkdown(const std::vector<BenchRow>& rows, const BenchContext&
 		if (logs.empty() || logs.back() != r.log) logs.push_back(r.log);
 	const std::string icp = firstConfig(rows, "icp-slam");
 	std::vector<std::string> gbs = ctx.headline;
-	if (gbs.empty()) gbs.push_back(firstConfig(rows, "gbaram"));
+	if (gbs.empty() && !firstConfig(rows, "gbaram").empty())
+		gbs.push_back(firstConfig(rows, "gbaram"));
 
 	std::ostringstream o;
 	o << "# gbaram-bench results\n\n"

@@ -283,3 +283,21 @@ TEST(BenchApp, RbpfRowsOnTheSimulatedLogOnePerSeedOrAReason)
 	}
 	EXPECT_EQ(seen, (std::multiset<std::string>{"broken/1", "broken/2", "optimal/1", "optimal/2"}));
 }
+
+TEST(BenchSuite, TheShippedRadishSuiteHasFiveSeedsAndBothRbpfConfigs)
+{
+	const std::string path = gbaram_test::configDir() + "/bench-radish.ini";
+	for (const auto& f :
+		 {gbaram_test::radishFile("intel.clf.gz"), kRbpfDir + "gridmapping_optimal_sampling.ini",
+		  kRbpfDir + "gridmapping_RBPF_ICPbased_intel.ini", kIcpDir + "icp-slam_demo_classic.ini"})
+		if (!gbaram_test::fileExists(f)) GTEST_SKIP() << f << " missing";
+	const auto s = loadBenchSuite(path);
+	EXPECT_EQ(s.seeds, (std::vector<uint64_t>{1, 2, 3, 4, 5}));
+	std::vector<std::string> rbpf;
+	for (const auto& c : s.configs)
+		if (c.method == "rbpf-slam") rbpf.push_back(fs::path(c.file).filename().string());
+	EXPECT_EQ(
+		rbpf,
+		(std::vector<std::string>{
+			"gridmapping_optimal_sampling.ini", "gridmapping_RBPF_ICPbased_intel.ini"}));
+}
