@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -128,15 +129,28 @@ TEST(ScipEmulator, AnswersOverTcpAndStreamsAtItsRate)
 	EXPECT_EQ(emu.stats().command_log, (std::vector<std::string>{"VV", "MD0000002401000"}));
 }
 
+namespace
+{
+/** A started emulator of a small device (25 steps) that loops five ramp
+ * scans at `rate_hz`: the set-up of the fault tests. */
+std::unique_ptr<ScipEmulator> loopingEmulator(double rate_hz)
+{
+	EmulatorOptions o;
+	o.device = gbaram_test::smallDevice(25);
+	o.rate_hz = rate_hz;
+	o.loop = true;
+	auto emu = std::make_unique<ScipEmulator>(
+		o, std::vector<std::vector<uint32_t>>(5, rampScan(o.device).ranges_mm));
+	emu->start();
+	return emu;
+}
+
+}  // namespace
+
 TEST(ScipEmulator, FaultsOnTheWire)
 {
-	ScipDeviceInfo d = gbaram_test::smallDevice(25);
-	EmulatorOptions o;
-	o.device = d;
-	o.rate_hz = 100;
-	o.loop = true;
-	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(5, rampScan(d).ranges_mm));
-	emu.start();
+	const auto running = loopingEmulator(100);
+	ScipEmulator& emu = *running;
 	Client c(emu.port());
 	ASSERT_GE(c.fd, 0);
 	c.send("MD0000002401000\n");
@@ -206,13 +220,8 @@ TEST(ScipEmulator, ClosesTheLinkInTheMiddleOfAWrite)
 	EXPECT_EQ(parseFault("hangup"), Fault::Hangup);
 	EXPECT_EQ(parseAtEnd("reset"), AtEnd::Reset);
 	EXPECT_THROW(parseAtEnd("later"), std::invalid_argument);
-	ScipDeviceInfo d = gbaram_test::smallDevice(25);
-	EmulatorOptions o;
-	o.device = d;
-	o.rate_hz = 50;
-	o.loop = true;
-	ScipEmulator emu(o, std::vector<std::vector<uint32_t>>(5, rampScan(d).ranges_mm));
-	emu.start();
+	const auto running = loopingEmulator(50);
+	ScipEmulator& emu = *running;
 	{
 		// Cut: half a scan, then a reset; the client's next write fails.
 		Client c(emu.port());
