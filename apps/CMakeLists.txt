@@ -49,6 +49,7 @@ gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl
   src/io/SceneExport.cpp
   src/io/MapExports.cpp
   src/io/RawlogOut.cpp
+  src/io/SavedMap.cpp
 )
 gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/AppBase.cpp
@@ -60,10 +61,16 @@ gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/Percentile.cpp
   src/run/RunReport.cpp
   src/run/SlamApp.cpp
+  src/run/SlamContinue.cpp
+  src/run/LocalizationConfig.cpp
 )
 target_compile_definitions(gbaram_run PUBLIC GBARAM_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gbaram_app_library(gbaram_plan DEPS gbaram_run SOURCES
   src/plan/PlanApp.cpp
+)
+gbaram_app_library(gbaram_localize DEPS gbaram_run SOURCES
+  src/localize/LocalizeApp.cpp
+  src/localize/LocalizeReport.cpp
 )
 gbaram_app_library(gbaram_eval DEPS gbaram_run SOURCES
   src/eval/EvalApp.cpp
@@ -84,11 +91,15 @@ gbaram_app_library(gbaram_bench DEPS gbaram_run SOURCES
 
 # Everything but the live app, for the tests and tools.
 add_library(gbaram_apps INTERFACE)
-target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_plan gbaram_eval gbaram_export gbaram_bench)
+target_link_libraries(gbaram_apps INTERFACE gbaram_io gbaram_run gbaram_localize gbaram_plan gbaram_eval gbaram_export gbaram_bench)
 
 add_executable(gbaram-slam gbaram-slam/main.cpp)
 target_link_libraries(gbaram-slam PRIVATE gbaram_run gbaram_warnings)
 install(TARGETS gbaram-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gbaram-localize gbaram-localize/main.cpp)
+target_link_libraries(gbaram-localize PRIVATE gbaram_localize gbaram_warnings)
+install(TARGETS gbaram-localize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gbaram-eval gbaram-eval/main.cpp)
 target_link_libraries(gbaram-eval PRIVATE gbaram_eval gbaram_warnings)

@@ -20,6 +20,10 @@ add_library(mrpt_gbaram
   src/BuilderOptions.cpp
   src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp
+  src/CMetricMapBuilderGBARAMLocalize.cpp
+  src/localize/LocalizationOptions.cpp
+  src/localize/GlobalLocalizer.cpp
+  src/localize/GlobalLocalizerTrack.cpp
   src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp

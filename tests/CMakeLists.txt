@@ -43,6 +43,7 @@ foreach(t
     eval/test_evaluation.cpp eval/test_relations.cpp eval/test_map_picture.cpp
     eval/test_relations_streams.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp
+    localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
     apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp
@@ -56,6 +57,7 @@ foreach(t
 endforeach()
 # The command-line tests run the real programs.
 add_dependencies(test_slam_app_cli gbaram-slam)
+add_dependencies(test_localize_app gbaram-localize)
 add_dependencies(test_app_cli gbaram-slam gbaram-slam-live gbaram-plan gbaram-eval gbaram-export
   scip-emulator gbaram-live-lag)
 add_dependencies(test_export_app gbaram-export)

@@ -67,6 +67,7 @@ void CMetricMapBuilderGBARAM::initialize(
 	last_keyframe_.reset();
 	odometry_.reset();
 	cov_.setDiagonal(1e-6);
+	resetLocalization();
 
 	initial_pose_ = {0, 0, 0};
 	// An initial map: its scans go into the grid at their keyframe poses.
@@ -116,6 +117,12 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 	beam_counts_ += beams.counts;
 	scans_++;
 	const double t = mrpt::Clock::toDouble(scan.timestamp);
+	if (loc_.frozen || !loc_.localized)
+		if (auto done = localizeScan(scan, beams, t, odometry); done)
+		{
+			done->beams = beams.counts;
+			return *done;
+		}
 	// The very first scan defines the map frame, unless a prior map exists:
 	// then it is matched against that map around the initial pose.
 	const bool startsMap = !prior_.hasPose();

@@ -2,6 +2,7 @@
 #include <gbaram_apps/io/ScanSource.h>
 #include <gbaram_apps/run/CliOptions.h>
 #include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/run/LocalizationConfig.h>
 #include <gbaram_apps/run/Progress.h>
 #include <gbaram_apps/run/RunReport.h>
 #include <gbaram_apps/run/SlamApp.h>
@@ -77,13 +78,17 @@ void SlamApp::addOptions(CLI::App& cli)
 		cli, "--out-rawlog", a.out_rawlog, "FILE",
 		"also write the input back as an MRPT rawlog, each scan with\n"
 		"its pose (CObservationRobotPose, label GBARAM)");
+	addTextOption(
+		cli, "--continue", a.continue_dir, "MAPDIR",
+		"continue the map gbaram-slam wrote in MAPDIR (read only): localize\n"
+		"globally in it, then map on; DIR gets the merged map");
 	addLogOptions(cli, a.quiet, &a.verbose, "no progress line, no option dump (warnings only)");
 }
 
 void SlamApp::configure()
 {
 	const std::string& cfg = args_.config_file;
-	params_ = readConfig(cfg, args_.overrides);
+	params_ = readConfig(cfg, args_.overrides, localizationKnownKeys());
 
 	const std::string app = "MappingApplication";
 	const long offset = ini_.read_int(app, "rawlog_offset", 0);
@@ -121,6 +126,7 @@ void SlamApp::configure()
 				"cannot write '" + args_.out_rawlog + "': it is the input log");
 	}
 	builder_ = makeBuilder(params_);
+	if (!args_.continue_dir.empty()) loadContinuedMap();
 }
 
 SlamApp::ScanTimes SlamApp::processScans(ScanSource& source)
@@ -134,6 +140,7 @@ SlamApp::ScanTimes SlamApp::processScans(ScanSource& source)
 	while (!stopRequested() && source.next(rec))
 	{
 		if (read++ < rawlog_offset_) continue;
+		if (saved_ && times.ms.empty()) checkContinuedScan(rec);
 		const auto t0 = clock::now();
 		try
 		{

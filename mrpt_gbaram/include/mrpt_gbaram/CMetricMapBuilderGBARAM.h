@@ -13,6 +13,8 @@
 #include <mrpt_gbaram/BuilderOptions.h>
 #include <mrpt_gbaram/GbaramParams.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
+#include <mrpt_gbaram/localize/GlobalLocalizer.h>
+#include <mrpt_gbaram/localize/LocalizationStatus.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/Keyframe.h>
 #include <mrpt_gbaram/metric/LoopCloser.h>
@@ -101,6 +103,40 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	 * scan's winner); -1 before the first place exists. */
 	const std::vector<long>& scanPlaces() const { return scan_places_; }
 
+	// ---- a known map: localization, re-localization, continued mapping
+	// (CMetricMapBuilderGBARAMLocalize.cpp) ----
+	/** [LOCALIZATION] options of the global search and lost-track test. */
+	void setLocalizationOptions(const TLocalizationOptions& o);
+	const TLocalizationOptions& localizationOptions() const { return reloc_.options(); }
+	/** Starts from a saved map, not localized: the grid as it is, the
+	 * keyframes (one 2D scan per entry, at its pose), the places with their
+	 * ARAM models (restored, ids kept) and the map's trajectory with the
+	 * place of each pose (the global search's centres). continueMapping
+	 * false: localization only (setLocalizationOnly(true)), trajectory()
+	 * holds the new scans only. true: once localized the builder maps on,
+	 * and trajectory() / scanPlaces() start with the saved ones. The next
+	 * scans run the global search (relocalize()) unless relocalize(pose)
+	 * is called. Throws std::invalid_argument when the places do not fit
+	 * the [ARAM] options. */
+	void loadMap(
+		const mrpt::maps::COccupancyGridMap2D& grid, const mrpt::maps::CSimpleMap& keyframes,
+		const TopologicalMap& topology, const Trajectory& trajectory,
+		const std::vector<long>& scanPlaces, bool continueMapping);
+	/** Localization only: the map is frozen (no grid insertion, keyframes,
+	 * places); each scan is matched on the grid and gets the place the ARAM
+	 * recognizes. A lost track starts the global search. */
+	void setLocalizationOnly(bool on);
+	bool localizationOnly() const { return loc_.frozen; }
+	/** Forgets the pose: the next scans run the global search; they have
+	 * no pose (no trajectory entry) until the fix. */
+	void relocalize();
+	/** The pose is known (e.g. given by the user): the next scan is
+	 * matched around it. */
+	void relocalize(const mrpt::math::TPose2D& pose);
+	bool isLocalized() const { return loc_.localized; }
+	const LocalizationStatus& localizationStatus() const { return loc_; }
+	const GlobalLocalizer& globalLocalizer() const { return reloc_; }
+
    private:
 	/** A scan's pose, kept relative to its keyframe so that it follows
 	 * the keyframe when the graph is optimized. */
@@ -130,6 +166,15 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	/** Appends the current place to scanPlaces(). */
 	void recordScanPlace();
 	void rebuildGrid();
+	/** A scan while frozen or not localized. nullopt: the builder just got
+	 * a fix and maps on, the scan goes the usual way. */
+	std::optional<ScanOutcome> localizeScan(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry);
+	void acceptFix(double t, const std::optional<mrpt::poses::CPose2D>& odometry);
+	/** Appends the pose of a scan on the frozen map, with its place. */
+	void appendFrozenPose(double t, const mrpt::obs::CObservation2DRangeScan& scan);
+	void resetLocalization();
 	void recomputeTrajectory();
 	void syncMetricMap();
 
@@ -156,6 +201,10 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	BeamCounts beam_counts_;
 	std::string label_;
 	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0;
+	GlobalLocalizer reloc_;
+	LocalizationStatus loc_;
+	std::optional<mrpt::math::TPose2D> pose_hint_;
+	unsigned low_score_run_ = 0;
 };
 
 }  // namespace mrpt_gbaram

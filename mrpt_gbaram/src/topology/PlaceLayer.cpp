@@ -56,6 +56,33 @@ void PlaceLayer::clear()
 	current_.reset();
 }
 
+void PlaceLayer::restore(const TopologicalMap& topo)
+{
+	clear();
+	const auto& chans = aram_.options().channels;
+	std::vector<ARAMNode> nodes;
+	for (std::size_t j = 0; j < topo.numPlaces(); j++)
+	{
+		const PlaceNode& p = topo.place(j);
+		const std::string what = "place " + std::to_string(j) + ": ";
+		if (p.channels.size() != chans.size())
+			throw std::invalid_argument(
+				what + std::to_string(p.channels.size()) + " ARAM channels, the options have " +
+				std::to_string(chans.size()));
+		for (std::size_t k = 0; k < chans.size(); k++)
+			if (k < p.channel_names.size() && p.channel_names[k] != chans[k].name)
+				throw std::invalid_argument(
+					what + "channel " + std::to_string(k) + " is '" + p.channel_names[k] +
+					"', the options say '" + chans[k].name + "'");
+		ARAMNode n;
+		n.channels = p.channels;
+		n.N = p.count;
+		nodes.push_back(std::move(n));
+	}
+	aram_.setNodes(std::move(nodes));
+	topo_ = topo;
+}
+
 ARAMInput PlaceLayer::encode(
 	const mrpt::math::TPose2D& pose, const mrpt::obs::CObservation2DRangeScan& scan) const
 {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <gbaram_apps/io/OutputFolder.h>
+#include <gbaram_apps/io/SavedMap.h>
 #include <gbaram_apps/run/AppBase.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
@@ -16,12 +17,14 @@
 namespace gbaram_apps
 {
 class ScanSource;
+struct ScanRecord;
 
 /** What the command line asked for. */
 struct SlamAppArgs
 {
 	std::string config_file, dataset, out_dir;
 	std::string out_rawlog;	 //!< --out-rawlog FILE (empty: none)
+	std::string continue_dir;  //!< --continue MAPDIR (empty: a new map)
 	ConfigOverrides overrides;	//!< --seed, --odometry
 	bool quiet = false, verbose = false;
 	std::optional<uint64_t> max_scans;
@@ -62,12 +65,18 @@ class SlamApp : public AppBase
 	/** Feeds the scans to the builder until the end, --max-scans or a stop
 	 * request (SIGINT/SIGTERM caught meanwhile). */
 	ScanTimes processScans(ScanSource& source);
+	/** --continue: loads the saved map into the builder (SlamContinue.cpp). */
+	void loadContinuedMap();
+	/** --continue: the dataset's first scan against the saved map (laser,
+	 * time order). */
+	void checkContinuedScan(const ScanRecord& rec) const;
 	/** The INI actually used, every key. */
 	std::string usedConfig() const;
 
 	SlamAppArgs args_;
 	mrpt_gbaram::TGBARAMParams params_;
 	std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> builder_;
+	std::unique_ptr<SavedMap> saved_;  //!< --continue
 	std::string dataset_, out_dir_;
 	std::size_t rawlog_offset_ = 0;
 	std::size_t max_scans_ = 0;

@@ -43,6 +43,12 @@ class PlaceLayer
 	/** The ARAM channels must be named "pose" and/or "laser" (encode()). */
 	void setOptions(const TPlaceOptions& o, const TARAMOptions& aram);
 	void clear();
+	/** Starts from a saved map of places (e.g. topology.graphml): the ARAM
+	 * nodes are the places' channels and counts, the topology is kept as
+	 * it is; no current place. Throws std::invalid_argument naming the
+	 * place when its channels do not fit the ARAM options (names, count,
+	 * lengths). */
+	void restore(const TopologicalMap& topo);
 
 	/** Offers one scan at its estimated pose; returns the winning place
 	 * when the scan was fed (Algorithm 2), nothing otherwise. */

@@ -1,0 +1,107 @@
+/* mrpt_gbaram — global (re-)localization on a known map: where is the robot
+ * when nobody says so (a cold start, a kidnapping, a lost track)?
+ *
+ * A global search ranks the map's places by the Bayesian ARAM's laser
+ * channel alone (the pose channel says nothing yet), takes the best
+ * candidate_places, and around poses of the map's trajectory that those
+ * places won scores the scan on a coarse grid of offsets and every heading;
+ * the best distinct coarse poses are refined by the SSGA (ScanMatcher) and
+ * become hypotheses. Each later scan is matched around every hypothesis
+ * moved by its own motion since (or by odometry when given); a hypothesis
+ * that scores poorly or whose match jumps away from its prediction is
+ * dropped. A fix is declared only when one hypothesis scored well on the
+ * last fix_scans scans and every other live hypothesis far from it scores
+ * clearly less: in a symmetric building two hypotheses stay alike and the
+ * search waits rather than guesses. No I/O. */
+#pragma once
+
+#include <mrpt/math/TPose2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt_gbaram/eval/Trajectory.h>
+#include <mrpt_gbaram/localize/LocalizationOptions.h>
+#include <mrpt_gbaram/metric/GridMapper.h>
+#include <mrpt_gbaram/metric/ScanBeams.h>
+#include <mrpt_gbaram/metric/ScanMatcher.h>
+#include <mrpt_gbaram/topology/PlaceLayer.h>
+
+#include <deque>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace mrpt_gbaram
+{
+/** One pose hypothesis of the global search. */
+struct LocalizationHypothesis
+{
+	mrpt::math::TPose2D pose;
+	double t = 0;  //!< time of the last scan matched
+	double vel[3] = {0, 0, 0};	//!< motion per second, robot frame
+	bool has_vel = false;
+	std::optional<mrpt::poses::CPose2D> odometry;  //!< at t
+	std::deque<double> scores;	//!< the last fix_scans scores, newest last
+	unsigned streak = 0;  //!< consecutive scans with score >= fix_min_score
+
+	double meanScore() const;
+};
+
+/** What the search made of one scan. */
+struct LocalizationStep
+{
+	std::optional<mrpt::math::TPose2D> fix;	 //!< declared on this scan
+	bool searched = false;	//!< a global search ran on this scan
+	std::size_t hypotheses = 0;	 //!< alive after this scan
+};
+
+class GlobalLocalizer
+{
+   public:
+	void setOptions(const TLocalizationOptions& o);
+	const TLocalizationOptions& options() const { return opts_; }
+
+	/** The search centres: each pose of the map's trajectory with the place
+	 * that won it (scan_places[i], -1: none), thinned to seed_spacing per
+	 * place; a place with no pose keeps its own (topology). Resets. */
+	void setSearchCentres(
+		const Trajectory& traj, const std::vector<long>& scanPlaces, const TopologicalMap& topo);
+	/** Drops every hypothesis: the next step() searches. */
+	void reset();
+
+	/** One scan (its valid beams, time t, odometry if known). */
+	LocalizationStep step(
+		const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
+
+	const std::vector<LocalizationHypothesis>& hypotheses() const { return hyps_; }
+	std::size_t searches() const { return searches_; }
+
+   private:
+	/** Centres of the candidate places, best-ranked first. */
+	std::vector<mrpt::math::TPose2D> candidateCentres(
+		const PlaceLayer& places, const mrpt::obs::CObservation2DRangeScan& scan) const;
+	void search(
+		const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
+	void track(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
+	void addScore(LocalizationHypothesis& h, double score) const;
+	/** Keeps the better of two hypotheses that are not distinct, then the
+	 * best `hypotheses` ones. */
+	void prune();
+	bool distinct(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b) const;
+	std::optional<mrpt::math::TPose2D> checkFix() const;
+
+	TLocalizationOptions opts_;
+	std::vector<std::vector<mrpt::math::TPose2D>> centres_;	 //!< per place
+	std::vector<mrpt::math::TPose2D> unplaced_;	 //!< poses with no place
+	std::vector<LocalizationHypothesis> hyps_;
+	unsigned since_search_ = 0;
+	bool searched_once_ = false;
+	std::size_t searches_ = 0;
+};
+
+}  // namespace mrpt_gbaram

@@ -1,0 +1,56 @@
+/* mrpt_gbaram — options of localization on a saved map and of global
+ * re-localization (CMetricMapBuilderGBARAM::loadMap, GlobalLocalizer).
+ * INI section [LOCALIZATION]; not part of TGBARAMParams, so a mapping run's
+ * options and outputs do not change. */
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/core/bits_math.h>
+
+namespace mrpt_gbaram
+{
+struct TLocalizationOptions : public mrpt::config::CLoadableOptions
+{
+	/** Places ranked by the ARAM's laser channel that the global search
+	 * looks at (the best ones). */
+	unsigned candidate_places = 8;
+	/** Poses of the map's trajectory per candidate place used as search
+	 * centres (spread over the place, at least seed_spacing apart). */
+	unsigned seeds_per_place = 12;
+	double seed_spacing = 0.5;	//!< [m]
+	/** Coarse search around each centre: offsets of +-offset [m] in x and y
+	 * (3 x 3) and every heading_step [rad] over the full turn. */
+	double coarse_offset = 0.5;
+	double coarse_heading_step = mrpt::DEG2RAD(10.0);
+	/** Hypotheses refined by the SSGA and tracked over the next scans. */
+	unsigned hypotheses = 8;
+	/** A fix needs fix_scans consecutive scans on which the hypothesis
+	 * scores (fitness / beams) at least fix_min_score ... */
+	unsigned fix_scans = 5;
+	double fix_min_score = 0.6;
+	/** ... and every other live hypothesis that is far from it (more than
+	 * distinct_distance [m] or distinct_angle [rad]) scores at least
+	 * ambiguity_margin less on average over those scans. */
+	double ambiguity_margin = 0.08;
+	double distinct_distance = 0.5;
+	double distinct_angle = mrpt::DEG2RAD(5.0);
+	/** Motion consistency: a hypothesis whose match lands further than this
+	 * from its prediction (its motion since, or odometry) is dropped. */
+	double max_jump = 0.4;	//!< [m]
+	double max_jump_angle = mrpt::DEG2RAD(15.0);
+	/** A hypothesis below this score is dropped. */
+	double drop_score = 0.35;
+	/** While not localized, a new global search every this many scans
+	 * (when no hypothesis is close to a fix). */
+	unsigned search_interval = 10;
+	/** Lost track: this many consecutive scans below lost_score. */
+	double lost_score = 0.35;
+	unsigned lost_scans = 10;
+
+	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
+	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
+	/** Throws std::invalid_argument("[LOCALIZATION] key: why"). */
+	void validate() const;
+};
+
+}  // namespace mrpt_gbaram

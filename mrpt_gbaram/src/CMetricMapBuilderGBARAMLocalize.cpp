@@ -1,0 +1,179 @@
+/* mrpt_gbaram — the builder on a known map: loading a saved map,
+ * localization only (a frozen map), the global search when not localized
+ * and the lost-track test. See CMetricMapBuilderGBARAM.h. */
+#include <mrpt/system/datetime.h>
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <cmath>
+
+namespace mrpt_gbaram
+{
+void CMetricMapBuilderGBARAM::resetLocalization()
+{
+	loc_ = LocalizationStatus();
+	pose_hint_.reset();
+	low_score_run_ = 0;
+	reloc_.reset();
+}
+
+void CMetricMapBuilderGBARAM::setLocalizationOptions(const TLocalizationOptions& o)
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	reloc_.setOptions(o);
+}
+
+void CMetricMapBuilderGBARAM::loadMap(
+	const mrpt::maps::COccupancyGridMap2D& grid, const mrpt::maps::CSimpleMap& keyframes,
+	const TopologicalMap& topology, const Trajectory& trajectory,
+	const std::vector<long>& scanPlaces, bool continueMapping)
+{
+	initialize();
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	mapper_.setGrid(grid);
+	syncMetricMap();
+	for (std::size_t i = 0; i < keyframes.size(); i++)
+	{
+		const auto [pdf, sf] = keyframes.get(i);
+		if (!pdf || !sf) continue;
+		for (const auto& o : *sf)
+		{
+			auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o);
+			if (!scan) continue;
+			Keyframe kf;
+			kf.t = mrpt::Clock::toDouble(scan->timestamp);
+			kf.pose = mrpt::poses::CPose2D(pdf->getMeanVal()).asTPose();
+			kf.beams = makeScanBeams(*scan, static_cast<float>(params_.grid.min_range));
+			kf.scan = scan;
+			kfs_.push_back(std::move(kf));
+			loop_.addKeyframe(kfs_, rng_, /*search=*/false);
+			break;	// one scan per keyframe
+		}
+	}
+	places_.restore(topology);
+	reloc_.setSearchCentres(trajectory, scanPlaces, topology);
+	if (continueMapping)
+	{
+		trajectory_ = trajectory;
+		for (const auto& e : trajectory)
+		{
+			scan_refs_.push_back({e.t, std::string::npos, e.pose});
+			scan_covs_.push_back(cov_);
+		}
+		scan_places_ = scanPlaces;
+		scan_places_.resize(trajectory_.size(), -1);
+	}
+	loc_.frozen = !continueMapping;
+	loc_.localized = false;
+}
+
+void CMetricMapBuilderGBARAM::setLocalizationOnly(bool on)
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	// A map built here: the global search looks along its own trajectory.
+	if (on && !loc_.frozen) reloc_.setSearchCentres(trajectory_, scan_places_, places_.topology());
+	loc_.frozen = on;
+}
+
+void CMetricMapBuilderGBARAM::relocalize()
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	loc_.localized = false;
+	pose_hint_.reset();
+	reloc_.reset();
+}
+
+void CMetricMapBuilderGBARAM::relocalize(const mrpt::math::TPose2D& pose)
+{
+	std::lock_guard<std::mutex> lock(critZoneChangingMap);
+	loc_.localized = false;
+	pose_hint_ = pose;
+	reloc_.reset();
+}
+
+void CMetricMapBuilderGBARAM::acceptFix(double t, const std::optional<mrpt::poses::CPose2D>& odo)
+{
+	loc_.localized = true;
+	if (!loc_.first_fix_t) loc_.first_fix_t = t;
+	low_score_run_ = 0;
+	cov_.setDiagonal(1e-6);
+	prior_.reset();
+	prior_.update(t, pose_, odo);
+	// Mapping goes on from here: the next insertion and keyframe now.
+	last_insert_.reset();
+	last_keyframe_.reset();
+	MRPT_LOG_INFO_FMT(
+		"localized at t=%.3f: (%.3f, %.3f, %.1f deg)", t, pose_.x, pose_.y,
+		mrpt::RAD2DEG(pose_.phi));
+}
+
+void CMetricMapBuilderGBARAM::appendFrozenPose(
+	double t, const mrpt::obs::CObservation2DRangeScan& scan)
+{
+	trajectory_.push_back({t, pose_});
+	scan_refs_.push_back({t, std::string::npos, pose_});
+	scan_covs_.push_back(cov_);
+	const auto place = places_.recognize(pose_, scan);
+	scan_places_.push_back(place ? static_cast<long>(*place) : -1);
+}
+
+std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+	const std::optional<mrpt::poses::CPose2D>& odometry)
+{
+	ScanOutcome out;
+	if (!loc_.first_scan_t) loc_.first_scan_t = t;
+	if (beams.size() < params_.builder.min_valid_beams)
+	{
+		skipped_++;
+		if (!loc_.localized) loc_.unposed_scans++;
+		return out;
+	}
+	if (!loc_.localized)
+	{
+		if (pose_hint_)
+		{
+			// A given pose: matched around, twice (it may be rough).
+			MatchResult m = matcher_.match(mapper_, beams, *pose_hint_, rng_);
+			m = matcher_.match(mapper_, beams, m.pose, rng_);
+			pose_ = m.pose;
+			pose_hint_.reset();
+		}
+		else
+		{
+			const auto step = reloc_.step(
+				mapper_, matcher_, places_, scan, beams, t, odometry, rng_);
+			loc_.searches += step.searched ? 1 : 0;
+			if (!step.fix)
+			{
+				loc_.unposed_scans++;
+				return out;
+			}
+			pose_ = *step.fix;
+			loc_.relocalizations++;
+		}
+		acceptFix(t, odometry);
+		if (!loc_.frozen) return std::nullopt;	// maps on: the usual way
+		out.match.pose = pose_;
+		out.match.score = 1.0;
+	}
+	else
+	{
+		out.match = matchScan(beams, t, odometry);
+		prior_.update(t, pose_, odometry);
+		low_score_run_ = out.match.score < reloc_.options().lost_score ? low_score_run_ + 1 : 0;
+	}
+	out.used = true;
+	appendFrozenPose(t, scan);
+	syncMetricMap();
+	if (low_score_run_ >= reloc_.options().lost_scans)
+	{
+		MRPT_LOG_WARN_FMT("track lost at t=%.3f: searching the map", t);
+		loc_.lost_episodes++;
+		loc_.localized = false;
+		low_score_run_ = 0;
+		reloc_.reset();
+	}
+	return out;
+}
+
+}  // namespace mrpt_gbaram

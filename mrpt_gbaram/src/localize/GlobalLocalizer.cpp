@@ -1,0 +1,181 @@
+/* mrpt_gbaram — global re-localization. See GlobalLocalizer.h. */
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt_gbaram/localize/GlobalLocalizer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mrpt_gbaram
+{
+namespace
+{
+using mrpt::math::TPose2D;
+using mrpt::poses::CPose2D;
+
+/** At most this many beams score the coarse search. */
+constexpr std::size_t kCoarseBeams = 60;
+
+struct Scored
+{
+	TPose2D pose;
+	double score;
+};
+
+}  // namespace
+
+double LocalizationHypothesis::meanScore() const
+{
+	if (scores.empty()) return 0;
+	return std::accumulate(scores.begin(), scores.end(), 0.0) / static_cast<double>(scores.size());
+}
+
+void GlobalLocalizer::setOptions(const TLocalizationOptions& o)
+{
+	o.validate();
+	opts_ = o;
+	reset();
+}
+
+void GlobalLocalizer::reset()
+{
+	hyps_.clear();
+	since_search_ = 0;
+	searched_once_ = false;
+}
+
+void GlobalLocalizer::setSearchCentres(
+	const Trajectory& traj, const std::vector<long>& scanPlaces, const TopologicalMap& topo)
+{
+	centres_.assign(topo.numPlaces(), {});
+	unplaced_.clear();
+	auto farFromAll = [this](const std::vector<TPose2D>& v, const TPose2D& p) {
+		return std::all_of(v.begin(), v.end(), [&](const TPose2D& q) {
+			return std::hypot(p.x - q.x, p.y - q.y) >= opts_.seed_spacing;
+		});
+	};
+	for (std::size_t i = 0; i < traj.size(); i++)
+	{
+		const long j = i < scanPlaces.size() ? scanPlaces[i] : -1;
+		auto& v = (j >= 0 && static_cast<std::size_t>(j) < centres_.size()) ? centres_[j]
+																			: unplaced_;
+		if (farFromAll(v, traj[i].pose)) v.push_back(traj[i].pose);
+	}
+	for (std::size_t j = 0; j < centres_.size(); j++)
+		if (centres_[j].empty())
+			centres_[j].push_back({topo.place(j).x, topo.place(j).y, topo.place(j).theta});
+	reset();
+}
+
+std::vector<TPose2D> GlobalLocalizer::candidateCentres(
+	const PlaceLayer& places, const mrpt::obs::CObservation2DRangeScan& scan) const
+{
+	std::vector<TPose2D> out;
+	// Thins a place's centres to seeds_per_place, spread along them.
+	auto take = [&](const std::vector<TPose2D>& v) {
+		const std::size_t n = std::min<std::size_t>(v.size(), opts_.seeds_per_place);
+		for (std::size_t i = 0; i < n; i++) out.push_back(v[i * v.size() / n]);
+	};
+	const auto& aram = places.aram();
+	const auto k = aram.options().channelIndex("laser");
+	if (!k || aram.size() == 0 || aram.size() != centres_.size())
+	{
+		// No place recognition: every centre of the map.
+		for (const auto& v : centres_) out.insert(out.end(), v.begin(), v.end());
+		out.insert(out.end(), unplaced_.begin(), unplaced_.end());
+		return out;
+	}
+	const auto comp = aram.compete(places.encode(TPose2D(0, 0, 0), scan));
+	const auto& lp = comp.log_posterior[*k];
+	std::vector<std::size_t> order(lp.size());
+	std::iota(order.begin(), order.end(), 0);
+	std::sort(
+		order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lp[a] > lp[b]; });
+	order.resize(std::min<std::size_t>(order.size(), opts_.candidate_places));
+	for (const auto j : order) take(centres_[j]);
+	return out;
+}
+
+void GlobalLocalizer::search(
+	const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	searches_++;
+	searched_once_ = true;
+	since_search_ = 0;
+	const ScanBeams coarse = beams.decimated(
+		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
+	const double n = static_cast<double>(coarse.size());
+	std::vector<Scored> cands;
+	const int turns = static_cast<int>(std::ceil(2 * M_PI / opts_.coarse_heading_step));
+	const double d = opts_.coarse_offset;
+	for (const auto& c : candidateCentres(places, scan))
+		for (int ix = -1; ix <= 1; ix++)
+			for (int iy = -1; iy <= 1; iy++)
+				for (int h = 0; h < turns; h++)
+				{
+					const TPose2D p(
+						c.x + ix * d, c.y + iy * d,
+						mrpt::math::wrapToPi(c.phi + h * opts_.coarse_heading_step));
+					cands.push_back({p, map.fitness(coarse, p) / n});
+				}
+	std::sort(cands.begin(), cands.end(), [](const Scored& a, const Scored& b) {
+		return a.score > b.score;
+	});
+	// The best distinct coarse poses, refined by the SSGA (twice: the
+	// coarse grid can be a quarter of a step off).
+	std::vector<TPose2D> picked;
+	for (const auto& c : cands)
+	{
+		if (picked.size() >= 2 * opts_.hypotheses) break;
+		if (std::all_of(picked.begin(), picked.end(), [&](const TPose2D& q) {
+				return distinct(c.pose, q);
+			}))
+			picked.push_back(c.pose);
+	}
+	for (const auto& p : picked)
+	{
+		MatchResult m = matcher.match(map, beams, p, rng);
+		m = matcher.match(map, beams, m.pose, rng);
+		if (m.score < opts_.drop_score) continue;
+		LocalizationHypothesis h;
+		h.pose = m.pose;
+		h.t = t;
+		h.odometry = odometry;
+		addScore(h, m.score);
+		hyps_.push_back(std::move(h));
+	}
+	prune();
+}
+
+void GlobalLocalizer::addScore(LocalizationHypothesis& h, double score) const
+{
+	h.scores.push_back(score);
+	while (h.scores.size() > opts_.fix_scans) h.scores.pop_front();
+	h.streak = score >= opts_.fix_min_score ? h.streak + 1 : 0;
+}
+
+bool GlobalLocalizer::distinct(const TPose2D& a, const TPose2D& b) const
+{
+	return std::hypot(a.x - b.x, a.y - b.y) > opts_.distinct_distance ||
+		std::abs(mrpt::math::wrapToPi(a.phi - b.phi)) > opts_.distinct_angle;
+}
+
+void GlobalLocalizer::prune()
+{
+	std::sort(hyps_.begin(), hyps_.end(), [](const auto& a, const auto& b) {
+		return a.streak != b.streak ? a.streak > b.streak : a.meanScore() > b.meanScore();
+	});
+	std::vector<LocalizationHypothesis> kept;
+	for (auto& h : hyps_)
+	{
+		if (kept.size() >= opts_.hypotheses) break;
+		if (std::all_of(
+				kept.begin(), kept.end(), [&](const auto& k) { return distinct(h.pose, k.pose); }))
+			kept.push_back(std::move(h));
+	}
+	hyps_ = std::move(kept);
+}
+
+}  // namespace mrpt_gbaram

@@ -1,0 +1,106 @@
+/* mrpt_gbaram — global re-localization: following the hypotheses scan by
+ * scan and deciding the fix. See GlobalLocalizer.h. */
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt_gbaram/localize/GlobalLocalizer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mrpt_gbaram
+{
+namespace
+{
+using mrpt::math::TPose2D;
+using mrpt::poses::CPose2D;
+
+/** Velocities are measured over at least this long [s], capped [m/s]. */
+constexpr double kMinDt = 0.05, kMaxDt = 1.0, kMaxSpeed = 3.0;
+
+TPose2D predictOf(const LocalizationHypothesis& h, double t, const std::optional<CPose2D>& odometry)
+{
+	if (odometry && h.odometry) return (CPose2D(h.pose) + (*odometry - *h.odometry)).asTPose();
+	if (!h.has_vel) return h.pose;
+	const double dt = std::min(t - h.t, kMaxDt);
+	return (CPose2D(h.pose) + CPose2D(h.vel[0] * dt, h.vel[1] * dt, h.vel[2] * dt)).asTPose();
+}
+
+void updateMotion(LocalizationHypothesis& h, const TPose2D& pose, double t)
+{
+	const double dt = t - h.t;
+	if (dt >= kMinDt && dt <= kMaxDt)
+	{
+		const auto inc = (CPose2D(pose) - CPose2D(h.pose)).asTPose();
+		const double s = std::hypot(inc.x, inc.y) / dt;
+		const double k = s > kMaxSpeed ? kMaxSpeed / s : 1.0;
+		h.vel[0] = k * inc.x / dt;
+		h.vel[1] = k * inc.y / dt;
+		h.vel[2] = inc.phi / dt;
+		h.has_vel = true;
+	}
+	if (dt >= kMinDt || !h.has_vel) h.t = t;
+	h.pose = pose;
+}
+
+}  // namespace
+
+void GlobalLocalizer::track(
+	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
+	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	std::vector<LocalizationHypothesis> alive;
+	for (auto& h : hyps_)
+	{
+		const TPose2D predicted = predictOf(h, t, odometry);
+		const bool useOdo = odometry && h.odometry;
+		const MatchResult m = matcher.match(map, beams, predicted, rng, {h.pose}, useOdo);
+		// The match must agree with the motion since (odometry, or the
+		// hypothesis's own velocity) and fit the map.
+		const bool jumped = std::hypot(m.pose.x - predicted.x, m.pose.y - predicted.y) >
+				opts_.max_jump ||
+			std::abs(mrpt::math::wrapToPi(m.pose.phi - predicted.phi)) > opts_.max_jump_angle;
+		if (jumped || m.score < opts_.drop_score) continue;
+		updateMotion(h, m.pose, t);
+		h.odometry = odometry;
+		addScore(h, m.score);
+		alive.push_back(std::move(h));
+	}
+	hyps_ = std::move(alive);
+	prune();
+}
+
+std::optional<TPose2D> GlobalLocalizer::checkFix() const
+{
+	const LocalizationHypothesis* best = nullptr;
+	for (const auto& h : hyps_)
+		if (h.streak >= opts_.fix_scans && (!best || h.meanScore() > best->meanScore())) best = &h;
+	if (!best) return std::nullopt;
+	// Any other hypothesis about as good: ambiguous, wait.
+	for (const auto& h : hyps_)
+		if (&h != best && distinct(h.pose, best->pose) &&
+			h.meanScore() > best->meanScore() - opts_.ambiguity_margin)
+			return std::nullopt;
+	return best->pose;
+}
+
+LocalizationStep GlobalLocalizer::step(
+	const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
+	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	LocalizationStep out;
+	if (!hyps_.empty()) track(map, matcher, beams, t, odometry, rng);
+	since_search_++;
+	const bool due = !searched_once_ || since_search_ >= opts_.search_interval ||
+		(hyps_.empty() && since_search_ >= 3);
+	if (due)
+	{
+		search(map, matcher, places, scan, beams, t, odometry, rng);
+		out.searched = true;
+	}
+	out.fix = checkFix();
+	out.hypotheses = hyps_.size();
+	if (out.fix) reset();
+	return out;
+}
+
+}  // namespace mrpt_gbaram

@@ -1,0 +1,91 @@
+/* mrpt_gbaram — [LOCALIZATION] options. See LocalizationOptions.h. */
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt_gbaram/localize/LocalizationOptions.h>
+
+#include "OptionRead.h"
+
+namespace mrpt_gbaram
+{
+namespace
+{
+const char* const kSec = "LOCALIZATION";
+}
+
+void TLocalizationOptions::loadFromConfigFile(
+	const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	using options::readNumber;
+	using options::readWhole;
+	candidate_places = static_cast<unsigned>(readWhole(c, s, "candidate_places", candidate_places));
+	seeds_per_place = static_cast<unsigned>(readWhole(c, s, "seeds_per_place", seeds_per_place));
+	seed_spacing = readNumber(c, s, "seed_spacing", seed_spacing);
+	coarse_offset = readNumber(c, s, "coarse_offset", coarse_offset);
+	coarse_heading_step = mrpt::DEG2RAD(
+		readNumber(c, s, "coarse_heading_step_deg", mrpt::RAD2DEG(coarse_heading_step)));
+	hypotheses = static_cast<unsigned>(readWhole(c, s, "hypotheses", hypotheses));
+	fix_scans = static_cast<unsigned>(readWhole(c, s, "fix_scans", fix_scans));
+	fix_min_score = readNumber(c, s, "fix_min_score", fix_min_score);
+	ambiguity_margin = readNumber(c, s, "ambiguity_margin", ambiguity_margin);
+	distinct_distance = readNumber(c, s, "distinct_distance", distinct_distance);
+	distinct_angle = mrpt::DEG2RAD(
+		readNumber(c, s, "distinct_angle_deg", mrpt::RAD2DEG(distinct_angle)));
+	max_jump = readNumber(c, s, "max_jump", max_jump);
+	max_jump_angle = mrpt::DEG2RAD(
+		readNumber(c, s, "max_jump_angle_deg", mrpt::RAD2DEG(max_jump_angle)));
+	drop_score = readNumber(c, s, "drop_score", drop_score);
+	search_interval = static_cast<unsigned>(readWhole(c, s, "search_interval", search_interval));
+	lost_score = readNumber(c, s, "lost_score", lost_score);
+	lost_scans = static_cast<unsigned>(readWhole(c, s, "lost_scans", lost_scans));
+	validate();
+}
+
+void TLocalizationOptions::saveToConfigFile(
+	mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(s, "candidate_places", candidate_places, np, vp, "Places the global search tries");
+	c.write(s, "seeds_per_place", seeds_per_place, np, vp, "Search centres per place");
+	c.write(s, "seed_spacing", seed_spacing, np, vp, "Min. distance between centres [m]");
+	c.write(s, "coarse_offset", coarse_offset, np, vp, "Coarse search offsets, x and y [m]");
+	c.write(
+		s, "coarse_heading_step_deg", mrpt::RAD2DEG(coarse_heading_step), np, vp,
+		"Coarse search heading step [deg]");
+	c.write(s, "hypotheses", hypotheses, np, vp, "Hypotheses tracked");
+	c.write(s, "fix_scans", fix_scans, np, vp, "Scans that must agree before a fix");
+	c.write(s, "fix_min_score", fix_min_score, np, vp, "Score (fitness/beams) a fix needs");
+	c.write(s, "ambiguity_margin", ambiguity_margin, np, vp, "Lead over any other hypothesis");
+	c.write(s, "distinct_distance", distinct_distance, np, vp, "Other hypothesis: this far [m]");
+	c.write(s, "distinct_angle_deg", mrpt::RAD2DEG(distinct_angle), np, vp, "... or turned [deg]");
+	c.write(s, "max_jump", max_jump, np, vp, "Max. match jump from the prediction [m]");
+	c.write(s, "max_jump_angle_deg", mrpt::RAD2DEG(max_jump_angle), np, vp, "... and turn [deg]");
+	c.write(s, "drop_score", drop_score, np, vp, "Hypotheses below this score are dropped");
+	c.write(s, "search_interval", search_interval, np, vp, "Scans between global searches");
+	c.write(s, "lost_score", lost_score, np, vp, "Track lost below this score ...");
+	c.write(s, "lost_scans", lost_scans, np, vp, "... for this many scans");
+}
+
+void TLocalizationOptions::validate() const
+{
+	using options::requireIn;
+	requireIn(kSec, "candidate_places", candidate_places, 1, 1000);
+	requireIn(kSec, "seeds_per_place", seeds_per_place, 1, 1000);
+	requireIn(kSec, "seed_spacing", seed_spacing, 0, 100, "m");
+	requireIn(kSec, "coarse_offset", coarse_offset, 0, 10, "m");
+	requireIn(
+		kSec, "coarse_heading_step_deg", coarse_heading_step, M_PI / 180, M_PI, "deg", M_PI / 180);
+	requireIn(kSec, "hypotheses", hypotheses, 1, 100);
+	requireIn(kSec, "fix_scans", fix_scans, 1, 1000);
+	requireIn(kSec, "fix_min_score", fix_min_score, 0, 1);
+	requireIn(kSec, "ambiguity_margin", ambiguity_margin, 0, 1);
+	requireIn(kSec, "distinct_distance", distinct_distance, 0, 100, "m");
+	requireIn(kSec, "distinct_angle_deg", distinct_angle, 0, M_PI, "deg", M_PI / 180);
+	requireIn(kSec, "max_jump", max_jump, 0, 100, "m");
+	requireIn(kSec, "max_jump_angle_deg", max_jump_angle, 0, M_PI, "deg", M_PI / 180);
+	requireIn(kSec, "drop_score", drop_score, 0, 1);
+	requireIn(kSec, "search_interval", search_interval, 1, 100000);
+	requireIn(kSec, "lost_score", lost_score, 0, 1);
+	requireIn(kSec, "lost_scans", lost_scans, 1, 100000);
+}
+
+}  // namespace mrpt_gbaram
