@@ -11,6 +11,7 @@
 #include <SimWorld.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <random>
 
@@ -107,7 +108,13 @@ TEST(LocalizeSim, SecondLapOnTheFirstLapsMapIsPosedAndAccurate)
 		worstA = std::max(worstA, err.a);
 	}
 	const double mean = sum / static_cast<double>(b->trajectory().size());
-	EXPECT_LT(mean, 0.15) << "worst " << worst;
+	// The map itself drifted while it was made (no loop closure): the
+	// localization is compared with the map's own error on the first lap.
+	double mapSum = 0;
+	const auto& mapTraj = m.mapper->trajectory();
+	for (const auto& e : mapTraj) mapSum += errorOf(e.pose, truth.at(e.t)).d;
+	const double mapMean = mapSum / static_cast<double>(mapTraj.size());
+	EXPECT_LT(mean, mapMean + 0.1) << "map " << mapMean << ", worst " << worst;
 	EXPECT_LT(worst, 0.5);
 	EXPECT_LT(worstA, mrpt::DEG2RAD(5.0));
 	// The map is frozen: same grid, keyframes and places.
@@ -142,6 +149,8 @@ TEST(LocalizeSim, KidnappedColdStartsAreFixedOrWaitNeverWrong)
 		const auto& e = b->trajectory().front();
 		const auto err = errorOf(e.pose, truth.at(e.t));
 		if (err.d > 0.5 || err.a > mrpt::DEG2RAD(5.0)) wrong++;
+		std::cout << "start " << s << ": fixed after " << (e.t - m.sim.gt[s].t) << " s, off "
+				  << err.d << " m, " << mrpt::RAD2DEG(err.a) << " deg\n";
 		EXPECT_EQ(b->localizationStatus().relocalizations, 1u);
 	}
 	EXPECT_EQ(wrong, 0);

@@ -1,6 +1,7 @@
 /* gbaram_apps — a map folder read back. See SavedMap.h. */
 #include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/io/SavedMap.h>
+#include <mrpt/core/bits_math.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>

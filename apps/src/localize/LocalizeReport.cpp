@@ -4,12 +4,15 @@
 #include <gbaram_apps/io/JsonText.h>
 #include <gbaram_apps/io/TrajectoryFile.h>
 #include <gbaram_apps/localize/LocalizeApp.h>
+#include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 namespace gbaram_apps
 {
