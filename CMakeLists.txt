@@ -29,6 +29,8 @@ find_package(mrpt-system REQUIRED)
 find_package(mrpt-random REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+# The keyframe graph's robust back end (src/metric/RobustPoseGraph.cpp).
+find_package(Ceres REQUIRED)
 
 # Warnings for our own targets only. Dependencies (MRPT, Eigen, Boost, GTest)
 # come in through imported targets, whose include folders are SYSTEM, so these

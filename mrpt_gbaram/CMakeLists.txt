@@ -12,7 +12,10 @@ add_library(mrpt_gbaram
   src/metric/ScanMatcher.cpp
   src/metric/MotionPrior.cpp
   src/CSSGAMatcher.cpp
+  src/metric/LoopClosureOptions.cpp
   src/metric/LoopCloser.cpp
+  src/metric/KeyframeGraph.cpp
+  src/metric/RobustPoseGraph.cpp
   src/eval/MapImage.cpp
   src/OptionRead.cpp
   src/eval/MapPicture.cpp
@@ -43,7 +46,7 @@ target_include_directories(mrpt_gbaram PUBLIC
 target_include_directories(mrpt_gbaram PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrpt_gbaram
   PUBLIC mrpt::slam mrpt::graphslam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph
-  PRIVATE $<BUILD_INTERFACE:gbaram_warnings>)
+  PRIVATE Ceres::ceres $<BUILD_INTERFACE:gbaram_warnings>)
 set_target_properties(mrpt_gbaram PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS mrpt_gbaram EXPORT mrpt_gbaramTargets

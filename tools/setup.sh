@@ -13,7 +13,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libmrpt-io-dev libmrpt-img-dev libmrpt-opengl-dev libmrpt-hwdrivers-dev libmrpt-gui-dev \
   mrpt-common \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
-  libcli11-dev nlohmann-json3-dev \
+  libcli11-dev nlohmann-json3-dev libceres-dev \
   mrpt-apps python3-networkx graphviz > /dev/null
 # mrpt-apps (rawlog-edit, observations2map, ros-map-yaml2mrpt) and
 # python3-networkx, graphviz (neato): the tests open the outputs with the tools the README names.

@@ -35,7 +35,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	mapper_.setOptions(p.grid);
 	mapper_.setMemoryLimit(p.memoryLimitBytes());
 	matcher_.setOptions(p.ssga, p.matcher);
-	loop_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
+	graph_.setOptions(p.loop, p.grid, p.ssga, p.matcher);
 	places_.setOptions(p.topology, p.aram);
 	prior_.configure(
 		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt, p.builder.cv_max_speed,
@@ -52,8 +52,7 @@ void CMetricMapBuilderGBARAM::initialize(
 	metric_map_.maps.push_back(mapper_.gridPtr());
 	prior_.reset();
 	rng_.seed(params_.builder.seed);
-	kfs_.clear();
-	loop_.clear();
+	graph_.clear();
 	scan_refs_.clear();
 	places_.clear();
 	scan_places_.clear();
@@ -87,8 +86,7 @@ void CMetricMapBuilderGBARAM::initialize(
 			kf.beams = makeScanBeams(*scan, static_cast<float>(params_.grid.min_range));
 			kf.scan = scan;
 			mapper_.insert(*scan, kf.beams, pose);
-			kfs_.push_back(std::move(kf));
-			loop_.addKeyframe(kfs_, rng_, /*search=*/false);
+			graph_.addKeyframe(std::move(kf), rng_, /*search=*/false);
 			break;	// one scan per keyframe
 		}
 		initial_pose_ = pose;
@@ -160,7 +158,7 @@ void CMetricMapBuilderGBARAM::skipScan(
 	// Too little to match: keep the prediction, insert nothing.
 	skipped_++;
 	if (!startsMap) pose_ = prior_.predict(t, odometry);
-	if (kfs_.empty())
+	if (graph_.empty())
 		scan_refs_.push_back({t, std::string::npos, pose_});
 	else
 		scan_refs_.push_back(refToNewestKeyframe(t));
@@ -208,8 +206,8 @@ bool CMetricMapBuilderGBARAM::insertIfMoved(
 CMetricMapBuilderGBARAM::ScanRef CMetricMapBuilderGBARAM::refToNewestKeyframe(double t) const
 {
 	return {
-		t, kfs_.size() - 1,
-		(mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(kfs_.back().pose)).asTPose()};
+		t, graph_.size() - 1,
+		(mrpt::poses::CPose2D(pose_) - mrpt::poses::CPose2D(graph_.newest().pose)).asTPose()};
 }
 
 void CMetricMapBuilderGBARAM::recordScanPlace()
@@ -232,25 +230,25 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 	kf.pose = pose_;
 	kf.beams = beams;
 	kf.scan = mrpt::obs::CObservation2DRangeScan::Create(scan);
-	kfs_.push_back(std::move(kf));
 	last_keyframe_ = pose_;
 
-	const auto r = loop_.addKeyframe(kfs_, rng_);
-	if (r.tried)
+	const auto c = graph_.addKeyframe(std::move(kf), rng_);
+	if (c.loop.tried)
 		MRPT_LOG_DEBUG_FMT(
-			"keyframe %zu: loop candidate %zu score %.3f%s", kfs_.size() - 1, r.candidate, r.score,
-			r.closed ? " -> closed" : "");
-	if (!r.closed) return false;
+			"keyframe %zu: loop candidate %zu score %.3f%s%s", graph_.size() - 1, c.loop.candidate,
+			c.loop.score, c.loop.closed ? " -> closed" : "",
+			c.loop.reason.empty() ? "" : (": " + c.loop.reason).c_str());
+	if (!c.moved) return false;
 	// The optimizer moved the keyframes: the robot moves with the newest.
 	const auto before = pose_;
-	pose_ = kfs_.back().pose;
+	pose_ = graph_.newest().pose;
 	last_keyframe_ = pose_;
 	prior_.relocate(before, pose_);
 	if (last_insert_) last_insert_ = pose_;
-	if (r.max_correction >= params_.loop.rebuild_min_correction && options.enableMapUpdating)
+	if (c.rebuild && options.enableMapUpdating)
 	{
 		MRPT_LOG_DEBUG_FMT(
-			"loop closure moved the map by up to %.3f m: re-building the grid", r.max_correction);
+			"loop closure moved the map by up to %.3f m: re-building the grid", c.max_correction);
 		rebuildGrid();
 	}
 	return true;
@@ -259,7 +257,7 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 void CMetricMapBuilderGBARAM::rebuildGrid()
 {
 	mapper_.clear();
-	for (const auto& kf : kfs_) mapper_.insert(*kf.scan, kf.beams, kf.pose);
+	for (const auto& kf : graph_.keyframes()) mapper_.insert(*kf.scan, kf.beams, kf.pose);
 	mapper_.rebuildField(static_cast<float>(params_.loop.rebuild_field_min_value));
 	rebuilds_++;
 	syncMetricMap();
@@ -274,7 +272,8 @@ void CMetricMapBuilderGBARAM::recomputeTrajectory()
 		trajectory_[i].t = r.t;
 		trajectory_[i].pose = r.kf == std::string::npos
 			? r.rel
-			: (mrpt::poses::CPose2D(kfs_[r.kf].pose) + mrpt::poses::CPose2D(r.rel)).asTPose();
+			: (mrpt::poses::CPose2D(graph_.keyframes()[r.kf].pose) + mrpt::poses::CPose2D(r.rel))
+				  .asTPose();
 	}
 }
 
@@ -319,7 +318,7 @@ mrpt::poses::CPose3DPDF::Ptr CMetricMapBuilderGBARAM::getCurrentPoseEstimation()
 void CMetricMapBuilderGBARAM::getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const
 {
 	out_map.clear();
-	for (const auto& kf : kfs_)
+	for (const auto& kf : graph_.keyframes())
 	{
 		auto sf = mrpt::obs::CSensoryFrame::Create();
 		sf->insert(kf.scan);
@@ -331,7 +330,7 @@ void CMetricMapBuilderGBARAM::getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_m
 
 unsigned int CMetricMapBuilderGBARAM::getCurrentlyBuiltMapSize()
 {
-	return static_cast<unsigned int>(kfs_.size());
+	return static_cast<unsigned int>(graph_.size());
 }
 
 const mrpt::maps::CMultiMetricMap* CMetricMapBuilderGBARAM::getCurrentlyBuiltMetricMap() const

@@ -15,7 +15,7 @@
 #include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/Keyframe.h>
-#include <mrpt_gbaram/metric/LoopCloser.h>
+#include <mrpt_gbaram/metric/KeyframeGraph.h>
 #include <mrpt_gbaram/metric/MotionPrior.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 #include <mrpt_gbaram/topology/PlaceLayer.h>
@@ -91,8 +91,10 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	void logOptions();
 
 	/** Keyframes (pose graph nodes), with their current poses. */
-	const std::vector<Keyframe>& keyframes() const { return kfs_; }
-	std::size_t loopClosures() const { return loop_.loopClosures(); }
+	const std::vector<Keyframe>& keyframes() const { return graph_.keyframes(); }
+	/** The keyframe graph: keyframes, their edges, loop closures. */
+	const KeyframeGraph& keyframeGraph() const { return graph_; }
+	std::size_t loopClosures() const { return graph_.loopClosures(); }
 	std::size_t mapRebuilds() const { return rebuilds_; }
 
 	/** The topological layer (Bayesian ARAM + map of places). */
@@ -139,8 +141,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	MotionPrior prior_;
 	std::mt19937_64 rng_;
 	mrpt::maps::CMultiMetricMap metric_map_;  //!< holds mapper_'s grid
-	std::vector<Keyframe> kfs_;
-	LoopCloser loop_;
+	KeyframeGraph graph_;  //!< owns the keyframes
 	std::vector<ScanRef> scan_refs_;
 	PlaceLayer places_;
 	std::vector<long> scan_places_;

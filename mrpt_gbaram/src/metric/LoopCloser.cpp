@@ -1,123 +1,12 @@
-#include <mrpt/config/CConfigFileBase.h>
-#include "OptionRead.h"
-#include <mrpt/graphslam/levmarq.h>
+/* mrpt_gbaram — the loop-closure front end (LoopCloser.h). */
+#include <mrpt/core/format.h>
 #include <mrpt/poses/CPose2D.h>
-#include <mrpt/poses/CPosePDFGaussianInf.h>
 #include <mrpt_gbaram/metric/LoopCloser.h>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace mrpt_gbaram
 {
-void TLoopClosureOptions::loadFromConfigFile(
-	const mrpt::config::CConfigFileBase& c, const std::string& s)
-{
-	enabled = c.read_bool(s, "enabled", enabled);
-	min_keyframe_gap = options::readWhole(c, s, "min_keyframe_gap", min_keyframe_gap);
-	search_radius = options::readNumber(c, s, "search_radius", search_radius);
-	submap_keyframes = options::readWhole(c, s, "submap_keyframes", submap_keyframes);
-	min_score = options::readNumber(c, s, "min_score", min_score);
-	min_conditioning = options::readNumber(c, s, "min_conditioning", min_conditioning);
-	max_drift_ratio = options::readNumber(c, s, "max_drift_ratio", max_drift_ratio);
-	confirm_xy = options::readNumber(c, s, "confirm_xy", confirm_xy);
-	confirm_phi = mrpt::DEG2RAD(
-		options::readNumber(c, s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi)));
-	search_sigma_xy = options::readNumber(c, s, "search_sigma_xy", search_sigma_xy);
-	search_sigma_phi = mrpt::DEG2RAD(
-		options::readNumber(c, s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi)));
-	odom_sigma_xy = options::readNumber(c, s, "odom_sigma_xy", odom_sigma_xy);
-	odom_sigma_phi = mrpt::DEG2RAD(
-		options::readNumber(c, s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi)));
-	loop_sigma_xy = options::readNumber(c, s, "loop_sigma_xy", loop_sigma_xy);
-	loop_sigma_phi = mrpt::DEG2RAD(
-		options::readNumber(c, s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
-	rebuild_min_correction = options::readNumber(
-		c, s, "rebuild_min_correction", rebuild_min_correction);
-	rebuild_field_min_value = options::readNumber(
-		c, s, "rebuild_field_min_value", rebuild_field_min_value);
-	validate();
-}
-
-void TLoopClosureOptions::saveToConfigFile(
-	mrpt::config::CConfigFileBase& c, const std::string& s) const
-{
-	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
-	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
-	c.write(s, "enabled", enabled, np, vp, "Pose graph with loop closures (false: front end only)");
-	c.write(
-		s, "min_keyframe_gap", min_keyframe_gap, np, vp,
-		"Loop candidates are at least this many keyframes old");
-	c.write(
-		s, "search_radius", search_radius, np, vp,
-		"... and within this distance of the current estimate [m]");
-	c.write(
-		s, "submap_keyframes", submap_keyframes, np, vp,
-		"Keyframes on each side of a candidate in its submap");
-	c.write(
-		s, "min_score", min_score, np, vp,
-		"Accept a loop match at this fitness/beams on the submap [0,1]");
-	c.write(
-		s, "min_conditioning", min_conditioning, np, vp,
-		"... constrained in both directions (eigenvalue ratio) [0,1]");
-	c.write(
-		s, "max_drift_ratio", max_drift_ratio, np, vp,
-		"... correcting at most 0.1 m + this x the path since the old keyframe (0: no limit)");
-	c.write(
-		s, "confirm_xy", confirm_xy, np, vp, "... confirmed by the next keyframe within this [m]");
-	c.write(s, "confirm_phi_deg", mrpt::RAD2DEG(confirm_phi), np, vp, "... and this [deg]");
-	c.write(
-		s, "search_sigma_xy", search_sigma_xy, np, vp,
-		"Loop search: initial population spread [m]");
-	c.write(
-		s, "search_sigma_phi_deg", mrpt::RAD2DEG(search_sigma_phi), np, vp,
-		"Loop search: initial population spread [deg]");
-	c.write(
-		s, "odom_sigma_xy", odom_sigma_xy, np, vp,
-		"Std of a consecutive-keyframe edge, translation [m]");
-	c.write(
-		s, "odom_sigma_phi_deg", mrpt::RAD2DEG(odom_sigma_phi), np, vp,
-		"Std of a consecutive-keyframe edge, rotation [deg]");
-	c.write(s, "loop_sigma_xy", loop_sigma_xy, np, vp, "Std of a loop edge, translation [m]");
-	c.write(
-		s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi), np, vp,
-		"Std of a loop edge, rotation [deg]");
-	c.write(
-		s, "rebuild_min_correction", rebuild_min_correction, np, vp,
-		"Re-build the grid when a keyframe moved this far [m]");
-	c.write(
-		s, "rebuild_field_min_value", rebuild_field_min_value, np, vp,
-		"Re-built grid: paper value at which a cell stamps the field (0,1]");
-}
-
-void TLoopClosureOptions::validate() const
-{
-	using options::requireIn;
-	const std::string S = "LOOP_CLOSURE";
-	const double deg = M_PI / 180;
-	auto positive = [&](const char* key, double v, double hi, const char* unit, double sc = 1) {
-		options::requirePositive(S, key, v, hi, unit, sc);
-	};
-	requireIn(S, "min_keyframe_gap", min_keyframe_gap, 2, 1e6);
-	positive("search_radius", search_radius, 1000, "m");
-	requireIn(S, "submap_keyframes", submap_keyframes, 0, 1000);
-	if (!(min_score > 0 && min_score <= 1))
-		throw std::invalid_argument("[LOOP_CLOSURE] min_score: must be in (0, 1]");
-	requireIn(S, "min_conditioning", min_conditioning, 0, 1);
-	requireIn(S, "max_drift_ratio", max_drift_ratio, 0, 1000);
-	positive("confirm_xy", confirm_xy, 1000, "m");
-	positive("confirm_phi_deg", confirm_phi, M_PI, "deg", deg);
-	requireIn(S, "search_sigma_xy", search_sigma_xy, 0, 1000, "m");
-	requireIn(S, "search_sigma_phi_deg", search_sigma_phi, 0, M_PI, "deg", deg);
-	positive("odom_sigma_xy", odom_sigma_xy, 1000, "m");
-	positive("odom_sigma_phi_deg", odom_sigma_phi, M_PI, "deg", deg);
-	positive("loop_sigma_xy", loop_sigma_xy, 1000, "m");
-	positive("loop_sigma_phi_deg", loop_sigma_phi, M_PI, "deg", deg);
-	requireIn(S, "rebuild_min_correction", rebuild_min_correction, 0, 1000, "m");
-	if (!(rebuild_field_min_value > 0 && rebuild_field_min_value <= 1))
-		throw std::invalid_argument("[LOOP_CLOSURE] rebuild_field_min_value: must be in (0, 1]");
-}
-
 void LoopCloser::setOptions(
 	const TLoopClosureOptions& o, const TGridOptions& grid, const TSSGAOptions& ga,
 	const TMatcherOptions& m)
@@ -143,21 +32,7 @@ void LoopCloser::setOptions(
 
 void LoopCloser::clear()
 {
-	graph_.clear();
-	graph_.root = 0;
-	closures_ = 0;
 	pending_.reset();
-}
-
-mrpt::poses::CPosePDFGaussianInf LoopCloser::edge(
-	const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy, double sphi) const
-{
-	mrpt::poses::CPosePDFGaussianInf e;
-	e.mean = mrpt::poses::CPose2D(to) - mrpt::poses::CPose2D(from);
-	e.cov_inv.setZero();
-	e.cov_inv(0, 0) = e.cov_inv(1, 1) = 1.0 / (sxy * sxy);
-	e.cov_inv(2, 2) = 1.0 / (sphi * sphi);
-	return e;
 }
 
 namespace
@@ -180,17 +55,11 @@ void submapPoints(
 }
 }  // namespace
 
-LoopCloser::Result LoopCloser::addKeyframe(
-	std::vector<Keyframe>& kfs, std::mt19937_64& rng, bool search)
+LoopCloser::Result LoopCloser::search(const std::vector<Keyframe>& kfs, std::mt19937_64& rng)
 {
 	Result r;
 	const std::size_t k = kfs.size() - 1;
-	graph_.nodes[k] = mrpt::poses::CPose2D(kfs[k].pose);
-	if (k > 0)
-		graph_.insertEdge(
-			k - 1, k,
-			edge(kfs[k - 1].pose, kfs[k].pose, opts_.odom_sigma_xy, opts_.odom_sigma_phi));
-	if (!search || !opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty()) return r;
+	if (!opts_.enabled || k < opts_.min_keyframe_gap || kfs[k].beams.empty()) return r;
 
 	const auto found = nearestOldKeyframe(kfs, k);
 	if (!found) return r;
@@ -215,17 +84,17 @@ LoopCloser::Result LoopCloser::addKeyframe(
 	if (!confirms(now))
 	{
 		pending_ = now;
+		r.reason = "waits for confirmation by the next keyframe";
 		return r;
 	}
 	// Loop edges: where each keyframe sits relative to its old one.
-	graph_.insertEdge(
-		pending_->j, pending_->k,
-		edge(kfs[pending_->j].pose, pending_->matched, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
-	graph_.insertEdge(j, k, edge(kfs[j].pose, m.pose, opts_.loop_sigma_xy, opts_.loop_sigma_phi));
+	using mrpt::poses::CPose2D;
+	r.edges.push_back(
+		{pending_->j, pending_->k,
+		 (CPose2D(pending_->matched) - CPose2D(kfs[pending_->j].pose)).asTPose()});
+	r.edges.push_back({j, k, (CPose2D(m.pose) - CPose2D(kfs[j].pose)).asTPose()});
 	pending_ = now;
-	closures_++;
 	r.closed = true;
-	r.max_correction = optimize(kfs);
 	return r;
 }
 
@@ -253,18 +122,26 @@ bool LoopCloser::acceptMatch(
 	const MatchResult& m, Result& r) const
 {
 	const auto& cur = kfs[k].pose;
-	if (m.score < opts_.min_score) return false;
-	if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > opts_.search_radius) return false;
+	const double corr = std::hypot(m.pose.x - cur.x, m.pose.y - cur.y);
+	auto reject = [&r](const std::string& why) {
+		r.reason = why;
+		return false;
+	};
+	if (m.score < opts_.min_score) return reject(mrpt::format("score %.3f < min_score", m.score));
+	if (corr > opts_.search_radius)
+		return reject(mrpt::format("correction %.2f m > search_radius", corr));
 	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
-	if (r.conditioning < opts_.min_conditioning) return false;
+	if (r.conditioning < opts_.min_conditioning)
+		return reject(mrpt::format(
+			"conditioning %.3f < min_conditioning (a slide along a corridor?)", r.conditioning));
 	if (opts_.max_drift_ratio > 0)
 	{
 		double path = 0;
 		for (std::size_t i = j + 1; i <= k; i++)
 			path += std::hypot(
 				kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
-		if (std::hypot(m.pose.x - cur.x, m.pose.y - cur.y) > 0.1 + opts_.max_drift_ratio * path)
-			return false;
+		if (corr > 0.1 + opts_.max_drift_ratio * path)
+			return reject(mrpt::format("correction %.2f m > max_drift_ratio allows", corr));
 	}
 	return true;
 }
@@ -279,23 +156,6 @@ bool LoopCloser::confirms(const Pending& now) const
 	const CPose2D prev = CPose2D(pending_->matched) + (-CPose2D(pending_->estimated));
 	const CPose2D d = corr - prev;
 	return std::hypot(d.x(), d.y()) < opts_.confirm_xy && std::abs(d.phi()) < opts_.confirm_phi;
-}
-
-double LoopCloser::optimize(std::vector<Keyframe>& kfs)
-{
-	mrpt::graphslam::TResultInfoSpaLevMarq info;
-	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
-	params["max_iterations"] = 50;
-	mrpt::graphslam::optimize_graph_spa_levmarq(graph_, info, nullptr, params);
-	double max_correction = 0;
-	for (std::size_t i = 0; i < kfs.size(); i++)
-	{
-		const auto p = graph_.nodes.at(i).asTPose();
-		max_correction = std::max(
-			max_correction, std::hypot(p.x - kfs[i].pose.x, p.y - kfs[i].pose.y));
-		kfs[i].pose = p;
-	}
-	return max_correction;
 }
 
 }  // namespace mrpt_gbaram

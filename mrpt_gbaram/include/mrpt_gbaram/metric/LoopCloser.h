@@ -1,18 +1,16 @@
-/* mrpt_gbaram — global consistency: a pose graph of keyframes with loop
- * closures found by the SSGA.
+/* mrpt_gbaram — global consistency, the front end: loop closures between
+ * keyframes found by the SSGA (the pose graph is KeyframeGraph.h).
  *
  * Scan-to-map matching drifts; when the robot comes back to a place mapped
  * long ago, the old walls and the drifted new ones disagree and the match
  * slips. Each new keyframe is therefore also matched (wide SSGA search)
  * against a submap made of an old keyframe and its neighbours; an accepted
- * match adds a loop edge, the graph is optimized with MRPT's sparse
- * Levenberg-Marquardt (mrpt::graphslam::optimize_graph_spa_levmarq), and the
- * caller re-builds the grid from the corrected keyframes. The paper lists
+ * and confirmed match proposes loop edges, which KeyframeGraph adds to its
+ * pose graph and optimizes. The paper lists
  * loop closing as future work; this is that extension. */
 #pragma once
 
 #include <mrpt/config/CLoadableOptions.h>
-#include <mrpt/graphs/CNetworkOfPoses.h>
 #include <mrpt/math/TPose2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
@@ -22,6 +20,7 @@
 
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -70,17 +69,30 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	void validate() const;
 };
 
+/** A loop edge found by the LoopCloser: where keyframe `to` sits in the
+ * frame of the older keyframe `from`, as the loop match measured it. */
+struct LoopEdge
+{
+	std::size_t from = 0, to = 0;
+	mrpt::math::TPose2D rel;
+};
+
+/** The loop-closure front end: for the newest keyframe, finds an old
+ * keyframe to match against, matches, verifies, and proposes loop edges.
+ * It does not touch the keyframes or the graph (KeyframeGraph.h owns
+ * them). */
 class LoopCloser
 {
    public:
 	struct Result
 	{
 		bool tried = false;	 //!< a candidate was matched
-		bool closed = false;  //!< a loop edge was added
+		bool closed = false;  //!< loop edges are proposed (`edges`)
 		double score = 0;  //!< of the loop match
 		double conditioning = 0;  //!< of the loop match
-		double max_correction = 0;	//!< largest keyframe move by the optimizer [m]
 		std::size_t candidate = 0;
+		std::vector<LoopEdge> edges;  //!< to add to the graph
+		std::string reason;	 //!< why the candidate was rejected (empty if not)
 	};
 
 	void setOptions(
@@ -88,13 +100,8 @@ class LoopCloser
 		const TMatcherOptions& m);
 	void clear();
 
-	/** Call after appending keyframe k = kfs.size() - 1. Adds its graph
-	 * node and front-end edge, looks for a loop, and on success optimizes
-	 * and writes the corrected poses back into `kfs`. */
-	Result addKeyframe(std::vector<Keyframe>& kfs, std::mt19937_64& rng, bool search = true);
-
-	std::size_t loopClosures() const { return closures_; }
-	const mrpt::graphs::CNetworkOfPoses2DInf& graph() const { return graph_; }
+	/** Looks for a loop of keyframe k = kfs.size() - 1 (the newest). */
+	Result search(const std::vector<Keyframe>& kfs, std::mt19937_64& rng);
 
    private:
 	/** A match waiting for confirmation by the next keyframe. */
@@ -104,31 +111,23 @@ class LoopCloser
 		mrpt::math::TPose2D matched, estimated;
 	};
 
-	mrpt::poses::CPosePDFGaussianInf edge(
-		const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to, double sxy,
-		double sphi) const;
 	/** The keyframe nearest to keyframe k, at least min_keyframe_gap older
 	 * and within search_radius; nullopt if none. */
 	std::optional<std::size_t> nearestOldKeyframe(
 		const std::vector<Keyframe>& kfs, std::size_t k) const;
 	/** The loop match m of keyframe k on the submap of keyframe j passes
 	 * min_score, search_radius, min_conditioning (sets r.conditioning) and
-	 * max_drift_ratio. */
+	 * max_drift_ratio; otherwise sets r.reason. */
 	bool acceptMatch(
 		const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j, const GridMapper& submap,
 		const MatchResult& m, Result& r) const;
 	/** The pending match is the previous keyframe's and its correction
 	 * agrees with `now`'s (confirm_xy, confirm_phi). */
 	bool confirms(const Pending& now) const;
-	/** Optimizes the graph, writes the poses back into kfs; returns the
-	 * largest keyframe move [m]. */
-	double optimize(std::vector<Keyframe>& kfs);
 
 	TLoopClosureOptions opts_;
 	TGridOptions grid_;
 	ScanMatcher matcher_;
-	mrpt::graphs::CNetworkOfPoses2DInf graph_;
-	std::size_t closures_ = 0;
 	std::optional<Pending> pending_;
 };
 
