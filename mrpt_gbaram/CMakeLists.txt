@@ -11,6 +11,9 @@ add_library(mrpt_gbaram
   src/metric/SSGA.cpp
   src/metric/ScanMatcher.cpp
   src/metric/MotionPrior.cpp
+  src/metric/Degeneracy.cpp
+  src/metric/OdometryGate.cpp
+  src/metric/OdometryTimeOffset.cpp
   src/CSSGAMatcher.cpp
   src/metric/LoopCloser.cpp
   src/eval/MapImage.cpp

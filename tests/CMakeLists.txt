@@ -6,6 +6,7 @@ include(GoogleTest)
 # worlds and data helpers they share.
 add_library(gbaram_test_support STATIC
   support/SimWorld.cpp
+  support/SimCorridors.cpp
   support/TestData.cpp
 )
 target_include_directories(gbaram_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -42,7 +43,7 @@ foreach(t
     topology/test_topology_io.cpp topology/test_topology_dot.cpp topology/test_places_sim.cpp
     eval/test_evaluation.cpp eval/test_relations.cpp eval/test_map_picture.cpp
     eval/test_relations_streams.cpp
-    builder/test_builder_sim.cpp builder/test_config.cpp
+    builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
     apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp

@@ -40,7 +40,44 @@ void TBuilderOptions::loadFromConfigFile(
 		sensor_label.pop_back();
 	seed = options::readWhole(c, s, "seed", seed, UINT64_MAX);
 	memory_limit_mb = options::readWhole(c, s, "memory_limit_mb", memory_limit_mb);
+	loadTrackingKeys(c, s);
 	validate();
+}
+
+void TBuilderOptions::loadTrackingKeys(const mrpt::config::CConfigFileBase& c, const std::string& s)
+{
+	degeneracy_ratio = options::readNumber(c, s, "degeneracy_ratio", degeneracy_ratio);
+	degeneracy_use_prior = c.read_bool(s, "degeneracy_use_prior", degeneracy_use_prior);
+	odometry_gate_xy = options::readNumber(c, s, "odometry_gate_xy", odometry_gate_xy);
+	odometry_gate_phi = mrpt::DEG2RAD(
+		options::readNumber(c, s, "odometry_gate_phi_deg", mrpt::RAD2DEG(odometry_gate_phi)));
+	odometry_jump_factor = options::readNumber(c, s, "odometry_jump_factor", odometry_jump_factor);
+	odometry_max_time_offset = options::readNumber(
+		c, s, "odometry_max_time_offset", odometry_max_time_offset);
+}
+
+void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const std::string& s) const
+{
+	const int np = mrpt::config::MRPT_SAVE_NAME_PADDING();
+	const int vp = mrpt::config::MRPT_SAVE_VALUE_PADDING();
+	c.write(
+		s, "degeneracy_ratio", degeneracy_ratio, np, vp,
+		"Degenerate scan: fitness curvature ratio below this (0: never)");
+	c.write(
+		s, "degeneracy_use_prior", degeneracy_use_prior, np, vp,
+		"... then along its flat direction keep the prediction");
+	c.write(
+		s, "odometry_gate_xy", odometry_gate_xy, np, vp,
+		"Odometry weighs less after disagreeing with matches by more [m]");
+	c.write(
+		s, "odometry_gate_phi_deg", mrpt::RAD2DEG(odometry_gate_phi), np, vp,
+		"... or by more than this [deg]");
+	c.write(
+		s, "odometry_jump_factor", odometry_jump_factor, np, vp,
+		"Odometry faster than this x cv_max_speed/turn rate is refused");
+	c.write(
+		s, "odometry_max_time_offset", odometry_max_time_offset, np, vp,
+		"Odometry-scan time offset searched within +-this [s]");
 }
 
 void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -88,6 +125,7 @@ void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "memory_limit_mb", memory_limit_mb, np, vp,
 		"Refuse options, stop a map that would need more memory [MiB]");
+	saveTrackingKeys(c, s);
 }
 
 void TBuilderOptions::validate() const
@@ -112,6 +150,11 @@ void TBuilderOptions::validate() const
 		throw std::invalid_argument("[GBARAM] max_insert_score: must be in (min_insert_score, 1]");
 	// 16 MiB runs the defaults on a small map; 1 TiB.
 	requireIn(S, "memory_limit_mb", memory_limit_mb, 16, 1 << 20, "MiB");
+	requireIn(S, "degeneracy_ratio", degeneracy_ratio, 0, 1);
+	requirePositive(S, "odometry_gate_xy", odometry_gate_xy, 100, "m");
+	requirePositive(S, "odometry_gate_phi_deg", odometry_gate_phi, M_PI, "deg", deg);
+	requireIn(S, "odometry_jump_factor", odometry_jump_factor, 1, 1000);
+	requireIn(S, "odometry_max_time_offset", odometry_max_time_offset, 0, 10, "s");
 }
 
 }  // namespace mrpt_gbaram

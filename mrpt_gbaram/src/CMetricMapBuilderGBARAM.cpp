@@ -12,6 +12,7 @@
 #include <mrpt/system/datetime.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/MapPicture.h>
+#include <mrpt_gbaram/metric/Degeneracy.h>
 
 #include <cmath>
 #include <sstream>
@@ -40,6 +41,11 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	prior_.configure(
 		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt, p.builder.cv_max_speed,
 		p.builder.cv_max_turn_rate);
+	gate_.configure(
+		p.builder.odometry_gate_xy, p.builder.odometry_gate_phi,
+		p.builder.odometry_jump_factor * p.builder.cv_max_speed,
+		p.builder.odometry_jump_factor * p.builder.cv_max_turn_rate);
+	offset_.configure(p.builder.odometry_max_time_offset);
 	initialize();
 }
 
@@ -51,6 +57,8 @@ void CMetricMapBuilderGBARAM::initialize(
 	metric_map_.maps.clear();
 	metric_map_.maps.push_back(mapper_.gridPtr());
 	prior_.reset();
+	gate_.reset();
+	offset_.reset();
 	rng_.seed(params_.builder.seed);
 	kfs_.clear();
 	loop_.clear();
@@ -62,7 +70,7 @@ void CMetricMapBuilderGBARAM::initialize(
 	scan_covs_.clear();
 	beam_counts_ = {};
 	label_ = params_.builder.sensor_label;
-	scans_ = skipped_ = recoveries_ = 0;
+	scans_ = skipped_ = recoveries_ = degenerate_ = 0;
 	last_insert_.reset();
 	last_keyframe_.reset();
 	odometry_.reset();
@@ -172,20 +180,34 @@ void CMetricMapBuilderGBARAM::skipScan(
 MatchResult CMetricMapBuilderGBARAM::matchScan(
 	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry)
 {
-	const auto predicted = prior_.predict(t, odometry);
+	const auto& b = params_.builder;
+	// Odometry is a prior only while it is plausible (OdometryGate.h).
+	const bool useOdo = prior_.usesOdometry(odometry) &&
+		gate_.accept(*odometry - *prior_.lastOdometry(), t - prior_.lastTime());
+	const auto odo = useOdo ? odometry : std::nullopt;
+	const auto predicted = prior_.predict(t, odo);
+	const double trust = useOdo ? gate_.trust() : 1.0;
 	std::vector<mrpt::math::TPose2D> seeds;
 	// The zero-motion hypothesis: constant velocity overshoots when the
-	// robot stops or turns back.
-	if (params_.builder.seed_zero_motion && !prior_.usesOdometry(odometry))
-		seeds.push_back(prior_.lastPose());
-	const MatchResult m = matcher_.match(
-		mapper_, beams, predicted, rng_, seeds, prior_.usesOdometry(odometry));
+	// robot stops or turns back. With odometry that disagreed lately, also
+	// the laser-only hypotheses.
+	if (b.seed_zero_motion && (!useOdo || trust < 1.0)) seeds.push_back(prior_.lastPose());
+	if (useOdo && trust < 1.0) seeds.push_back(prior_.predict(t, std::nullopt));
+	MatchResult m = matcher_.match(mapper_, beams, predicted, rng_, seeds, useOdo, trust);
+	// Along a degenerate scan's flat direction the prediction is trusted.
+	const Degeneracy d = measureDegeneracy(
+		mapper_, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
+	if (d.degenerate) degenerate_++;
+	if (d.degenerate && b.degeneracy_use_prior) m.pose = keepConstrained(m.pose, predicted, d);
+	if (useOdo) gate_.observe(m.pose, predicted, d);
+	offset_.add(t, m.pose.phi, odometry);
 	pose_ = m.pose;
 	cov_ = m.cov;
 	if (m.recovered) recoveries_++;
 	MRPT_LOG_DEBUG_FMT(
-		"scan %zu t=%.3f score=%.3f evals=%u%s", scans_, t, m.score, m.evaluations,
-		m.recovered ? " (wide search)" : "");
+		"scan %zu t=%.3f score=%.3f evals=%u%s%s odometry trust %.2f", scans_, t, m.score,
+		m.evaluations, m.recovered ? " (wide search)" : "", d.degenerate ? " (degenerate)" : "",
+		useOdo ? trust : 0.0);
 	return m;
 }
 

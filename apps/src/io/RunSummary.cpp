@@ -1,6 +1,8 @@
 #include <gbaram_apps/io/JsonText.h>
 #include <gbaram_apps/io/RunSummary.h>
 
+#include <cmath>
+
 namespace gbaram_apps
 {
 namespace
@@ -23,6 +25,7 @@ std::string RunSummary::toJson() const
 	j["scans_skipped"] = scans_skipped;
 	j["wide_searches"] = recoveries;
 	j["keyframes"] = keyframes;
+	j["degenerate_scans"] = degenerate_scans;
 	j["nodes"] = nodes;
 	j["edges"] = edges;
 	j["data_duration_s"] = sig6(data_duration_s);
@@ -32,6 +35,12 @@ std::string RunSummary::toJson() const
 	j["scan_ms_p95"] = sig6(scan_ms_p95);
 	j["seed"] = seed;
 	j["odometry"] = odometry;
+	j["odometry_rejected"] = odometry_rejected;
+	j["odometry_distrusted"] = odometry_distrusted;
+	if (std::isnan(odometry_time_offset_s))
+		j["odometry_time_offset_s"] = nullptr;
+	else
+		j["odometry_time_offset_s"] = sig6(odometry_time_offset_s);
 	j["truncated_input"] = truncated;
 	j["interrupted"] = interrupted;
 	j["beams"] = {

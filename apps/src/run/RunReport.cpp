@@ -3,6 +3,7 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt_gbaram/version.h>
 
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,18 @@ __attribute__((format(printf, 1, 2))) std::string strprintf(const char* fmt, ...
 	va_end(b);
 	return buf.data();
 }
+
+/** What the odometry gate did, when the odometry is on. */
+std::string odometryLine(const RunSummary& s)
+{
+	if (!s.odometry) return "";
+	const std::string off = std::isnan(s.odometry_time_offset_s)
+		? std::string("not found")
+		: strprintf("%+.2f s", s.odometry_time_offset_s);
+	return strprintf(
+		"  odometry: %zu jumps refused, %zu scans weighed down; time offset %s\n",
+		s.odometry_rejected, s.odometry_distrusted, off.c_str());
+}
 }  // namespace
 
 RunSummary summarizeRun(
@@ -38,6 +51,10 @@ RunSummary summarizeRun(
 	s.scans_skipped = builder.scansSkipped();
 	s.recoveries = builder.recoveries();
 	s.keyframes = builder.keyframes().size();
+	s.degenerate_scans = builder.degenerateScans();
+	s.odometry_rejected = builder.odometryGate().rejected();
+	s.odometry_distrusted = builder.odometryGate().distrusted();
+	if (const auto off = builder.odometryTimeOffset(); off) s.odometry_time_offset_s = *off;
 	s.nodes = builder.places().topology().numPlaces();
 	s.edges = builder.places().topology().numEdges();
 	s.data_duration_s = dataDurationS;
@@ -60,16 +77,17 @@ std::string slamSummaryText(
 		"%s %s: %zu scans of %s\n"
 		"  data %.1f s, processed in %.1f s: %.1fx real time; per scan %.2f ms median, "
 		"%.2f ms p95\n"
-		"  matched %zu, skipped %zu (too few beams), wide searches %zu, keyframes %zu\n"
+		"  matched %zu, skipped %zu (too few beams), wide searches %zu, keyframes %zu, "
+		"degenerate %zu\n%s"
 		"  topological map: %zu places, %zu links\n"
 		"  beams dropped: %zu invalid, %zu NaN/inf, %zu <= 0, %zu max range\n"
 		"  final pose: x=%.3f y=%.3f theta=%.2f deg; odometry %s; seed %llu%s%s\n"
 		"  map folder: %s\n  grid picture: %s\n  hybrid map picture: %s\n",
 		app.c_str(), s.version.c_str(), s.scans, s.input.c_str(), s.data_duration_s, s.wall_s,
 		s.realtime_factor, s.scan_ms_median, s.scan_ms_p95, s.scans_matched, s.scans_skipped,
-		s.recoveries, s.keyframes, s.nodes, s.edges, s.beams.invalid_flag, s.beams.non_finite,
-		s.beams.non_positive, s.beams.max_range, p.x, p.y, mrpt::RAD2DEG(p.phi),
-		s.odometry ? "on" : "off", static_cast<unsigned long long>(s.seed),
+		s.recoveries, s.keyframes, s.degenerate_scans, odometryLine(s).c_str(), s.nodes, s.edges,
+		s.beams.invalid_flag, s.beams.non_finite, s.beams.non_positive, s.beams.max_range, p.x, p.y,
+		mrpt::RAD2DEG(p.phi), s.odometry ? "on" : "off", static_cast<unsigned long long>(s.seed),
 		s.truncated ? "; INPUT TRUNCATED" : "", s.interrupted ? "; INTERRUPTED" : "",
 		outDir.c_str(), (fs::path(outDir) / "grid.png").c_str(),
 		(fs::path(outDir) / "hybrid.png").c_str());

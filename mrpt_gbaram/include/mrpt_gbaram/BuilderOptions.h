@@ -50,10 +50,29 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	 * refused (memoryEstimate(), GbaramParams.h), and a map that would
 	 * grow past it stops the run (GridMapper::MemoryLimitExceeded). */
 	unsigned memory_limit_mb = 2048;
+	/** Degenerate geometry (Degeneracy.h): a scan whose fitness curvature
+	 * ratio (smaller / larger eigenvalue, translation) is below this is
+	 * degenerate (0: never); along its flat direction the pose is the
+	 * prediction's when degeneracy_use_prior. */
+	double degeneracy_ratio = 0.05;
+	bool degeneracy_use_prior = true;
+	/** Odometry gate (OdometryGate.h): the disagreement per scan between
+	 * match and odometry prediction beyond which the odometry prior weighs
+	 * less [m], [rad]; and increments faster than odometry_jump_factor x
+	 * cv_max_speed (or cv_max_turn_rate) are refused as jumps. */
+	double odometry_gate_xy = 0.05;
+	double odometry_gate_phi = mrpt::DEG2RAD(2.0);
+	double odometry_jump_factor = 2.0;
+	/** The odometry-scan time offset is searched within +-this [s]. */
+	double odometry_max_time_offset = 1.0;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
+
+   private:
+	void loadTrackingKeys(const mrpt::config::CConfigFileBase& c, const std::string& s);
+	void saveTrackingKeys(mrpt::config::CConfigFileBase& c, const std::string& s) const;
 };
 
 }  // namespace mrpt_gbaram

@@ -17,6 +17,8 @@
 #include <mrpt_gbaram/metric/Keyframe.h>
 #include <mrpt_gbaram/metric/LoopCloser.h>
 #include <mrpt_gbaram/metric/MotionPrior.h>
+#include <mrpt_gbaram/metric/OdometryGate.h>
+#include <mrpt_gbaram/metric/OdometryTimeOffset.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 #include <mrpt_gbaram/topology/PlaceLayer.h>
 
@@ -84,6 +86,15 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::size_t scansProcessed() const { return scans_; }
 	std::size_t scansSkipped() const { return skipped_; }
 	std::size_t recoveries() const { return recoveries_; }
+	/** Matched scans whose fitness was flat along one direction
+	 * (TBuilderOptions::degeneracy_ratio). */
+	std::size_t degenerateScans() const { return degenerate_; }
+	/** The odometry gate: increments refused as jumps, scans matched with
+	 * the odometry prior weighed down. */
+	const OdometryGate& odometryGate() const { return gate_; }
+	/** The constant odometry-scan time offset [s] seen so far (positive:
+	 * the odometry lags); none without odometry or without enough turns. */
+	std::optional<double> odometryTimeOffset() const { return offset_.estimate(); }
 	/** The label of the laser in use (fixed by the first scan if unset). */
 	const std::string& sensorLabel() const { return label_; }
 
@@ -137,6 +148,8 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	GridMapper mapper_;
 	ScanMatcher matcher_;
 	MotionPrior prior_;
+	OdometryGate gate_;
+	OdometryTimeOffset offset_;
 	std::mt19937_64 rng_;
 	mrpt::maps::CMultiMetricMap metric_map_;  //!< holds mapper_'s grid
 	std::vector<Keyframe> kfs_;
@@ -155,7 +168,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::vector<mrpt::math::CMatrixDouble33> scan_covs_;  //!< one per trajectory_ entry
 	BeamCounts beam_counts_;
 	std::string label_;
-	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0;
+	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0, degenerate_ = 0;
 };
 
 }  // namespace mrpt_gbaram

@@ -174,8 +174,8 @@ void gaussNewtonSystem(
 
 MatchResult ScanMatcher::match(
 	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& predicted,
-	std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds,
-	bool odometryPrediction) const
+	std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds, bool odometryPrediction,
+	double priorScale) const
 {
 	MatchResult r;
 	r.pose = predicted;
@@ -188,9 +188,10 @@ MatchResult ScanMatcher::match(
 			step, (beams.size() + opts_.ga_max_beams - 1) / opts_.ga_max_beams);
 	const ScanBeams gaBeams = beams.decimated(step);
 	const double nGa = static_cast<double>(gaBeams.size());
-	const double wxy = odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy;
-	const double wphi = odometryPrediction ? opts_.odometry_prior_weight_phi
-										   : opts_.prior_weight_phi;
+	const double wxy = priorScale *
+		(odometryPrediction ? opts_.odometry_prior_weight_xy : opts_.prior_weight_xy);
+	const double wphi = priorScale *
+		(odometryPrediction ? opts_.odometry_prior_weight_phi : opts_.prior_weight_phi);
 	const GeneFitness fit = [&](const std::array<double, 3>& g) {
 		return map.fitness(gaBeams, applyGene(predicted, g)) -
 			nGa * (wxy * (g[0] * g[0] + g[1] * g[1]) + wphi * g[2] * g[2]);

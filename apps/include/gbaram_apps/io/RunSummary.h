@@ -4,6 +4,7 @@
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@ struct RunSummary
 	std::size_t scans = 0;	//!< laser scans read from the input
 	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
 	std::size_t keyframes = 0;
+	/** Scans with a flat fitness direction; odometry increments refused as
+	 * jumps; scans matched with the odometry prior weighed down. */
+	std::size_t degenerate_scans = 0, odometry_rejected = 0, odometry_distrusted = 0;
+	/** The odometry-scan time offset [s] (positive: odometry lags); NaN
+	 * when none was found (null in JSON). */
+	double odometry_time_offset_s = std::numeric_limits<double>::quiet_NaN();
 	std::size_t nodes = 0, edges = 0;  //!< places and links of the topological map
 	double data_duration_s = 0, wall_s = 0, realtime_factor = 0;
 	double scan_ms_median = 0, scan_ms_p95 = 0;

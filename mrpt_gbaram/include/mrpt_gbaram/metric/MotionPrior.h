@@ -41,6 +41,9 @@ class MotionPrior
 
 	bool hasPose() const { return n_ > 0; }
 	const mrpt::math::TPose2D& lastPose() const { return last_; }
+	double lastTime() const { return t_last_; }
+	/** The odometry reading at the last update, if any. */
+	const std::optional<mrpt::poses::CPose2D>& lastOdometry() const { return last_odo_; }
 	/** Whether the last prediction used odometry. */
 	bool usesOdometry(const std::optional<mrpt::poses::CPose2D>& odo) const
 	{

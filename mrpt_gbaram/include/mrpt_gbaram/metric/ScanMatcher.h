@@ -81,11 +81,12 @@ class ScanMatcher
 	}
 
 	/** Aligns `beams` to the map around `predicted`. `seeds` are extra
-	 * candidate poses (absolute) for the initial population. */
+	 * candidate poses (absolute) for the initial population. `prior_scale`
+	 * multiplies the motion-prior weights (OdometryGate::trust()). */
 	MatchResult match(
 		const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& predicted,
 		std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds = {},
-		bool odometry_prediction = false) const;
+		bool odometry_prediction = false, double prior_scale = 1.0) const;
 
 	/** Gauss-Newton on the bilinear match field from `start`; returns the
 	 * refined pose (or `start` if no step improved the fitness). */
