@@ -18,12 +18,29 @@ struct Box
 	double x0, y0, x1, y1;
 };
 
-// The ring of corridors and the few recesses in its walls.
-const Box kFree[] = {
-	{0, 0, 64, 2},	   {0, 12, 64, 14},		 {0, 0, 2, 14},		   {62, 0, 64, 14},
-	{20, -0.3, 21, 0}, {45, 2, 46.2, 2.3},	 {30, 14, 31, 14.3},   {12, 11.7, 13, 12},
-	{64, 6, 64.3, 7},  {0.7, 14, 1.5, 14.3}, {52, 11.6, 52.6, 12},
-};
+// The ring of corridors, and the few features: door recesses every 8 m
+// along the long corridors, alternating between the two walls, and one in
+// each short corridor.
+std::vector<Box> freeBoxes()
+{
+	std::vector<Box> b = {{0, 0, 64, 2},   {0, 12, 64, 14},	 {0, 0, 2, 14},
+						  {62, 0, 64, 14}, {64, 6, 64.3, 7}, {-0.3, 8, 0, 9}};
+	for (int k = 0; k < 7; k++)
+	{
+		const double x = 6 + 8 * k + (k % 3) * 0.7;	 // not evenly spaced
+		if (k % 2 == 0)
+		{
+			b.push_back({x, -0.3, x + 1, 0});  // bottom corridor, outer wall
+			b.push_back({x + 3, 14, x + 4, 14.3});	// top corridor, outer wall
+		}
+		else
+		{
+			b.push_back({x, 2, x + 1, 2.3});  // bottom corridor, inner wall
+			b.push_back({x + 3, 11.7, x + 4, 12});	// top corridor, inner wall
+		}
+	}
+	return b;
+}
 
 constexpr double kRadius = 1.0;	 // corner radius of the path [m]
 constexpr double kCornerSpeed = 0.4;  // [m/s]: 0.4 rad/s on a 1 m radius
@@ -142,7 +159,7 @@ mrpt::maps::COccupancyGridMap2D makeLongCorridorWorld(double resolution)
 {
 	mrpt::maps::COccupancyGridMap2D g(-1.0f, 65.5f, -1.0f, 15.5f, static_cast<float>(resolution));
 	g.fill(0.0f);  // everything is wall ...
-	for (const Box& b : kFree)	// ... but the corridors and recesses
+	for (const Box& b : freeBoxes())  // ... but the corridors and recesses
 	{
 		const int i0 = std::max(0, g.x2idx(b.x0)),
 				  i1 = std::min<int>(g.getSizeX() - 1, g.x2idx(b.x1));

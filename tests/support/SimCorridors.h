@@ -7,7 +7,8 @@
  * Layout (metres, map frame): outer walls x = 0..64, y = 0..14; inner block
  * x = 2..62, y = 2..12; the path's centre line is the rectangle x = 1..63,
  * y = 1..13 with rounded corners (radius 1 m), counter-clockwise, starting at
- * (4, 1) heading +x. Recesses (0.3 m deep) sit at a handful of places. */
+ * (4, 1) heading +x. Door recesses (1 x 0.3 m) every 8 m or so, alternating
+ * between the walls, are the only features. */
 #pragma once
 
 #include "SimWorld.h"
@@ -39,12 +40,12 @@ struct CorridorRunOptions
 	double odoHeadingBias = mrpt::DEG2RAD(0.5);	 ///< odometry heading error [rad/m]
 	ScanSimOptions scans = defaultScans();
 
-	/** 361 beams over 270 deg, 20 m max range, 1.5 cm noise, seed 3. */
+	/** 1081 beams over 270 deg, 30 m max range, 1.5 cm noise, seed 3. */
 	static ScanSimOptions defaultScans()
 	{
 		ScanSimOptions s;
-		s.beams = 361;
-		s.maxRange = 20.0;
+		s.beams = 1081;
+		s.maxRange = 30.0;
 		s.rangeNoiseStd = 0.015;
 		s.seed = 3;
 		return s;
