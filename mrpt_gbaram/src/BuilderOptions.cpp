@@ -44,10 +44,29 @@ void TBuilderOptions::loadFromConfigFile(
 	validate();
 }
 
+std::string TBuilderOptions::degeneracyPriorName() const
+{
+	switch (degeneracy_prior)
+	{
+		case DegeneracyPrior::Never: return "never";
+		case DegeneracyPrior::Always: return "always";
+		default: return "odometry";
+	}
+}
+
 void TBuilderOptions::loadTrackingKeys(const mrpt::config::CConfigFileBase& c, const std::string& s)
 {
 	degeneracy_ratio = options::readNumber(c, s, "degeneracy_ratio", degeneracy_ratio);
-	degeneracy_use_prior = c.read_bool(s, "degeneracy_use_prior", degeneracy_use_prior);
+	const std::string dp = c.read_string(s, "degeneracy_prior", degeneracyPriorName());
+	if (dp == "never")
+		degeneracy_prior = DegeneracyPrior::Never;
+	else if (dp == "odometry")
+		degeneracy_prior = DegeneracyPrior::Odometry;
+	else if (dp == "always")
+		degeneracy_prior = DegeneracyPrior::Always;
+	else
+		throw std::invalid_argument(
+			"[" + s + "] degeneracy_prior: '" + dp + "' is not 'never', 'odometry' or 'always'");
 	odometry_gate_xy = options::readNumber(c, s, "odometry_gate_xy", odometry_gate_xy);
 	odometry_gate_phi = mrpt::DEG2RAD(
 		options::readNumber(c, s, "odometry_gate_phi_deg", mrpt::RAD2DEG(odometry_gate_phi)));
@@ -64,8 +83,8 @@ void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const s
 		s, "degeneracy_ratio", degeneracy_ratio, np, vp,
 		"Degenerate scan: fitness curvature ratio below this (0: never)");
 	c.write(
-		s, "degeneracy_use_prior", degeneracy_use_prior, np, vp,
-		"... then along its flat direction keep the prediction");
+		s, "degeneracy_prior", degeneracyPriorName(), np, vp,
+		"... then along it keep the prediction: never | odometry | always");
 	c.write(
 		s, "odometry_gate_xy", odometry_gate_xy, np, vp,
 		"Odometry weighs less after disagreeing with matches by more [m]");

@@ -198,7 +198,10 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	const Degeneracy d = measureDegeneracy(
 		mapper_, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
 	if (d.degenerate) degenerate_++;
-	if (d.degenerate && b.degeneracy_use_prior) m.pose = keepConstrained(m.pose, predicted, d);
+	using DP = TBuilderOptions::DegeneracyPrior;
+	if (d.degenerate &&
+		(b.degeneracy_prior == DP::Always || (useOdo && b.degeneracy_prior == DP::Odometry)))
+		m.pose = keepConstrained(m.pose, predicted, d);
 	if (useOdo) gate_.observe(m.pose, predicted, d);
 	offset_.add(t, m.pose.phi, odometry);
 	pose_ = m.pose;

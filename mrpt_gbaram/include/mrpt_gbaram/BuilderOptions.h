@@ -52,10 +52,19 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	unsigned memory_limit_mb = 2048;
 	/** Degenerate geometry (Degeneracy.h): a scan whose fitness curvature
 	 * ratio (smaller / larger eigenvalue, translation) is below this is
-	 * degenerate (0: never); along its flat direction the pose is the
-	 * prediction's when degeneracy_use_prior. */
+	 * degenerate (0: never). Along its flat direction the pose is the
+	 * prediction's: when the prediction comes from odometry (Odometry, the
+	 * default), from either prior (Always), or never (Never: only counted).
+	 * Always is not the default: the constant-velocity prediction made
+	 * Intel and ACES worse (seed 1: 2.05 -> 2.35 m, 0.18 -> 0.56 m). */
+	enum class DegeneracyPrior
+	{
+		Never,
+		Odometry,
+		Always
+	};
 	double degeneracy_ratio = 0.05;
-	bool degeneracy_use_prior = true;
+	DegeneracyPrior degeneracy_prior = DegeneracyPrior::Odometry;
 	/** Odometry gate (OdometryGate.h): the disagreement per scan between
 	 * match and odometry prediction beyond which the odometry prior weighs
 	 * less [m], [rad]; and increments faster than odometry_jump_factor x
@@ -69,6 +78,8 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
+	/** degeneracy_prior as written in the INI file. */
+	std::string degeneracyPriorName() const;
 
    private:
 	void loadTrackingKeys(const mrpt::config::CConfigFileBase& c, const std::string& s);
