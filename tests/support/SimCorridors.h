@@ -31,7 +31,7 @@ struct CorridorRunOptions
 	/** Odometry jumps by (jumpXY, 0, jumpPhi) in the robot frame once, after
 	 * jumpAtS metres. */
 	double jumpAtS = 40.0;
-	double jumpXY = 0.5;
+	double jumpXY = 1.0;
 	double jumpPhi = mrpt::DEG2RAD(4.0);
 	/** Odometry reads the robot's pose of timeOffset seconds earlier
 	 * (rounded to whole scan periods). */

@@ -69,9 +69,9 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	 * match and odometry prediction beyond which the odometry prior weighs
 	 * less [m], [rad]; and increments faster than odometry_jump_factor x
 	 * cv_max_speed (or cv_max_turn_rate) are refused as jumps. */
-	double odometry_gate_xy = 0.05;
+	double odometry_gate_xy = 0.15;
 	double odometry_gate_phi = mrpt::DEG2RAD(2.0);
-	double odometry_jump_factor = 2.0;
+	double odometry_jump_factor = 4.0;
 	/** The odometry-scan time offset is searched within +-this [s]. */
 	double odometry_max_time_offset = 1.0;
 
