@@ -44,8 +44,7 @@ void CMetricMapBuilderGBARAM::loadMap(
 			kf.pose = mrpt::poses::CPose2D(pdf->getMeanVal()).asTPose();
 			kf.beams = makeScanBeams(*scan, static_cast<float>(params_.grid.min_range));
 			kf.scan = scan;
-			kfs_.push_back(std::move(kf));
-			loop_.addKeyframe(kfs_, rng_, /*search=*/false);
+			graph_.addKeyframe(std::move(kf), rng_, /*search=*/false);
 			break;	// one scan per keyframe
 		}
 	}
