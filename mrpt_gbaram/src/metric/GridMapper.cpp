@@ -39,6 +39,7 @@ void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	field_min_value = options::readNumber(c, s, "field_min_value", field_min_value);
 	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
 	field_rebuild_every = options::readWhole(c, s, "field_rebuild_every", field_rebuild_every);
+	field_erase_below = options::readNumber(c, s, "field_erase_below", field_erase_below);
 	max_insert_range = options::readNumber(c, s, "max_insert_range", max_insert_range);
 	occupancy_certainty = options::readNumber(c, s, "occupancy_certainty", occupancy_certainty);
 	min_range = options::readNumber(c, s, "min_range", min_range);
@@ -67,6 +68,9 @@ void TGridOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 	c.write(
 		s, "field_rebuild_every", field_rebuild_every, np, vp,
 		"Rebuild the match field from the grid every N insertions (0: never)");
+	c.write(
+		s, "field_erase_below", field_erase_below, np, vp,
+		"Paper value below which a seen-through cell leaves the field (-1: never)");
 	c.write(
 		s, "max_insert_range", max_insert_range, np, vp,
 		"bayes: beams inserted up to this range [m]");
@@ -98,6 +102,10 @@ void TGridOptions::validate() const
 	if (!(field_min_value > 0 && field_min_value <= 1))
 		throw std::invalid_argument("[GRID] field_min_value: must be in (0, 1]");
 	requireIn(S, "field_rebuild_every", field_rebuild_every, 0, 1e6);
+	if (!(field_erase_below >= -1 && field_erase_below < field_min_value))
+		throw std::invalid_argument(mrpt::format(
+			"[GRID] field_erase_below: must be in [-1, field_min_value = %g), got %g",
+			field_min_value, field_erase_below));
 	if (!(max_insert_range > 0 && max_insert_range <= 1000))
 		throw std::invalid_argument("[GRID] max_insert_range: must be in (0, 1000] m");
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
@@ -148,6 +156,7 @@ GridMapper::GridMapper(const GridMapper& o)
 	  grid_(o.grid_),
 	  field_(std::make_unique<MatchField>(*o.field_)),
 	  inserted_(o.inserted_),
+	  field_erased_(o.field_erased_),
 	  memory_limit_(o.memory_limit_)
 {
 }
@@ -180,6 +189,7 @@ void GridMapper::clear()
 	field_ = std::make_unique<MatchField>(opts_.field_sigma);
 	field_->syncGeometry(*grid_);
 	inserted_ = 0;
+	field_erased_ = 0;
 }
 
 void GridMapper::setGrid(const mrpt::maps::COccupancyGridMap2D& g)
@@ -243,6 +253,7 @@ void GridMapper::insert(
 	else
 	{
 		field_->syncGeometry(*grid_);
+		if (opts_.field_erase_below > -1) eraseSeenThrough(beams, pose);
 		stampEndpoints(beams, pose);
 	}
 }
@@ -262,6 +273,35 @@ void GridMapper::stampEndpoints(const ScanBeams& b, const mrpt::math::TPose2D& p
 			continue;
 		if (const float v = lut.paper(grid_->getRow(cy)[cx]); v >= minV)
 			field_->stamp(cx, cy, opts_.field_weighted ? v : 1.0f);
+	}
+}
+
+void GridMapper::eraseSeenThrough(const ScanBeams& b, const mrpt::math::TPose2D& p)
+{
+	const auto& lut = RawCellTables::instance();
+	const auto& g = *grid_;
+	const double c = std::cos(p.phi), s = std::sin(p.phi);
+	const double res = g.getResolution();
+	const float below = static_cast<float>(opts_.field_erase_below);
+	const double xp = p.x + c * b.sensor_x - s * b.sensor_y;
+	const double yp = p.y + s * b.sensor_x + c * b.sensor_y;
+	// MRPT clears the cells up to the endpoint's; stop 1.5 cells short of it.
+	const double maxLen = opts_.grid_update == GridUpdateMode::Bayes ? opts_.max_insert_range : 1e9;
+	for (std::size_t i = 0; i < b.size(); i++)
+	{
+		const double dx = p.x + c * b.x[i] - s * b.y[i] - xp;
+		const double dy = p.y + s * b.x[i] + c * b.y[i] - yp;
+		const double len = std::hypot(dx, dy);
+		const int steps = static_cast<int>((std::min(len, maxLen) - 1.5 * res) / res);
+		if (steps <= 0) continue;
+		const double ux = dx / len * res, uy = dy / len * res;
+		for (int j = 0; j < steps; j++)
+		{
+			const int cx = g.x2idx(xp + j * ux), cy = g.y2idx(yp + j * uy);
+			if (!field_->stamped(cx, cy) || lut.paper(g.getRow(cy)[cx]) >= below) continue;
+			field_->unstamp(cx, cy);
+			field_erased_++;
+		}
 	}
 }
 

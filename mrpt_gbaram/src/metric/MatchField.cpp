@@ -23,6 +23,7 @@ void MatchField::buildKernel()
 {
 	kernel_.clear();
 	const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_ / res_)));
+	kernel_radius_ = r;
 	for (int dy = -r; dy <= r; dy++)
 		for (int dx = -r; dx <= r; dx++)
 		{
@@ -94,6 +95,39 @@ void MatchField::stamp(int cx, int cy, float weight)
 		float& v = data_[static_cast<std::size_t>(x + y * sx_)];
 		v = std::max(v, wf * k.v);
 	}
+}
+
+void MatchField::stampInto(int cx, int cy, float w, int x0, int x1, int y0, int y1)
+{
+	for (const auto& k : kernel_)
+	{
+		const int x = cx + k.dx, y = cy + k.dy;
+		if (x < x0 || y < y0 || x > x1 || y > y1) continue;
+		float& v = data_[static_cast<std::size_t>(x + y * sx_)];
+		v = std::max(v, w * k.v);
+	}
+}
+
+bool MatchField::unstamp(int cx, int cy)
+{
+	if (!stamped(cx, cy)) return false;
+	stamped_[static_cast<std::size_t>(cx + cy * sx_)] = 0;
+	stamped_count_--;
+	if (kernel_.empty()) buildKernel();
+	// Every cell within the kernel's reach of (cx, cy) is cleared and
+	// re-stamped by the stamps that reach it: those within twice the reach.
+	const int r = kernel_radius_;
+	const int x0 = std::max(0, cx - r), x1 = std::min(sx_ - 1, cx + r);
+	const int y0 = std::max(0, cy - r), y1 = std::min(sy_ - 1, cy + r);
+	for (int y = y0; y <= y1; y++)
+		std::fill(data_.begin() + x0 + y * sx_, data_.begin() + x1 + 1 + y * sx_, 0.0f);
+	const int qx0 = std::max(0, cx - 2 * r), qx1 = std::min(sx_ - 1, cx + 2 * r);
+	const int qy0 = std::max(0, cy - 2 * r), qy1 = std::min(sy_ - 1, cy + 2 * r);
+	for (int qy = qy0; qy <= qy1; qy++)
+		for (int qx = qx0; qx <= qx1; qx++)
+			if (const uint8_t w = stamped_[static_cast<std::size_t>(qx + qy * sx_)])
+				stampInto(qx, qy, w / 255.0f, x0, x1, y0, y1);
+	return true;
 }
 
 void MatchField::rebuildFrom(const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value)

@@ -7,8 +7,10 @@
  * likelihood field), so a candidate a few cells off still scores, and the
  * landscape has a basin the GA and the local refinement can descend.
  * It is updated incrementally: each cell that becomes occupied stamps its
- * kernel once (max-combined). The field has the grid's own geometry and is
- * re-laid out when the grid grows. */
+ * kernel once (max-combined), and a stamped cell the grid has since seen
+ * through (a person who walked on) is un-stamped: the field around it is
+ * recomputed from the stamps that remain. The field has the grid's own
+ * geometry and is re-laid out when the grid grows. */
 #pragma once
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
@@ -36,6 +38,18 @@ class MatchField
 	 * re-stamped only when its weight has grown, so walls seen many times
 	 * outweigh a ghost seen once. */
 	void stamp(int cx, int cy, float weight = 1.0f);
+
+	/** Removes the stamp of cell (cx, cy), if any, and recomputes the field
+	 * within the kernel's reach from the stamps that remain, so that it is
+	 * exactly what stamping those alone gives. Returns whether a stamp was
+	 * removed. Costs about (stamps nearby) x (kernel size). */
+	bool unstamp(int cx, int cy);
+	/** Whether cell (cx, cy) is stamped (false outside). */
+	bool stamped(int cx, int cy) const
+	{
+		if (cx < 0 || cy < 0 || cx >= sx_ || cy >= sy_) return false;
+		return stamped_[static_cast<std::size_t>(cx + cy * sx_)] != 0;
+	}
 
 	/** Clears and re-stamps every cell of `grid` whose paper value is at
 	 * least `min_paper_value` (e.g. 0.5: partially occupied or occupied). */
@@ -65,6 +79,9 @@ class MatchField
 		float v;
 	};
 	void buildKernel();
+	/** Max-combines the kernel of a stamp of weight w at (cx, cy) into the
+	 * cells of the box [x0, x1] x [y0, y1] only. */
+	void stampInto(int cx, int cy, float w, int x0, int x1, int y0, int y1);
 
 	double sigma_;
 	double x0_ = 0, y0_ = 0, res_ = 0;
@@ -72,6 +89,7 @@ class MatchField
 	std::vector<float> data_;
 	std::vector<uint8_t> stamped_;	//!< weight last stamped, x 255
 	std::vector<KernelCell> kernel_;
+	int kernel_radius_ = 0;	 //!< cells
 	std::size_t stamped_count_ = 0;
 };
 

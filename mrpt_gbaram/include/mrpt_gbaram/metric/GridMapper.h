@@ -53,6 +53,11 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	 * cells the grid has since cleared (people, smeared walls) stop
 	 * attracting scans. 0: never (stamps are permanent). */
 	unsigned field_rebuild_every = 0;
+	/** A stamped cell whose paper value falls below this (the grid has seen
+	 * through it more often than it was hit: a person who walked on) is
+	 * erased from the match field at once, so moving objects leave no trail
+	 * the matcher follows. In [-1, field_min_value); -1: never erase. */
+	double field_erase_below = 0.0;
 	/** Bayes mode: MRPT's maxDistanceInsertion [m] and
 	 * maxOccupancyUpdateCertainty. */
 	double max_insert_range = 50.0;
@@ -124,15 +129,19 @@ class GridMapper
 	mrpt::maps::COccupancyGridMap2D::Ptr gridPtr() const { return grid_; }
 	const MatchField& field() const { return *field_; }
 	std::size_t insertedScans() const { return inserted_; }
+	/** Cells erased from the match field so far (field_erase_below). */
+	std::size_t fieldErased() const { return field_erased_; }
 
    private:
 	void stampEndpoints(const ScanBeams& beams, const mrpt::math::TPose2D& p);
+	void eraseSeenThrough(const ScanBeams& beams, const mrpt::math::TPose2D& p);
 	void checkGrowth(const ScanBeams& beams, const mrpt::math::TPose2D& p) const;
 
 	TGridOptions opts_;
 	mrpt::maps::COccupancyGridMap2D::Ptr grid_;
 	std::unique_ptr<MatchField> field_;
 	std::size_t inserted_ = 0;
+	std::size_t field_erased_ = 0;
 	double memory_limit_ = 0;
 };
 
