@@ -115,7 +115,8 @@ TEST(MatchFieldUnstamp, AtTheGridBorder)
 // 3 m behind it is seen through where it stood.
 TEST(FieldErase, SeenThroughCellLeavesTheField)
 {
-	TGridOptions o;	 // Bayes, field, field_erase_below = 0
+	TGridOptions o;	 // Bayes, field
+	o.field_erase_below = 0;
 	GridMapper m(o);
 	insertTimes(m, fanScan(1.5f, 3.0f), 5);
 	ASSERT_GT(fieldAt(m, 1.5, 0.0), 0.9f) << "the object stamped the field";
@@ -134,7 +135,7 @@ TEST(FieldErase, SeenThroughCellLeavesTheField)
 TEST(FieldErase, OffKeepsTheTrail)
 {
 	TGridOptions o;
-	o.field_erase_below = -1;  // never erase: the stamps are permanent
+	ASSERT_EQ(o.field_erase_below, -1.0);  // the default: never erase, stamps are permanent
 	GridMapper m(o);
 	insertTimes(m, fanScan(1.5f, 3.0f), 5);
 	insertTimes(m, fanScan(3.0f, 3.0f), 8);
@@ -145,7 +146,9 @@ TEST(FieldErase, OffKeepsTheTrail)
 TEST(FieldErase, OneLookThroughIsNotEnough)
 {
 	// Hit 5 times, seen through once: still more hit than free.
-	GridMapper m{TGridOptions()};
+	TGridOptions o;
+	o.field_erase_below = 0;
+	GridMapper m(o);
 	insertTimes(m, fanScan(1.5f, 3.0f), 5);
 	insertTimes(m, fanScan(3.0f, 3.0f), 1);
 	EXPECT_GT(fieldAt(m, 1.5, 0.0), 0.9f);

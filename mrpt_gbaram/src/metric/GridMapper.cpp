@@ -285,14 +285,17 @@ void GridMapper::eraseSeenThrough(const ScanBeams& b, const mrpt::math::TPose2D&
 	const float below = static_cast<float>(opts_.field_erase_below);
 	const double xp = p.x + c * b.sensor_x - s * b.sensor_y;
 	const double yp = p.y + s * b.sensor_x + c * b.sensor_y;
-	// MRPT clears the cells up to the endpoint's; stop 1.5 cells short of it.
+	// MRPT clears the cells up to the endpoint's. Stop field_sigma (at least
+	// 1.5 cells) short of it: a wall cell that a beam crosses near its end
+	// (noise, grazing angles, a small pose error) is not a moving object.
+	const double shortBy = std::max(1.5 * res, opts_.field_sigma);
 	const double maxLen = opts_.grid_update == GridUpdateMode::Bayes ? opts_.max_insert_range : 1e9;
 	for (std::size_t i = 0; i < b.size(); i++)
 	{
 		const double dx = p.x + c * b.x[i] - s * b.y[i] - xp;
 		const double dy = p.y + s * b.x[i] + c * b.y[i] - yp;
 		const double len = std::hypot(dx, dy);
-		const int steps = static_cast<int>((std::min(len, maxLen) - 1.5 * res) / res);
+		const int steps = static_cast<int>((std::min(len, maxLen) - shortBy) / res);
 		if (steps <= 0) continue;
 		const double ux = dx / len * res, uy = dy / len * res;
 		for (int j = 0; j < steps; j++)

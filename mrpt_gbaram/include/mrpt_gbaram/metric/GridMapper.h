@@ -56,8 +56,11 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	/** A stamped cell whose paper value falls below this (the grid has seen
 	 * through it more often than it was hit: a person who walked on) is
 	 * erased from the match field at once, so moving objects leave no trail
-	 * the matcher follows. In [-1, field_min_value); -1: never erase. */
-	double field_erase_below = 0.0;
+	 * the matcher follows. In [-1, field_min_value); -1 (the default):
+	 * never erase. 0 erases a cell once it has been seen through about as
+	 * often as it was hit (issue #10); it is not the default because it
+	 * made some seeds of the public logs worse. */
+	double field_erase_below = -1.0;
 	/** Bayes mode: MRPT's maxDistanceInsertion [m] and
 	 * maxOccupancyUpdateCertainty. */
 	double max_insert_range = 50.0;
