@@ -7,6 +7,7 @@
 #   export gbaram-export (map exports for ROS, evo, SceneViewer3D)
 #   bench gbaram-bench's suite mode (ICP-SLAM peer, reports, plots)
 #   live  gbaram-slam-live (sensor thread, recorder, checkpoints, viewer)
+#   view  gbaram-view (replay and explore windows on nanogui, screenshots)
 set(GBARAM_APPS_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Command lines on CLI11, JSON files on nlohmann-json (both header-only).
 find_package(CLI11 CONFIG REQUIRED)
@@ -132,3 +133,21 @@ gbaram_app_library(gbaram_live DEPS gbaram_run mrpt::hwdrivers mrpt::gui Threads
 add_executable(gbaram-slam-live gbaram-slam-live/main.cpp)
 target_link_libraries(gbaram-slam-live PRIVATE gbaram_live gbaram_warnings)
 install(TARGETS gbaram-slam-live RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- gbaram-view: replay a log scan by scan, explore a saved map ----
+# MRPT's CDisplayWindowGUI (nanogui, built into Debian's libmrpt-gui) and
+# offscreen rendering with CFBORender (EGL).
+gbaram_app_library(gbaram_view DEPS gbaram_run mrpt::gui mrpt::opengl SOURCES
+  src/view/ViewFrame.cpp
+  src/view/ViewCamera.cpp
+  src/view/ViewScene.cpp
+  src/view/ReplaySession.cpp
+  src/view/ExploreSession.cpp
+  src/view/DisplayCheck.cpp
+  src/view/ViewWindow.cpp
+  src/view/ViewApp.cpp
+)
+
+add_executable(gbaram-view gbaram-view/main.cpp)
+target_link_libraries(gbaram-view PRIVATE gbaram_view gbaram_warnings)
+install(TARGETS gbaram-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -98,3 +98,14 @@ if(GBARAM_SHA256SUM)
     COMMAND ${GBARAM_SHA256SUM} --check --strict SHA256SUMS
     WORKING_DIRECTORY ${GBARAM_DATA_DIR})
 endif()
+
+# gbaram-view (issue #15): the replay, explore mode and the no-display exit
+# without a window; the screenshot under Xvfb (skipped without xvfb-run).
+find_package(mrpt-gui REQUIRED)
+add_library(gbaram_view_test_support INTERFACE)
+target_link_libraries(gbaram_view_test_support INTERFACE gbaram_test_support gbaram_view)
+foreach(t apps/view/test_view_app.cpp apps/view/test_view_screenshot.cpp)
+  gbaram_add_test(${t} gbaram_view_test_support 300)
+endforeach()
+add_dependencies(test_view_app gbaram-view)
+add_dependencies(test_view_screenshot gbaram-view gbaram-slam)

@@ -14,7 +14,10 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   mrpt-common \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
   libcli11-dev nlohmann-json3-dev \
-  mrpt-apps python3-networkx graphviz > /dev/null
+  mrpt-apps python3-networkx graphviz \
+  xvfb xauth libgl1-mesa-dri libegl-mesa0 > /dev/null
+# xvfb, xauth (xvfb-run) and Mesa's software OpenGL / EGL: the gbaram-view
+# tests open its window on a virtual X server and render offscreen.
 # mrpt-apps (rawlog-edit, observations2map, ros-map-yaml2mrpt) and
 # python3-networkx, graphviz (neato): the tests open the outputs with the tools the README names.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -240,6 +240,7 @@ SSGAResult SSGA::run(
 	res.best = st.pop[st.best];
 	// The uncertainty CSSGAMatcher reports.
 	res.cov = betterHalfCovariance(st.pop, o);
+	res.population = std::move(st.pop);
 	return res;
 }
 

@@ -179,6 +179,7 @@ MatchResult ScanMatcher::match(
 {
 	MatchResult r;
 	r.pose = predicted;
+	r.predicted = predicted;
 	r.cov.setDiagonal(1.0);
 	if (beams.empty()) return r;
 
@@ -214,6 +215,9 @@ MatchResult ScanMatcher::match(
 	}
 	r.pose = applyGene(predicted, ga.best.g);
 	r.cov = ga.cov;
+	r.population.reserve(ga.population.size());
+	for (const auto& ind : ga.population)
+		r.population.push_back({applyGene(predicted, ind.g), ind.fitness});
 
 	if (opts_.refine && map.options().fitness == FitnessMode::Field)
 	{

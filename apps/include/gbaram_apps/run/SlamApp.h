@@ -45,6 +45,13 @@ class SlamApp : public AppBase
 	const std::string& outDir() const { return out_dir_; }
 	const std::vector<std::string>& writtenFiles() const { return written_; }
 	const SlamAppArgs& args() const { return args_; }
+	/** What configure() chose, for a caller that feeds the scans itself
+	 * (gbaram-view): the log, [MappingApplication] rawlog_offset, the scan
+	 * limit (0: none) and the builder. */
+	const std::string& dataset() const { return dataset_; }
+	std::size_t rawlogOffset() const { return rawlog_offset_; }
+	std::size_t maxScans() const { return max_scans_; }
+	mrpt_gbaram::CMetricMapBuilderGBARAM& mutableBuilder() { return *builder_; }
 
    private:
 	/** The per-scan times and the data's first and last time stamp. */

@@ -17,6 +17,7 @@
 #include <array>
 #include <functional>
 #include <random>
+#include <vector>
 
 namespace mrpt_gbaram
 {
@@ -71,6 +72,8 @@ struct SSGAResult
 	unsigned evaluations = 0;
 	unsigned generations = 0;
 	bool converged = false;	 //!< stopped by the stall rule, not the budget
+	/** The final population (genes and fitness), for viewers. */
+	std::vector<SSGAIndividual> population;
 };
 
 /** Fitness of a gene (a correction to the predicted pose). */

@@ -11,6 +11,7 @@
 #include <mrpt_gbaram/metric/ScanBeams.h>
 
 #include <random>
+#include <vector>
 
 namespace mrpt_gbaram
 {
@@ -57,6 +58,13 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	void validate() const;
 };
 
+/** A candidate pose of the SSGA's final population. */
+struct MatchCandidate
+{
+	mrpt::math::TPose2D pose;  //!< absolute (the gene applied to the prediction)
+	double fitness = 0;	 //!< as the SSGA scored it (GA beams, prior cost included)
+};
+
 struct MatchResult
 {
 	mrpt::math::TPose2D pose;
@@ -67,6 +75,11 @@ struct MatchResult
 	unsigned generations = 0;
 	bool recovered = false;	 //!< the wide search ran
 	bool refined = false;  //!< Gauss-Newton moved the pose
+	/** Where the search started: the motion prior's prediction. */
+	mrpt::math::TPose2D predicted;
+	/** The final population of the SSGA run that won (the wide search's
+	 * when it won), read-only information for viewers. */
+	std::vector<MatchCandidate> population;
 };
 
 class ScanMatcher

@@ -1,0 +1,32 @@
+#include <gbaram_apps/view/DisplayCheck.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace gbaram_apps
+{
+bool displayAvailable(std::string& whyNot)
+{
+	const char* x = std::getenv("DISPLAY");
+	if (!x || !*x)
+	{
+		whyNot = "DISPLAY is not set";
+		return false;
+	}
+	const std::string d(x);
+	if (d[0] == ':')
+	{
+		// A local display: without its socket, GLFW would fail only after
+		// trying to connect.
+		const std::string n = d.substr(
+			1, d.find('.') == std::string::npos ? std::string::npos : d.find('.') - 1);
+		if (n.empty() || !std::filesystem::exists("/tmp/.X11-unix/X" + n))
+		{
+			whyNot = "no X server for DISPLAY=" + d;
+			return false;
+		}
+	}
+	return true;
+}
+
+}  // namespace gbaram_apps
