@@ -4,7 +4,7 @@
 #include <mrpt/opengl/CFBORender.h>
 #include <mrpt/opengl/CPointCloud.h>
 #include <mrpt/opengl/CPointCloudColoured.h>
-#include <mrpt/opengl/CSetOfLines.h>
+#include <mrpt/opengl/CSetOfTriangles.h>
 #include <mrpt/opengl/CText.h>
 #include <mrpt/opengl/CTexturedPlane.h>
 
@@ -14,8 +14,6 @@
 
 namespace gbaram_apps
 {
-using mrpt::opengl::CSetOfLines;
-
 mrpt::img::CImage gridTexture(const mrpt::maps::COccupancyGridMap2D& grid)
 {
 	const unsigned w = grid.getSizeX(), h = grid.getSizeY();
@@ -35,36 +33,77 @@ mrpt::img::CImage gridTexture(const mrpt::maps::COccupancyGridMap2D& grid)
 
 namespace
 {
-CSetOfLines::Ptr lines(const mrpt::img::TColor& c, float width, double z)
+using Segments = std::vector<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>>;
+
+/** How the layers are stacked and sized for one camera (see fill()). */
+struct Stack
 {
-	auto l = CSetOfLines::Create();
-	l->setColor_u8(c);
-	l->setLineWidth(width);
-	l->setLocation(0, 0, z);
-	return l;
+	double dz;	//!< height step between layers [m]
+	double mpp;	 //!< metres per pixel
+};
+
+/** Segments as flat bands `px` pixels wide (OpenGL core profiles draw
+ * lines one pixel wide whatever the width asked for). */
+mrpt::opengl::CSetOfTriangles::Ptr bands(
+	const Segments& segs, const mrpt::img::TColor& c, double px, double z, const Stack& st)
+{
+	auto t = mrpt::opengl::CSetOfTriangles::Create();
+	t->enableLight(false);
+	const double hw = 0.5 * px * st.mpp;
+	auto vertex = [&](double x, double y) {
+		return mrpt::math::TPoint3Df(static_cast<float>(x), static_cast<float>(y), 0.0f);
+	};
+	for (const auto& [a, b] : segs)
+	{
+		const double len = std::hypot(b.x - a.x, b.y - a.y);
+		// A zero-length segment becomes a square dot.
+		const double ux = len > 0 ? (b.x - a.x) / len : 1.0, uy = len > 0 ? (b.y - a.y) / len : 0.0;
+		const double nx = -uy * hw, ny = ux * hw, ex = ux * hw, ey = uy * hw;
+		const auto p1 = vertex(a.x - ex + nx, a.y - ey + ny),
+				   p2 = vertex(b.x + ex + nx, b.y + ey + ny);
+		const auto p3 = vertex(b.x + ex - nx, b.y + ey - ny),
+				   p4 = vertex(a.x - ex - nx, a.y - ey - ny);
+		for (auto tri : {mrpt::opengl::TTriangle(p1, p2, p3), mrpt::opengl::TTriangle(p1, p3, p4)})
+		{
+			for (auto& v : tri.vertices)
+			{
+				v.xyzrgba.r = c.R;
+				v.xyzrgba.g = c.G;
+				v.xyzrgba.b = c.B;
+				v.xyzrgba.a = 255;
+			}
+			t->insertTriangle(tri);
+		}
+	}
+	t->setColor_u8(c);
+	t->setLocation(0, 0, z);
+	return t;
 }
 
-void addPath(mrpt::opengl::COpenGLScene& s, const mrpt_gbaram::Trajectory& path, double dz)
+void addPath(mrpt::opengl::COpenGLScene& s, const mrpt_gbaram::Trajectory& path, const Stack& st)
 {
 	if (path.size() < 2) return;
-	auto l = lines(ViewColours::path, 2.5f, 1 * dz);
+	Segments segs;
 	for (std::size_t i = 1; i < path.size(); i++)
-		l->appendLine(path[i - 1].pose.x, path[i - 1].pose.y, 0, path[i].pose.x, path[i].pose.y, 0);
-	s.insert(l);
+		segs.push_back(
+			{{path[i - 1].pose.x, path[i - 1].pose.y}, {path[i].pose.x, path[i].pose.y}});
+	s.insert(bands(segs, ViewColours::path, 3.0, 1 * st.dz, st));
 }
 
-void addScan(mrpt::opengl::COpenGLScene& s, const std::vector<mrpt::math::TPoint2D>& pts, double dz)
+void addScan(
+	mrpt::opengl::COpenGLScene& s, const std::vector<mrpt::math::TPoint2D>& pts, const Stack& st)
 {
 	auto pc = mrpt::opengl::CPointCloud::Create();
 	pc->setColor_u8(ViewColours::scan);
 	pc->setPointSize(3.0f);
-	pc->setLocation(0, 0, 3 * dz);
+	pc->setLocation(0, 0, 3 * st.dz);
 	for (const auto& p : pts) pc->insertPoint(p.x, p.y, 0);
 	s.insert(pc);
 }
 
 void addPopulation(
-	mrpt::opengl::COpenGLScene& s, const std::vector<mrpt_gbaram::MatchCandidate>& pop, double dz)
+	mrpt::opengl::COpenGLScene& s, const std::vector<mrpt_gbaram::MatchCandidate>& pop,
+	const Stack& st)
 {
 	if (pop.empty()) return;
 	double lo = pop[0].fitness, hi = pop[0].fitness;
@@ -75,7 +114,7 @@ void addPopulation(
 	}
 	auto pc = mrpt::opengl::CPointCloudColoured::Create();
 	pc->setPointSize(5.0f);
-	pc->setLocation(0, 0, 4 * dz);
+	pc->setLocation(0, 0, 4 * st.dz);
 	for (const auto& c : pop)
 	{
 		// Blue: the worst of the population, red: the best.
@@ -88,71 +127,66 @@ void addPopulation(
 }
 
 /** A cross at the prediction, an arrow at the estimate. */
-void addPoses(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, double dz)
+void addPoses(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
-	const double r = 0.3;
+	const double r = 8 * st.mpp;  // 8 pixels
 	if (f.predicted)
 	{
-		auto l = lines(ViewColours::prediction, 2.0f, 5 * dz);
 		const auto& p = *f.predicted;
-		l->appendLine(p.x - r, p.y - r, 0, p.x + r, p.y + r, 0);
-		l->appendLine(p.x - r, p.y + r, 0, p.x + r, p.y - r, 0);
-		s.insert(l);
+		const Segments cross = {
+			{{p.x - r, p.y - r}, {p.x + r, p.y + r}}, {{p.x - r, p.y + r}, {p.x + r, p.y - r}}};
+		s.insert(bands(cross, ViewColours::prediction, 2.0, 5 * st.dz, st));
 	}
 	if (f.pose)
 	{
-		auto l = lines(ViewColours::pose, 3.0f, 5 * dz);
 		const auto& p = *f.pose;
-		const double c = std::cos(p.phi), sn = std::sin(p.phi);
-		const double tipX = p.x + 2 * r * c, tipY = p.y + 2 * r * sn;
-		l->appendLine(p.x, p.y, 0, tipX, tipY, 0);
-		l->appendLine(
-			tipX, tipY, 0, tipX - r * std::cos(p.phi - 0.5), tipY - r * std::sin(p.phi - 0.5), 0);
-		l->appendLine(
-			tipX, tipY, 0, tipX - r * std::cos(p.phi + 0.5), tipY - r * std::sin(p.phi + 0.5), 0);
-		s.insert(l);
+		const mrpt::math::TPoint2D tip(
+			p.x + 2 * r * std::cos(p.phi), p.y + 2 * r * std::sin(p.phi));
+		const Segments arrow = {
+			{{p.x, p.y}, tip},
+			{tip, {tip.x - r * std::cos(p.phi - 0.5), tip.y - r * std::sin(p.phi - 0.5)}},
+			{tip, {tip.x - r * std::cos(p.phi + 0.5), tip.y - r * std::sin(p.phi + 0.5)}}};
+		s.insert(bands(arrow, ViewColours::pose, 3.0, 5 * st.dz, st));
 	}
 }
 
-void addLinks(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, double dz)
+void addLinks(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
 	const auto& t = f.topology;
-	if (t.numEdges() == 0) return;
-	auto l = lines(ViewColours::links, 2.0f, 2 * dz);
+	Segments segs;
 	for (const auto& e : t.edges())
 	{
 		const auto &a = t.place(e.source), &b = t.place(e.target);
-		l->appendLine(a.x, a.y, 0, b.x, b.y, 0);
+		segs.push_back({{a.x, a.y}, {b.x, b.y}});
 	}
-	s.insert(l);
+	if (!segs.empty()) s.insert(bands(segs, ViewColours::links, 2.0, 2 * st.dz, st));
 }
 
-void addRoute(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, double dz)
+void addRoute(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
-	if (f.route.size() < 2) return;
-	auto l = lines(ViewColours::route, 6.0f, 2.5 * dz);
+	Segments segs;
 	for (std::size_t i = 1; i < f.route.size(); i++)
 	{
 		const auto &a = f.topology.place(f.route[i - 1]), &b = f.topology.place(f.route[i]);
-		l->appendLine(a.x, a.y, 0, b.x, b.y, 0);
+		segs.push_back({{a.x, a.y}, {b.x, b.y}});
 	}
-	s.insert(l);
+	if (!segs.empty()) s.insert(bands(segs, ViewColours::route, 7.0, 2.5 * st.dz, st));
 }
 
-void addPlaces(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, double dz)
+void addPlaces(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
 	const auto& t = f.topology;
 	for (std::size_t i = 0; i < t.numPlaces(); i++)
 	{
 		const auto& p = t.place(i);
 		const bool sel = std::find(f.selected.begin(), f.selected.end(), i) != f.selected.end();
-		auto d = mrpt::opengl::CDisk::Create(sel ? 0.45f : 0.25f, 0.0f);
+		auto d = mrpt::opengl::CDisk::Create(static_cast<float>((sel ? 9 : 5) * st.mpp), 0.0f);
 		d->setColor_u8(sel ? mrpt::img::TColor(0, 170, 0) : ViewColours::places);
-		d->setLocation(p.x, p.y, 6 * dz);
+		d->setLocation(p.x, p.y, 6 * st.dz);
 		s.insert(d);
 		auto txt = mrpt::opengl::CText::Create(std::to_string(i));
 		txt->setColor_u8(mrpt::img::TColor(0, 0, 0));
-		txt->setLocation(p.x + 0.3, p.y + 0.3, 7 * dz);
+		txt->setLocation(p.x + 6 * st.mpp, p.y + 6 * st.mpp, 7 * st.dz);
 		s.insert(txt);
 	}
 }
@@ -174,7 +208,8 @@ mrpt::opengl::CSetOfObjects::Ptr ViewScene::gridObject(const ViewFrame& f)
 }
 
 void ViewScene::fill(
-	mrpt::opengl::COpenGLScene& scene, const ViewFrame& f, const ViewLayers& l, double zoom)
+	mrpt::opengl::COpenGLScene& scene, const ViewFrame& f, const ViewLayers& l, double zoom,
+	unsigned heightPx)
 {
 	scene.clear();
 	scene.getViewport()->setCustomBackgroundColor({0.85f, 0.85f, 0.88f, 1.0f});
@@ -182,20 +217,20 @@ void ViewScene::fill(
 	// camera, a layer hides the one below only when the heights differ by
 	// about 1 % of the zoom distance or more, so the heights follow it. The
 	// view from above does not see the heights.
-	const double dz = 0.002 * zoom;
+	const Stack st{0.002 * zoom, zoom / (2.0 * std::max(1u, heightPx))};
 	if (l.grid && f.grid)
 	{
 		auto g = gridObject(f);
 		g->setLocation(0, 0, -0.02 * zoom);
 		scene.insert(g);
 	}
-	if (l.path) addPath(scene, f.path, dz);
-	if (l.links) addLinks(scene, f, dz);
-	if (l.route) addRoute(scene, f, dz);
-	if (l.scan) addScan(scene, f.scan, dz);
-	if (l.population) addPopulation(scene, f.population, dz);
-	if (l.prediction) addPoses(scene, f, dz);
-	if (l.places) addPlaces(scene, f, dz);
+	if (l.path) addPath(scene, f.path, st);
+	if (l.links) addLinks(scene, f, st);
+	if (l.route) addRoute(scene, f, st);
+	if (l.scan) addScan(scene, f.scan, st);
+	if (l.population) addPopulation(scene, f.population, st);
+	if (l.prediction) addPoses(scene, f, st);
+	if (l.places) addPlaces(scene, f, st);
 }
 
 mrpt::img::CImage renderPicture(
@@ -203,7 +238,7 @@ mrpt::img::CImage renderPicture(
 {
 	mrpt::opengl::COpenGLScene scene;
 	ViewScene vs;
-	vs.fill(scene, f, l, cam.zoom);
+	vs.fill(scene, f, l, cam.zoom, height);
 	mrpt::img::CImage map;
 	try
 	{

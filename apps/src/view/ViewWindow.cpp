@@ -152,7 +152,7 @@ void ViewWindow::refresh(bool fit)
 	{
 		std::lock_guard<std::mutex> lock(background_scene_mtx);
 		filled_zoom_ = camera().getZoomDistance();
-		scene_.fill(*background_scene, frame_, o_.layers, filled_zoom_);
+		scene_.fill(*background_scene, frame_, o_.layers, filled_zoom_, height());
 	}
 	for (int i = 0; i < kPanelLines; i++)
 		lines_[i]->setCaption(

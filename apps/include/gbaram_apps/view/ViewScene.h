@@ -34,9 +34,11 @@ class ViewScene
 {
    public:
 	/** Replaces the content of `scene` with the frame's enabled layers,
-	 * stacked for a camera at this zoom distance (ViewCamera::zoom). */
+	 * stacked and sized (widths in pixels) for a camera at this zoom
+	 * distance (ViewCamera::zoom) on a view `heightPx` pixels tall. */
 	void fill(
-		mrpt::opengl::COpenGLScene& scene, const ViewFrame& f, const ViewLayers& l, double zoom);
+		mrpt::opengl::COpenGLScene& scene, const ViewFrame& f, const ViewLayers& l, double zoom,
+		unsigned heightPx);
 
    private:
 	mrpt::opengl::CSetOfObjects::Ptr gridObject(const ViewFrame& f);
