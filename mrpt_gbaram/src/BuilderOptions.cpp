@@ -67,6 +67,7 @@ void TBuilderOptions::loadTrackingKeys(const mrpt::config::CConfigFileBase& c, c
 	else
 		throw std::invalid_argument(
 			"[" + s + "] degeneracy_prior: '" + dp + "' is not 'never', 'odometry' or 'always'");
+	odometry_gate = c.read_bool(s, "odometry_gate", odometry_gate);
 	odometry_gate_xy = options::readNumber(c, s, "odometry_gate_xy", odometry_gate_xy);
 	odometry_gate_phi = mrpt::DEG2RAD(
 		options::readNumber(c, s, "odometry_gate_phi_deg", mrpt::RAD2DEG(odometry_gate_phi)));
@@ -85,6 +86,9 @@ void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "degeneracy_prior", degeneracyPriorName(), np, vp,
 		"... then along it keep the prediction: never | odometry | always");
+	c.write(
+		s, "odometry_gate", odometry_gate, np, vp,
+		"Weigh odometry by its agreement with the matches, refuse jumps");
 	c.write(
 		s, "odometry_gate_xy", odometry_gate_xy, np, vp,
 		"Odometry weighs less after disagreeing with matches by more [m]");

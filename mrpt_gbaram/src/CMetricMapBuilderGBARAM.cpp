@@ -187,11 +187,12 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 {
 	const auto& b = params_.builder;
 	// Odometry is a prior only while it is plausible (OdometryGate.h).
+	const bool gated = b.odometry_gate && prior_.usesOdometry(odometry);
 	const bool useOdo = prior_.usesOdometry(odometry) &&
-		gate_.accept(*odometry - *prior_.lastOdometry(), t - prior_.lastTime());
+		(!gated || gate_.accept(*odometry - *prior_.lastOdometry(), t - prior_.lastTime()));
 	const auto odo = useOdo ? odometry : std::nullopt;
 	const auto predicted = prior_.predict(t, odo);
-	const double trust = useOdo ? gate_.trust() : 1.0;
+	const double trust = useOdo && gated ? gate_.trust() : 1.0;
 	std::vector<mrpt::math::TPose2D> seeds;
 	// The zero-motion hypothesis: constant velocity overshoots when the
 	// robot stops or turns back. With odometry that disagreed lately, also
@@ -207,7 +208,7 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	if (d.degenerate &&
 		(b.degeneracy_prior == DP::Always || (useOdo && b.degeneracy_prior == DP::Odometry)))
 		m.pose = keepConstrained(m.pose, predicted, d);
-	if (useOdo) gate_.observe(m.pose, predicted, d);
+	if (useOdo && gated) gate_.observe(m.pose, predicted, d);
 	offset_.add(t, m.pose.phi, odometry);
 	pose_ = m.pose;
 	cov_ = m.cov;

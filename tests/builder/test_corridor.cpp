@@ -35,7 +35,17 @@ struct RunResult
 	std::optional<double> offset;
 };
 
-RunResult runCorridor(bool odometry, uint64_t seed, TGBARAMParams p = TGBARAMParams())
+/** The odometry gate and the degeneracy prior on: they are off by default
+ * (BuilderOptions.h says why), and this world is what they are for. */
+TGBARAMParams gatedParams()
+{
+	TGBARAMParams p;
+	p.builder.odometry_gate = true;
+	p.builder.degeneracy_prior = mrpt_gbaram::TBuilderOptions::DegeneracyPrior::Odometry;
+	return p;
+}
+
+RunResult runCorridor(bool odometry, uint64_t seed, TGBARAMParams p = gatedParams())
 {
 	const auto& r = corridorRun();
 	p.builder.seed = seed;

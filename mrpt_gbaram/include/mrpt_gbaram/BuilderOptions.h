@@ -55,8 +55,10 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	 * degenerate (0: never). Along its flat direction the pose is the
 	 * prediction's: when the prediction comes from odometry (Odometry, the
 	 * default), from either prior (Always), or never (Never: only counted).
-	 * Always is not the default: the constant-velocity prediction made
-	 * Intel and ACES worse (seed 1: 2.05 -> 2.35 m, 0.18 -> 0.56 m). */
+	 * Never is the default: Always made Intel and ACES worse without
+	 * odometry (seed 1: 2.05 -> 2.35 m, 0.18 -> 0.56 m), and Odometry, with
+	 * the gate below, made Intel with odometry worse (seed 1: 0.036 ->
+	 * 0.359 m; docs/ACCURACY.md). */
 	enum class DegeneracyPrior
 	{
 		Never,
@@ -64,7 +66,10 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 		Always
 	};
 	double degeneracy_ratio = 0.05;
-	DegeneracyPrior degeneracy_prior = DegeneracyPrior::Odometry;
+	DegeneracyPrior degeneracy_prior = DegeneracyPrior::Never;
+	/** Odometry gate on (OdometryGate.h). Off by default, for the same
+	 * Intel figure as above: off, odometry is the prior as before. */
+	bool odometry_gate = false;
 	/** Odometry gate (OdometryGate.h): the disagreement per scan between
 	 * match and odometry prediction beyond which the odometry prior weighs
 	 * less [m], [rad]; and increments faster than odometry_jump_factor x
