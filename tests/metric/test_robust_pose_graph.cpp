@@ -20,7 +20,7 @@ using mrpt_gbaram::detail::solveRobustPoseGraph;
 namespace
 {
 constexpr double kSigmaXY = 0.05, kSigmaPhi = mrpt::DEG2RAD(1.0);
-constexpr double kSwitchSigma = 1.0;  // the [LOOP_CLOSURE] default
+constexpr double kSwitchSigma = 0.1;  // the [LOOP_CLOSURE] default (0.05-0.3 pass)
 
 /** 4 sides of 20 steps of 0.5 m: a 10 m square, 80 keyframes, the last one
  * a step short of the first. */

@@ -89,11 +89,16 @@ bool finiteInputs(const std::vector<mrpt::math::TPose2D>& init, const std::vecto
 
 void addEdges(
 	ceres::Problem& problem, std::vector<double>& x, std::vector<double>& sw,
-	const std::vector<GraphEdge>& edges, double switch_sigma)
+	const std::vector<GraphEdge>& edges, const std::vector<bool>& skip, double switch_sigma)
 {
 	for (std::size_t i = 0; i < edges.size(); i++)
 	{
 		const auto& e = edges[i];
+		if (skip[i])
+		{
+			sw[i] = 0;
+			continue;
+		}
 		double* a = &x[3 * e.from];
 		double* b = &x[3 * e.to];
 		if (!e.loop)
@@ -114,16 +119,13 @@ void addEdges(
 		problem.SetParameterUpperBound(&sw[i], 0, 1.0);
 	}
 }
-}  // namespace
 
-PoseGraphSolution solveRobustPoseGraph(
+/** One solve from `init`; edges with skip[i] are left out (weight 0). */
+PoseGraphSolution solveOnce(
 	const std::vector<mrpt::math::TPose2D>& init, const std::vector<GraphEdge>& edges,
-	double switch_sigma, unsigned max_iterations)
+	const std::vector<bool>& skip, double switch_sigma, unsigned max_iterations)
 {
 	PoseGraphSolution out;
-	if (init.empty()) return out.ok = true, out;
-	if (!finiteInputs(init, edges))
-		return out.message = "non-finite or inconsistent pose graph input", out;
 	std::vector<double> x(3 * init.size());
 	for (std::size_t i = 0; i < init.size(); i++)
 	{
@@ -134,7 +136,7 @@ PoseGraphSolution solveRobustPoseGraph(
 	std::vector<double> sw(edges.size(), 1.0);
 	ceres::Problem problem;
 	for (std::size_t i = 0; i < init.size(); i++) problem.AddParameterBlock(&x[3 * i], 3);
-	addEdges(problem, x, sw, edges, switch_sigma);
+	addEdges(problem, x, sw, edges, skip, switch_sigma);
 	problem.SetParameterBlockConstant(&x[0]);
 
 	ceres::Solver::Options so;
@@ -156,6 +158,27 @@ PoseGraphSolution solveRobustPoseGraph(
 	out.weights = sw;
 	out.ok = true;
 	return out;
+}
+}  // namespace
+
+PoseGraphSolution solveRobustPoseGraph(
+	const std::vector<mrpt::math::TPose2D>& init, const std::vector<GraphEdge>& edges,
+	double switch_sigma, unsigned max_iterations)
+{
+	PoseGraphSolution out;
+	if (init.empty()) return out.ok = true, out;
+	if (!finiteInputs(init, edges))
+		return out.message = "non-finite or inconsistent pose graph input", out;
+	// First pass: every loop edge switchable. Second pass, from the start
+	// poses again, without the loop edges the first switched off: a
+	// switched-off edge keeps no residual pull on the map.
+	std::vector<bool> skip(edges.size(), false);
+	const auto first = solveOnce(init, edges, skip, switch_sigma, max_iterations);
+	if (!first.ok) return first;
+	bool any = false;
+	for (std::size_t i = 0; i < edges.size(); i++)
+		if (edges[i].loop && first.weights[i] < 0.5) skip[i] = any = true;
+	return any ? solveOnce(init, edges, skip, switch_sigma, max_iterations) : first;
 }
 
 }  // namespace mrpt_gbaram::detail
