@@ -4,6 +4,7 @@
  * entry. The allocation bound is proved in a child process limited to
  * 2 GiB of address space: the reader must end with its one-line error, not
  * die of allocation. */
+#include <AddressLimit.h>
 #include <TempDir.h>
 #include <TestData.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
@@ -108,11 +109,11 @@ std::string readError(
 	return {};
 }
 
-/** Limits this (child) process to 2 GiB of address space. */
+/** Limits this (child) process to 2 GiB of address space (AddressLimit.h:
+ * under ASan, env.sh's max_allocation_size_mb does it). */
 void limitTo2GiB()
 {
-	const rlimit lim{2ull << 30, 2ull << 30};
-	setrlimit(RLIMIT_AS, &lim);
+	gbaram_test::limitAddressSpace(2ull << 30);
 }
 }  // namespace
 

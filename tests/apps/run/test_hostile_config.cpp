@@ -5,6 +5,7 @@
  * with one line, the outputs for the scans before written. Each run is in
  * a shell limited to 2 GiB of address space and 120 s: it must neither die
  * of allocation nor hang. */
+#include <AddressLimit.h>
 #include <Program.h>
 #include <TempDir.h>
 #include <gtest/gtest.h>
@@ -72,8 +73,8 @@ SlamRun slam(
 	const std::string iniPath = tmp.write("run.ini", ini), logPath = tmp.write("log.clf", log);
 	SlamRun run;
 	run.out = tmp.path("out");
-	std::string cmd = "ulimit -v 2097152; exec timeout 120 " + gbaram_test::shellQuoted(bin) +
-		" --quiet --out " + gbaram_test::shellQuoted(run.out);
+	std::string cmd = gbaram_test::addressLimitShellPrefix(2ull << 30) + "exec timeout 120 " +
+		gbaram_test::shellQuoted(bin) + " --quiet --out " + gbaram_test::shellQuoted(run.out);
 	for (const auto& a : extraArgs) cmd += " " + gbaram_test::shellQuoted(a);
 	cmd += " " + gbaram_test::shellQuoted(iniPath) + " " + gbaram_test::shellQuoted(logPath);
 	run.r = gbaram_test::runProgram("/bin/sh", {"-c", cmd}, tmp.dir.string());
