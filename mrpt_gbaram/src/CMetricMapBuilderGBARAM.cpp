@@ -146,7 +146,10 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		out.match.score = 1.0;
 	}
 	else
+	{
 		out.match = matchScan(beams, t, odometry);
+		out.degeneracy = last_degeneracy_;
+	}
 	out.used = true;
 	prior_.update(t, pose_, odometry);
 
@@ -204,6 +207,7 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	const Degeneracy d = measureDegeneracy(
 		mapper_, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
 	if (d.degenerate) degenerate_++;
+	last_degeneracy_ = d;
 	using DP = TBuilderOptions::DegeneracyPrior;
 	if (d.degenerate &&
 		(b.degeneracy_prior == DP::Always || (useOdo && b.degeneracy_prior == DP::Odometry)))

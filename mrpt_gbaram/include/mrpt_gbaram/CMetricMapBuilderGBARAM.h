@@ -15,6 +15,7 @@
 #include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
 #include <mrpt_gbaram/localize/LocalizationStatus.h>
+#include <mrpt_gbaram/metric/Degeneracy.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/Keyframe.h>
 #include <mrpt_gbaram/metric/KeyframeGraph.h>
@@ -36,6 +37,9 @@ struct ScanOutcome
 	bool used = false;	//!< matched (or first scan) and added to trajectory
 	bool inserted = false;	//!< inserted into the grid
 	MatchResult match;
+	/** The fitness's curvature at the match (Degeneracy.h); the default
+	 * (ratio 1, not degenerate) for the first scan. */
+	Degeneracy degeneracy;
 	BeamCounts beams;
 };
 
@@ -215,6 +219,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	BeamCounts beam_counts_;
 	std::string label_;
 	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0, degenerate_ = 0;
+	Degeneracy last_degeneracy_;  //!< of the last matched scan
 	GlobalLocalizer reloc_;
 	LocalizationStatus loc_;
 	std::optional<mrpt::math::TPose2D> pose_hint_;

@@ -23,6 +23,7 @@ void KeyframeGraph::clear()
 	kfs_.clear();
 	edges_.clear();
 	closures_ = 0;
+	attempts_.clear();
 	closer_.clear();
 }
 
@@ -44,6 +45,7 @@ KeyframeGraph::Correction KeyframeGraph::addKeyframe(Keyframe kf, std::mt19937_6
 	}
 	if (!search) return c;
 	c.loop = closer_.search(kfs_, rng);
+	if (c.loop.tried) recordAttempt(k, c.loop);
 	if (!c.loop.closed) return c;
 	for (const auto& l : c.loop.edges)
 	{
@@ -61,6 +63,19 @@ KeyframeGraph::Correction KeyframeGraph::addKeyframe(Keyframe kf, std::mt19937_6
 	c.moved = true;
 	c.rebuild = c.max_correction >= opts_.rebuild_min_correction;
 	return c;
+}
+
+void KeyframeGraph::recordAttempt(std::size_t k, const LoopCloser::Result& r)
+{
+	LoopAttempt a;
+	a.keyframe = k;
+	a.candidate = r.candidate;
+	a.score = r.score;
+	a.reason = r.reason;
+	a.outcome = r.closed ? LoopAttempt::Outcome::Accepted
+		: r.pending		 ? LoopAttempt::Outcome::Proposed
+						 : LoopAttempt::Outcome::Rejected;
+	attempts_.push_back(std::move(a));
 }
 
 double KeyframeGraph::optimize()

@@ -84,6 +84,7 @@ LoopCloser::Result LoopCloser::search(const std::vector<Keyframe>& kfs, std::mt1
 	if (!confirms(now))
 	{
 		pending_ = now;
+		r.pending = true;
 		r.reason = "waits for confirmation by the next keyframe";
 		return r;
 	}

@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -28,6 +29,23 @@ struct GraphEdge
 	/** Loop edges: the back end's trust in it, in [0, 1] (the switch of a
 	 * switchable constraint); 1 for consecutive edges. */
 	double weight = 1;
+};
+
+/** One loop-closure search that matched a candidate: what the viewer and
+ * the run summary show. `keyframe` is the new keyframe, `candidate` the old
+ * one it was matched against (indices into KeyframeGraph::keyframes()). */
+struct LoopAttempt
+{
+	enum class Outcome
+	{
+		Proposed,  //!< passed the checks, waits for the next keyframe's confirmation
+		Accepted,  //!< loop edges were added to the graph
+		Rejected  //!< `reason` says why
+	};
+	std::size_t keyframe = 0, candidate = 0;
+	Outcome outcome = Outcome::Proposed;
+	double score = 0;  //!< of the loop match (fitness / beams)
+	std::string reason;	 //!< why it was rejected, or what it waits for; empty when accepted
 };
 
 class KeyframeGraph
@@ -58,17 +76,22 @@ class KeyframeGraph
 	std::size_t size() const { return kfs_.size(); }
 	/** Loop closures accepted (each adds up to two loop edges). */
 	std::size_t loopClosures() const { return closures_; }
+	/** Every loop search that matched a candidate, oldest first. */
+	const std::vector<LoopAttempt>& loopAttempts() const { return attempts_; }
 
    private:
 	/** Optimizes the graph and writes the poses into kfs_; returns the
 	 * largest keyframe move [m]. */
 	double optimize();
+	/** Appends the loop search `r` of keyframe k to attempts_. */
+	void recordAttempt(std::size_t k, const LoopCloser::Result& r);
 
 	TLoopClosureOptions opts_;
 	LoopCloser closer_;
 	std::vector<Keyframe> kfs_;
 	std::vector<GraphEdge> edges_;
 	std::size_t closures_ = 0;
+	std::vector<LoopAttempt> attempts_;
 };
 
 }  // namespace mrpt_gbaram

@@ -88,11 +88,16 @@ class LoopCloser
 	{
 		bool tried = false;	 //!< a candidate was matched
 		bool closed = false;  //!< loop edges are proposed (`edges`)
+		/** The match passed its checks and waits for the next keyframe's
+		 * confirmation (neither closed nor rejected). */
+		bool pending = false;
 		double score = 0;  //!< of the loop match
 		double conditioning = 0;  //!< of the loop match
 		std::size_t candidate = 0;
 		std::vector<LoopEdge> edges;  //!< to add to the graph
-		std::string reason;	 //!< why the candidate was rejected (empty if not)
+		/** Why the candidate was rejected, or what it waits for (pending);
+		 * empty when closed. */
+		std::string reason;
 	};
 
 	void setOptions(
