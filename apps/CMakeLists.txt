@@ -58,6 +58,7 @@ gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/GbaramConfig.cpp
   src/run/IcpSlamConfig.cpp
   src/run/StopSignals.cpp
+  src/run/DisplayCheck.cpp
   src/run/Progress.cpp
   src/run/Percentile.cpp
   src/run/RunReport.cpp
@@ -152,11 +153,11 @@ install(TARGETS gbaram-slam-live RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # offscreen rendering with CFBORender (EGL).
 gbaram_app_library(gbaram_view DEPS gbaram_run mrpt::gui mrpt::opengl SOURCES
   src/view/ViewFrame.cpp
+  src/view/ViewControls.cpp
   src/view/ViewCamera.cpp
   src/view/ViewScene.cpp
   src/view/ReplaySession.cpp
   src/view/ExploreSession.cpp
-  src/view/DisplayCheck.cpp
   src/view/ViewWindow.cpp
   src/view/ViewApp.cpp
 )

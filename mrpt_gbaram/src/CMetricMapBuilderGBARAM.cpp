@@ -146,10 +146,7 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 		out.match.score = 1.0;
 	}
 	else
-	{
-		out.match = matchScan(beams, t, odometry);
-		out.degeneracy = last_degeneracy_;
-	}
+		out.match = matchScan(beams, t, odometry, &out.degeneracy);
 	out.used = true;
 	prior_.update(t, pose_, odometry);
 
@@ -186,7 +183,8 @@ void CMetricMapBuilderGBARAM::skipScan(
 }
 
 MatchResult CMetricMapBuilderGBARAM::matchScan(
-	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry)
+	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
+	Degeneracy* degeneracy)
 {
 	const auto& b = params_.builder;
 	// Odometry is a prior only while it is plausible (OdometryGate.h).
@@ -207,7 +205,7 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	const Degeneracy d = measureDegeneracy(
 		mapper_, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
 	if (d.degenerate) degenerate_++;
-	last_degeneracy_ = d;
+	if (degeneracy) *degeneracy = d;
 	using DP = TBuilderOptions::DegeneracyPrior;
 	if (d.degenerate &&
 		(b.degeneracy_prior == DP::Always || (useOdo && b.degeneracy_prior == DP::Odometry)))

@@ -157,7 +157,7 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 	}
 	else
 	{
-		out.match = matchScan(beams, t, odometry);
+		out.match = matchScan(beams, t, odometry, &out.degeneracy);
 		prior_.update(t, pose_, odometry);
 		low_score_run_ = out.match.score < reloc_.options().lost_score ? low_score_run_ + 1 : 0;
 	}

@@ -1,8 +1,7 @@
 #include <gbaram_apps/live/LiveView.h>
+#include <gbaram_apps/run/DisplayCheck.h>
 #include <mrpt/gui/CDisplayWindow.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 
 namespace gbaram_apps
@@ -16,24 +15,7 @@ LiveView::~LiveView() = default;
 
 std::unique_ptr<LiveView> LiveView::open(std::string& whyNot)
 {
-	const char* x = std::getenv("DISPLAY");
-	const char* w = std::getenv("WAYLAND_DISPLAY");
-	if ((!x || !*x) && (!w || !*w))
-	{
-		whyNot = "no display ($DISPLAY and $WAYLAND_DISPLAY unset)";
-		return nullptr;
-	}
-	if (x && x[0] == ':' && (!w || !*w))
-	{
-		// Local X display ":N[.S]": its socket must exist, otherwise the GUI
-		// toolkit would only fail after a long time-out.
-		const std::string n = std::string(x + 1).substr(0, std::string(x + 1).find('.'));
-		if (!std::filesystem::exists("/tmp/.X11-unix/X" + n))
-		{
-			whyNot = std::string("no X server for DISPLAY=") + x;
-			return nullptr;
-		}
-	}
+	if (!displayAvailable(whyNot, /*waylandToo=*/true)) return nullptr;
 	try
 	{
 		std::unique_ptr<LiveView> v(new LiveView());

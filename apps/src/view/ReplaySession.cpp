@@ -4,6 +4,7 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/system/datetime.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,25 @@ ReplaySession::ReplaySession(SlamApp& app)
 	  builder_(app.mutableBuilder()),
 	  source_(openScanSource(app.dataset(), builder_.params().builder.sensor_label))
 {
+}
+
+bool ReplaySession::rewind()
+{
+	// The builder as setParams leaves it (RNG reseeded, map cleared), and
+	// the log from its first record.
+	builder_.setParams(builder_.params());
+	source_ = openScanSource(app_.dataset(), builder_.params().builder.sensor_label);
+	read_ = 0;
+	ended_ = false;
+	stopped_.clear();
+	ms_.clear();
+	t_ = 0;
+	last_ = {};
+	endpoints_.clear();
+	grid_version_++;
+	loops_seen_ = 0;
+	last_loop_scan_ = -1;
+	return true;
 }
 
 std::string ReplaySession::title() const
@@ -92,16 +112,12 @@ std::string fmt(const char* f, double v)
 	return buf;
 }
 
-/** The translation degeneracy of the match: the ratio of the smaller to
- * the larger eigenvalue of the (x, y) block of the match covariance (0:
- * the population spread along a line, 1: round). */
-double spreadRatio(const mrpt::math::CMatrixDouble33& c)
+/** Loop searches so far by outcome: {proposed, accepted, rejected}. */
+std::array<std::size_t, 3> loopCounts(const mrpt_gbaram::KeyframeGraph& g)
 {
-	const double a = c(0, 0), b = c(0, 1), d = c(1, 1);
-	const double tr = a + d, det = a * d - b * b;
-	const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
-	const double l1 = tr / 2 + disc, l2 = tr / 2 - disc;
-	return l1 > 0 ? std::max(0.0, l2) / l1 : 0.0;
+	std::array<std::size_t, 3> n{0, 0, 0};
+	for (const auto& a : g.loopAttempts()) n[static_cast<std::size_t>(a.outcome)]++;
+	return n;
 }
 }  // namespace
 
@@ -114,12 +130,20 @@ std::vector<std::string> ReplaySession::panelLines() const
 	p.push_back("score " + fmt("%.3f", m.score) + (m.recovered ? " (wide search)" : ""));
 	p.push_back("fitness " + fmt("%.1f", m.fitness));
 	p.push_back("scan time " + fmt("%.1f ms", ms_.empty() ? 0.0 : ms_.back()));
-	p.push_back("xy spread ratio " + fmt("%.2f", spreadRatio(m.cov)));
+	p.push_back(
+		"degeneracy " + fmt("%.2f", last_.degeneracy.ratio) +
+		(last_.degeneracy.degenerate ? " (degenerate)" : ""));
+	p.push_back("degenerate scans " + std::to_string(builder_.degenerateScans()));
 	p.push_back(
 		std::string(last_.inserted ? "inserted" : "not inserted") +
 		(last_.used ? "" : ", skipped"));
 	p.push_back("places " + std::to_string(builder_.places().aram().size()));
 	p.push_back("keyframes " + std::to_string(builder_.keyframes().size()));
+	const auto lc = loopCounts(builder_.keyframeGraph());
+	p.push_back(
+		"loop searches: " + std::to_string(lc[0] + lc[1] + lc[2]) + ", " + std::to_string(lc[1]) +
+		" accepted");
+	p.push_back("  " + std::to_string(lc[0]) + " proposed, " + std::to_string(lc[2]) + " rejected");
 	p.push_back("loop closures " + std::to_string(builder_.loopClosures()));
 	if (last_loop_scan_ >= 0) p.push_back("  last at scan " + std::to_string(last_loop_scan_ + 1));
 	p.push_back("recoveries " + std::to_string(builder_.recoveries()));
@@ -144,6 +168,15 @@ ViewFrame ReplaySession::frame() const
 		}
 	}
 	f.topology = builder_.places().topology();
+	const auto& kfs = builder_.keyframes();
+	for (const auto& a : builder_.keyframeGraph().loopAttempts())
+	{
+		// A proposal is shown only while it waits for the next keyframe.
+		if (a.outcome == mrpt_gbaram::LoopAttempt::Outcome::Proposed && a.keyframe + 1 < kfs.size())
+			continue;
+		const auto &k = kfs[a.keyframe].pose, &c = kfs[a.candidate].pose;
+		f.loops.push_back({{k.x, k.y}, {c.x, c.y}, a.outcome});
+	}
 	f.panel = panelLines();
 	return f;
 }

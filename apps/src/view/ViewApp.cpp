@@ -1,5 +1,5 @@
 #include <gbaram_apps/run/CliOptions.h>
-#include <gbaram_apps/view/DisplayCheck.h>
+#include <gbaram_apps/run/DisplayCheck.h>
 #include <gbaram_apps/view/ExploreSession.h>
 #include <gbaram_apps/view/ReplaySession.h>
 #include <gbaram_apps/view/ViewApp.h>
@@ -26,9 +26,13 @@ AppHelp viewHelp()
 	h.footer = R"(Window: the grid, the path, the current scan's endpoints (red), the SSGA's
 final population (blue = worst .. red = best fitness), the motion prior's
 prediction (magenta cross), the estimate (green arrow), places with ids,
-links, the route (orange). Mouse: wheel or right drag zooms, middle drag or
-Shift + left drag pans, left drag rotates; a left click on a place selects
-it. Keys: space play / pause, n step, f fit, s save picture
+links, the route (orange), and loop-closure searches from the new keyframe
+to the old one (dark green accepted, yellow waiting for confirmation, thin
+crimson rejected; the panel counts them). Mouse: wheel or right drag zooms,
+middle drag or Shift + left drag pans, left drag rotates; a left click on a
+place selects it. Panel: play / pause, step, speed, jump to scan N (a
+backward jump replays the log from its start), layers, fit, save picture.
+Keys: space play / pause, n step, f fit, s save picture
 (gbaram-view-<scan>.png in the current folder).
 Needs a display (X11; xvfb-run for headless use).
 Exit code: 0 done, 1 bad input or no display, 2 bad command line.)";
@@ -81,7 +85,7 @@ void ViewApp::addOptions(CLI::App& cli)
 	addTextOption(
 		cli, "--hide", a.hide, "LAYER,...",
 		"layers to start switched off: grid, path, scan, population,\n"
-		"prediction, places, links, route");
+		"prediction, places, links, loops, route");
 	addParsedOption(
 		cli, "--route", a.route, "A,B", "explore: select places A and B (plans the route)",
 		[](const std::string& v) { return parsePlacePair(v, "--route"); });

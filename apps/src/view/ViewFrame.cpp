@@ -7,15 +7,15 @@ namespace gbaram_apps
 {
 const std::vector<std::string>& viewLayerNames()
 {
-	static const std::vector<std::string> names = {"grid",		 "path",   "scan",	"population",
-												   "prediction", "places", "links", "route"};
+	static const std::vector<std::string> names = {
+		"grid", "path", "scan", "population", "prediction", "places", "links", "loops", "route"};
 	return names;
 }
 
 bool* layerFlag(ViewLayers& l, const std::string& name)
 {
-	bool* flags[] = {&l.grid,		&l.path,   &l.scan,	 &l.population,
-					 &l.prediction, &l.places, &l.links, &l.route};
+	bool* flags[] = {&l.grid,	&l.path,  &l.scan,	&l.population, &l.prediction,
+					 &l.places, &l.links, &l.loops, &l.route};
 	const auto& names = viewLayerNames();
 	for (std::size_t i = 0; i < names.size(); i++)
 		if (names[i] == name) return flags[i];

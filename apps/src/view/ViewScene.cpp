@@ -162,6 +162,39 @@ void addLinks(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st
 	if (!segs.empty()) s.insert(bands(segs, ViewColours::links, 2.0, 2 * st.dz, st));
 }
 
+/** Rejected searches thin, proposed ones thicker, accepted ones thickest
+ * and on top. */
+void addLoops(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
+{
+	using O = mrpt_gbaram::LoopAttempt::Outcome;
+	const struct
+	{
+		O outcome;
+		mrpt::img::TColor colour;
+		double px;
+	} kinds[] = {
+		{O::Rejected, ViewColours::loop_rejected, 1.5},
+		{O::Proposed, ViewColours::loop_proposed, 2.5},
+		{O::Accepted, ViewColours::loop_accepted, 3.5}};
+	for (std::size_t k = 0; k < 3; k++)
+	{
+		// Both ends get a square mark: most loops join keyframes a few
+		// metres apart, too short a line to see on a whole map.
+		Segments segs, ends;
+		for (const auto& l : f.loops)
+			if (l.outcome == kinds[k].outcome)
+			{
+				segs.push_back({l.from, l.to});
+				ends.push_back({l.from, l.from});
+				ends.push_back({l.to, l.to});
+			}
+		const double z = (6.2 + 0.1 * k) * st.dz;  // above the places
+		if (segs.empty()) continue;
+		s.insert(bands(segs, kinds[k].colour, kinds[k].px, z, st));
+		s.insert(bands(ends, kinds[k].colour, 3 * kinds[k].px, z, st));
+	}
+}
+
 void addRoute(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
 	Segments segs;
@@ -226,6 +259,7 @@ void ViewScene::fill(
 	}
 	if (l.path) addPath(scene, f.path, st);
 	if (l.links) addLinks(scene, f, st);
+	if (l.loops) addLoops(scene, f, st);
 	if (l.route) addRoute(scene, f, st);
 	if (l.scan) addScan(scene, f.scan, st);
 	if (l.population) addPopulation(scene, f.population, st);

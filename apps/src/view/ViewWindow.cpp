@@ -1,9 +1,10 @@
 #include <gbaram_apps/io/HybridMap.h>
+#include <gbaram_apps/view/ViewControls.h>
 #include <gbaram_apps/view/ViewWindow.h>
 #include <mrpt/gui/CDisplayWindowGUI.h>
 #include <mrpt/math/TLine3D.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <stdexcept>
@@ -18,13 +19,13 @@ mrpt::img::CImage screenshotPicture(const ViewFrame& f, const ViewWindowOptions&
 
 namespace
 {
-constexpr int kPanelLines = 16;
+constexpr int kPanelLines = 19;
 
 class ViewWindow : public mrpt::gui::CDisplayWindowGUI
 {
    public:
 	ViewWindow(ViewSource& src, const ViewWindowOptions& o)
-		: CDisplayWindowGUI(src.title(), o.width, o.height), src_(src), o_(o)
+		: CDisplayWindowGUI(src.title(), o.width, o.height), src_(src), o_(o), ctl_(src)
 	{
 		background_scene = mrpt::opengl::COpenGLScene::Create();
 		camera().setCameraProjective(false);
@@ -44,8 +45,10 @@ class ViewWindow : public mrpt::gui::CDisplayWindowGUI
 	void buildControls();
 	void addLayerBoxes(nanogui::Widget* w);
 	void tick();
-	/** Steps at most `budgetMs` towards `target` scans; true if it moved. */
-	bool stepTowards(std::size_t target, double budgetMs);
+	void togglePlay();
+	void stepOnce();
+	/** The play button's caption follows ctl_.playing(). */
+	void showPlaying();
 	void refresh(bool fit);
 	void fitNow();
 	bool onKey(int key, int action);
@@ -54,11 +57,10 @@ class ViewWindow : public mrpt::gui::CDisplayWindowGUI
 
 	ViewSource& src_;
 	ViewWindowOptions o_;
+	ViewControls ctl_;
 	ViewScene scene_;
 	ViewFrame frame_;
-	bool playing_ = false, auto_fit_ = true;
-	int speed_ = 1;	 //!< scans per frame while playing
-	std::optional<std::size_t> jump_to_;
+	bool auto_fit_ = true;
 	nanogui::Button* play_ = nullptr;
 	std::vector<nanogui::Label*> lines_;
 	nanogui::Vector2i press_{0, 0};
@@ -76,23 +78,19 @@ void ViewWindow::buildControls()
 		new nanogui::BoxLayout(nanogui::Orientation::Horizontal, nanogui::Alignment::Middle, 0, 4));
 	const bool replay = src_.canStep();
 	play_ = new nanogui::Button(row, "Play");
-	play_->setCallback([this]() {
-		playing_ = !playing_;
-		play_->setCaption(playing_ ? "Pause" : "Play");
-	});
-	(new nanogui::Button(row, "Step"))->setCallback([this]() {
-		if (src_.step()) refresh(false);
-	});
+	play_->setCallback([this]() { togglePlay(); });
+	(new nanogui::Button(row, "Step"))->setCallback([this]() { stepOnce(); });
 	(new nanogui::Button(row, "Fit"))->setCallback([this]() { fitNow(); });
 	(new nanogui::Button(row, "Save picture"))->setCallback([this]() { savePicture(); });
 	play_->setEnabled(replay);
 	auto* speed = new nanogui::Label(w, "speed: 1 scan / frame");
 	auto* slider = new nanogui::Slider(w);
-	slider->setRange({1.0f, 50.0f});
-	slider->setValue(1.0f);
+	slider->setRange(
+		{static_cast<float>(ViewControls::kMinSpeed), static_cast<float>(ViewControls::kMaxSpeed)});
+	slider->setValue(static_cast<float>(ctl_.speed()));
 	slider->setCallback([this, speed](float v) {
-		speed_ = static_cast<int>(std::lround(v));
-		speed->setCaption("speed: " + std::to_string(speed_) + " scans / frame");
+		ctl_.setSpeed(static_cast<int>(std::lround(v)));
+		speed->setCaption("speed: " + std::to_string(ctl_.speed()) + " scans / frame");
 	});
 	auto* jrow = new nanogui::Widget(w);
 	jrow->setLayout(
@@ -101,9 +99,14 @@ void ViewWindow::buildControls()
 	auto* box = new nanogui::IntBox<int>(jrow, 1);
 	box->setEditable(true);
 	box->setFixedWidth(90);
-	box->setMinValue(1);
+	box->setMinValue(0);
 	(new nanogui::Button(jrow, "Go"))->setCallback([this, box]() {
-		jump_to_ = static_cast<std::size_t>(box->value());
+		const std::size_t before = src_.position();
+		if (!ctl_.jumpTo(static_cast<std::size_t>(std::max(0, box->value()))))
+			lines_.back()->setCaption("cannot go back in a saved map");
+		else if (src_.position() < before)
+			refresh(false);	 // rewound: the replay starts again
+		showPlaying();
 	});
 	addLayerBoxes(w);
 	for (int i = 0; i < kPanelLines; i++)
@@ -159,17 +162,21 @@ void ViewWindow::refresh(bool fit)
 			i < static_cast<int>(frame_.panel.size()) ? frame_.panel[i] : std::string(" "));
 }
 
-bool ViewWindow::stepTowards(std::size_t target, double budgetMs)
+void ViewWindow::showPlaying()
 {
-	const auto t0 = std::chrono::steady_clock::now();
-	bool moved = false;
-	while (src_.position() < target && src_.canStep())
-	{
-		moved = src_.step() || moved;
-		const std::chrono::duration<double, std::milli> d = std::chrono::steady_clock::now() - t0;
-		if (d.count() > budgetMs) break;
-	}
-	return moved;
+	play_->setCaption(ctl_.playing() ? "Pause" : "Play");
+}
+
+void ViewWindow::togglePlay()
+{
+	ctl_.togglePlay();
+	showPlaying();
+}
+
+void ViewWindow::stepOnce()
+{
+	if (ctl_.stepOnce()) refresh(false);
+	showPlaying();
 }
 
 void ViewWindow::tick()
@@ -177,21 +184,16 @@ void ViewWindow::tick()
 	if (!o_.screenshot.empty())
 	{
 		const std::size_t target = o_.after_scans ? *o_.after_scans : static_cast<std::size_t>(-1);
-		if (stepTowards(target, 100)) refresh(false);
+		if (ctl_.advanceTo(target, 100)) refresh(false);
 		if (src_.position() >= target || !src_.canStep()) finishScreenshot();
 		return;
 	}
 	// The layers' heights follow the zoom (ViewScene::fill).
 	const float z = camera().getZoomDistance();
-	bool moved = z > 1.25f * filled_zoom_ || z < 0.8f * filled_zoom_;
-	if (jump_to_)
-	{
-		moved = stepTowards(*jump_to_, 50) || moved;
-		if (src_.position() >= *jump_to_ || !src_.canStep()) jump_to_.reset();
-	}
-	else if (playing_)
-		moved = stepTowards(src_.position() + speed_, 50) || moved;
-	if (moved) refresh(false);
+	const bool zoomed = z > 1.25f * filled_zoom_ || z < 0.8f * filled_zoom_;
+	const bool wasPlaying = ctl_.playing();
+	if (ctl_.tick(50) || zoomed) refresh(false);
+	if (wasPlaying != ctl_.playing()) showPlaying();
 }
 
 void ViewWindow::finishScreenshot()
@@ -230,13 +232,10 @@ void ViewWindow::savePicture()
 bool ViewWindow::onKey(int key, int action)
 {
 	if (action != GLFW_PRESS) return false;
-	if (key == GLFW_KEY_SPACE && src_.canStep())
-	{
-		playing_ = !playing_;
-		play_->setCaption(playing_ ? "Pause" : "Play");
-	}
-	else if (key == GLFW_KEY_N && src_.step())
-		refresh(false);
+	if (key == GLFW_KEY_SPACE)
+		togglePlay();
+	else if (key == GLFW_KEY_N)
+		stepOnce();
 	else if (key == GLFW_KEY_F)
 		fitNow();
 	else if (key == GLFW_KEY_S)

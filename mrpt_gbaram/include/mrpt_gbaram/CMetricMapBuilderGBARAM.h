@@ -167,9 +167,11 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	/** A scan with too few beams: the pose is the prediction, nothing is
 	 * inserted. */
 	void skipScan(double t, bool startsMap, const std::optional<mrpt::poses::CPose2D>& odometry);
-	/** SSGA match around the motion prior's prediction; sets the pose. */
+	/** SSGA match around the motion prior's prediction; sets the pose and,
+	 * if given, `degeneracy` (the fitness's curvature at the match). */
 	MatchResult matchScan(
-		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry);
+		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
+		Degeneracy* degeneracy = nullptr);
 	/** Inserts the scan at the current pose when the robot moved enough
 	 * since the last insertion and the score is in the insertion range. */
 	bool insertIfMoved(
@@ -219,7 +221,6 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	BeamCounts beam_counts_;
 	std::string label_;
 	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0, degenerate_ = 0;
-	Degeneracy last_degeneracy_;  //!< of the last matched scan
 	GlobalLocalizer reloc_;
 	LocalizationStatus loc_;
 	std::optional<mrpt::math::TPose2D> pose_hint_;

@@ -211,3 +211,32 @@ TEST_F(ViewScreenshot, ExploreShowsTheRoute)
 	}
 	EXPECT_GT(legs.rate(), 0.8) << legs.ok << " / " << legs.n;
 }
+
+TEST_F(ViewScreenshot, LoopClosuresAreDrawnAndCanBeHidden)
+{
+	// ACES with the loop-closure preset closes its first loop before scan
+	// 600 (the panel and test_view_controls count them); its accepted
+	// searches are drawn in their own colour, which no other layer uses.
+	const std::string aces = gbaram_test::radishFile("aces.clf.gz");
+	if (!gbaram_test::fileExists(aces)) GTEST_SKIP() << "no dataset " << aces;
+	const std::string loopsIni = gbaram_test::configDir() + "/gbaram-slam-loops.ini";
+	auto loopPixels = [&](const std::string& hide) {
+		const std::string shot = tmp.path("loops-" + std::to_string(hide.size()) + ".png");
+		const auto r = runView(
+			{"-q", "--seed", "1", "--screenshot", shot, "--after-scans", "600", "--hide", hide,
+			 loopsIni, aces});
+		EXPECT_EQ(r.code, 0) << r.err;
+		mrpt::img::CImage img;
+		if (!img.loadFromFile(shot)) return -1;
+		int n = 0;
+		for (int y = 0; y < int(kH); y++)
+			for (int x = 0; x < int(kW); x++)
+			{
+				const auto c = colorAt(img, x, y);
+				n += std::abs(c.R - 0) < 12 && std::abs(c.G - 120) < 12 && std::abs(c.B - 60) < 12;
+			}
+		return n;
+	};
+	EXPECT_GT(loopPixels("scan,population,prediction"), 20);
+	EXPECT_EQ(loopPixels("scan,population,prediction,loops"), 0);
+}

@@ -26,6 +26,8 @@ class ReplaySession : public ViewSource
 	 * the scan limit, or when the map would outgrow [GBARAM]
 	 * memory_limit_mb (stopReason() says so). */
 	bool step() override;
+	/** The builder reset as setParams leaves it and the log reopened. */
+	bool rewind() override;
 	std::size_t position() const override { return ms_.size(); }
 	ViewFrame frame() const override;
 	bool click(double, double, double) override { return false; }

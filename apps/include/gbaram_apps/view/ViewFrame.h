@@ -7,6 +7,7 @@
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
+#include <mrpt_gbaram/metric/KeyframeGraph.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 #include <mrpt_gbaram/topology/TopologicalMap.h>
 
@@ -27,6 +28,7 @@ struct ViewLayers
 	bool prediction = true;	 //!< the motion prior's prediction and the estimated pose
 	bool places = true;	 //!< places (discs) with their ids
 	bool links = true;	//!< links between places
+	bool loops = true;	//!< loop-closure searches: accepted, proposed, rejected
 	bool route = true;	//!< the planned route (explore mode)
 };
 
@@ -38,6 +40,14 @@ void hideLayers(ViewLayers& layers, const std::string& csv);
 /** The flag of layer `name` (one of viewLayerNames()), or nullptr. */
 bool* layerFlag(ViewLayers& layers, const std::string& name);
 
+/** A loop-closure search drawn as a line from the new keyframe to the old
+ * one it was matched against (at their current poses). */
+struct LoopLine
+{
+	mrpt::math::TPoint2D from, to;
+	mrpt_gbaram::LoopAttempt::Outcome outcome = mrpt_gbaram::LoopAttempt::Outcome::Proposed;
+};
+
 struct ViewFrame
 {
 	const mrpt::maps::COccupancyGridMap2D* grid = nullptr;	//!< not owned; may be null
@@ -46,6 +56,7 @@ struct ViewFrame
 	std::vector<mrpt_gbaram::MatchCandidate> population;
 	std::optional<mrpt::math::TPose2D> pose, predicted;
 	mrpt_gbaram::TopologicalMap topology;
+	std::vector<LoopLine> loops;
 	std::vector<std::size_t> route;	 //!< place ids along the planned route
 	std::vector<std::size_t> selected;	//!< places clicked (explore mode)
 	/** The text of the side panel, one line each. */

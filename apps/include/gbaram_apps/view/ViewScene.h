@@ -26,6 +26,10 @@ struct ViewColours
 	static constexpr mrpt::img::TColor route{255, 140, 0};
 	static constexpr mrpt::img::TColor prediction{230, 0, 230};
 	static constexpr mrpt::img::TColor pose{0, 160, 0};
+	/** Loop-closure searches (LoopLine) by outcome. */
+	static constexpr mrpt::img::TColor loop_accepted{0, 120, 60};
+	static constexpr mrpt::img::TColor loop_proposed{220, 190, 0};
+	static constexpr mrpt::img::TColor loop_rejected{200, 0, 90};
 };
 
 /** Keeps the grid's texture between calls: it is rebuilt only when the

@@ -19,6 +19,10 @@ class ViewSource
 	virtual bool canStep() const = 0;
 	/** Processes one more scan; false when there is nothing more to do. */
 	virtual bool step() = 0;
+	/** Back to the state before the first scan, so that stepping again
+	 * gives the same states as the first time. False when the source
+	 * cannot (a saved map has no start to go back to). */
+	virtual bool rewind() { return false; }
 	/** Scans processed so far (0 for a saved map). */
 	virtual std::size_t position() const = 0;
 	/** What to draw now. */
