@@ -8,6 +8,7 @@ add_library(mrpt_gbaram
   src/metric/MatchField.cpp
   src/metric/GridMapper.cpp
   src/metric/Fitness.cpp
+  src/metric/DynamicBeams.cpp
   src/metric/SSGA.cpp
   src/metric/ScanMatcher.cpp
   src/metric/MotionPrior.cpp

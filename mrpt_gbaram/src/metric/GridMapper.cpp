@@ -40,6 +40,7 @@ void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	field_weighted = c.read_bool(s, "field_weighted", field_weighted);
 	field_rebuild_every = options::readWhole(c, s, "field_rebuild_every", field_rebuild_every);
 	field_erase_below = options::readNumber(c, s, "field_erase_below", field_erase_below);
+	field_confirm_hits = options::readWhole(c, s, "field_confirm_hits", field_confirm_hits);
 	max_insert_range = options::readNumber(c, s, "max_insert_range", max_insert_range);
 	occupancy_certainty = options::readNumber(c, s, "occupancy_certainty", occupancy_certainty);
 	min_range = options::readNumber(c, s, "min_range", min_range);
@@ -71,6 +72,9 @@ void TGridOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 	c.write(
 		s, "field_erase_below", field_erase_below, np, vp,
 		"Paper value below which a seen-through cell leaves the field (-1: never)");
+	c.write(
+		s, "field_confirm_hits", field_confirm_hits, np, vp,
+		"A cell stamps the field once hit by this many insertions (1: at once)");
 	c.write(
 		s, "max_insert_range", max_insert_range, np, vp,
 		"bayes: beams inserted up to this range [m]");
@@ -106,6 +110,7 @@ void TGridOptions::validate() const
 		throw std::invalid_argument(mrpt::format(
 			"[GRID] field_erase_below: must be in [-1, field_min_value = %g), got %g",
 			field_min_value, field_erase_below));
+	requireIn(S, "field_confirm_hits", field_confirm_hits, 1, 255);
 	if (!(max_insert_range > 0 && max_insert_range <= 1000))
 		throw std::invalid_argument("[GRID] max_insert_range: must be in (0, 1000] m");
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
@@ -254,15 +259,35 @@ void GridMapper::stampEndpoints(const ScanBeams& b, const mrpt::math::TPose2D& p
 	const auto& lut = RawCellTables::instance();
 	const double c = std::cos(p.phi), s = std::sin(p.phi);
 	const float minV = static_cast<float>(opts_.field_min_value);
+	const int sx = static_cast<int>(grid_->getSizeX()), sy = static_cast<int>(grid_->getSizeY());
+	// With field_confirm_hits > 1, a cell stamps once that many insertions
+	// have hit it (each insertion counted once per cell) since the grid
+	// last held it free (a person's path, walked again on the next lap,
+	// starts again); the first insertion, which starts the map, stamps at
+	// once.
+	const bool confirm = opts_.field_confirm_hits > 1;
+	std::vector<int> cells;
 	for (std::size_t i = 0; i < b.size(); i++)
 	{
 		const double wx = p.x + c * b.x[i] - s * b.y[i];
 		const double wy = p.y + s * b.x[i] + c * b.y[i];
 		const int cx = grid_->x2idx(wx), cy = grid_->y2idx(wy);
-		if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid_->getSizeX()) ||
-			cy >= static_cast<int>(grid_->getSizeY()))
-			continue;
-		if (const float v = lut.paper(grid_->getRow(cy)[cx]); v >= minV)
+		if (cx < 0 || cy < 0 || cx >= sx || cy >= sy) continue;
+		if (confirm)
+			cells.push_back(cx + cy * sx);
+		else if (const float v = lut.paper(grid_->getRow(cy)[cx]); v >= minV)
+			field_->stamp(cx, cy, opts_.field_weighted ? v : 1.0f);
+	}
+	if (!confirm) return;
+	field_->enableHitCounts();
+	std::sort(cells.begin(), cells.end());
+	cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+	for (const int k : cells)
+	{
+		const int cx = k % sx, cy = k / sx;
+		const float v = lut.paper(grid_->getRow(cy)[cx]);
+		const unsigned hits = field_->addHit(cx, cy, v < 0);
+		if ((hits >= opts_.field_confirm_hits || inserted_ == 1) && v >= minV)
 			field_->stamp(cx, cy, opts_.field_weighted ? v : 1.0f);
 	}
 }

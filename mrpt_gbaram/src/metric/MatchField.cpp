@@ -43,6 +43,7 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 	if (nsx == sx_ && nsy == sy_ && nres == res_ && nx0 == x0_ && ny0 == y0_) return;
 	std::vector<float> nd(static_cast<std::size_t>(nsx) * nsy, 0.0f);
 	std::vector<uint8_t> ns(nd.size(), 0);
+	std::vector<uint8_t> nh(hit_counts_ ? nd.size() : 0, 0);
 	if (res_ == nres && !data_.empty())
 	{
 		// MRPT grows grids by whole cells: the old origin sits on the new
@@ -61,6 +62,7 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 				const std::size_t to = static_cast<std::size_t>(tx + ty * nsx);
 				nd[to] = data_[from];
 				ns[to] = stamped_[from];
+				if (hit_counts_) nh[to] = hits_[from];
 			}
 		}
 	}
@@ -69,12 +71,31 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 	const bool resChanged = res_ != nres;
 	data_.swap(nd);
 	stamped_.swap(ns);
+	hits_.swap(nh);
 	sx_ = nsx;
 	sy_ = nsy;
 	res_ = nres;
 	x0_ = nx0;
 	y0_ = ny0;
 	if (resChanged || kernel_.empty()) buildKernel();
+}
+
+void MatchField::enableHitCounts()
+{
+	if (hit_counts_) return;
+	hit_counts_ = true;
+	hits_.assign(data_.size(), 0);
+}
+
+unsigned MatchField::addHit(int cx, int cy, bool restart)
+{
+	if (!hit_counts_ || cx < 0 || cy < 0 || cx >= sx_ || cy >= sy_) return 0;
+	uint8_t& h = hits_[static_cast<std::size_t>(cx + cy * sx_)];
+	if (restart)
+		h = 1;
+	else if (h < 255)
+		h++;
+	return h;
 }
 
 void MatchField::stamp(int cx, int cy, float weight)

@@ -51,6 +51,14 @@ class MatchField
 		return stamped_[static_cast<std::size_t>(cx + cy * sx_)] != 0;
 	}
 
+	/** Starts keeping, per cell, how many insertions have hit it (for
+	 * [GRID] field_confirm_hits); off until called, to save the memory. */
+	void enableHitCounts();
+	/** One more insertion hit cell (cx, cy): returns its new count
+	 * (saturating at 255), or 1 with `restart` (the count starts again);
+	 * 0 outside or when counts are off. */
+	unsigned addHit(int cx, int cy, bool restart = false);
+
 	/** Clears and re-stamps every cell of `grid` whose paper value is at
 	 * least `min_paper_value` (e.g. 0.5: partially occupied or occupied). */
 	void rebuildFrom(const mrpt::maps::COccupancyGridMap2D& grid, float min_paper_value);
@@ -88,6 +96,8 @@ class MatchField
 	int sx_ = 0, sy_ = 0;
 	std::vector<float> data_;
 	std::vector<uint8_t> stamped_;	//!< weight last stamped, x 255
+	std::vector<uint8_t> hits_;	 //!< insertions that hit the cell (if enabled)
+	bool hit_counts_ = false;
 	std::vector<KernelCell> kernel_;
 	int kernel_radius_ = 0;	 //!< cells
 	std::size_t stamped_count_ = 0;

@@ -1,8 +1,10 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include "OptionRead.h"
 #include <mrpt/core/bits_math.h>
+#include <mrpt/core/format.h>
 #include <mrpt/math/CMatrixFixed.h>
 #include <mrpt/math/wrap2pi.h>
+#include "metric/DynamicBeams.h"
 #include "metric/Fitness.h"
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 
@@ -32,6 +34,8 @@ void TMatcherOptions::loadFromConfigFile(
 		options::readNumber(c, s, "seed_rotation_span_deg", mrpt::RAD2DEG(seed_rotation_span)));
 	seed_rotation_step = mrpt::DEG2RAD(
 		options::readNumber(c, s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step)));
+	dynamic_min_free = options::readNumber(c, s, "dynamic_min_free", dynamic_min_free);
+	dynamic_margin = options::readNumber(c, s, "dynamic_margin", dynamic_margin);
 	validate();
 }
 
@@ -73,6 +77,12 @@ void TMatcherOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "seed_rotation_step_deg", mrpt::RAD2DEG(seed_rotation_step), np, vp,
 		"... in steps of this [deg]");
+	c.write(
+		s, "dynamic_min_free", dynamic_min_free, np, vp,
+		"Beams ending where the map is this surely free are moving objects (0: off)");
+	c.write(
+		s, "dynamic_margin", dynamic_margin, np, vp,
+		"... and every cell within this of the endpoint is [m]");
 }
 
 void TMatcherOptions::validate() const
@@ -99,10 +109,34 @@ void TMatcherOptions::validate() const
 	// 36 000 rotated seeds (and the seed count fits an int).
 	if (seed_rotation_span > 0)
 		requireIn(S, "seed_rotation_step_deg", seed_rotation_step, 0.01 * deg, M_PI, "deg", deg);
+	// A free probability of 0.5 is unknown space; 1 is never reached.
+	if (dynamic_min_free != 0 && !(dynamic_min_free > 0.5 && dynamic_min_free < 1))
+		throw std::invalid_argument(mrpt::format(
+			"[MATCHER] dynamic_min_free: must be 0 (off) or in (0.5, 1), got %g",
+			dynamic_min_free));
+	requireIn(S, "dynamic_margin", dynamic_margin, 0, 2, "m");
 }
 
 namespace
 {
+/** The beams that are not on a moving object at `pose` (all of them when
+ * dynamic_min_free is 0, or when more than half would go: then the map
+ * does not explain the scan at `pose`, and the prediction is in doubt). */
+ScanBeams staticBeams(
+	const TMatcherOptions& o, const GridMapper& map, const ScanBeams& beams,
+	const mrpt::math::TPose2D& pose, std::size_t& dropped)
+{
+	dropped = 0;
+	if (o.dynamic_min_free <= 0) return beams;
+	std::vector<uint8_t> flags;
+	const int margin = static_cast<int>(std::lround(o.dynamic_margin / map.grid().getResolution()));
+	const std::size_t n = flagDynamicBeams(
+		map.grid(), beams, pose, o.dynamic_min_free, margin, flags);
+	if (n == 0 || 2 * n > beams.size()) return beams;
+	dropped = n;
+	return keepUnflagged(beams, flags);
+}
+
 mrpt::math::TPose2D applyGene(const mrpt::math::TPose2D& p, const std::array<double, 3>& g)
 {
 	return {p.x + g[0], p.y + g[1], mrpt::math::wrapToPi(p.phi + g[2])};
@@ -173,15 +207,15 @@ void gaussNewtonSystem(
 }  // namespace
 
 MatchResult ScanMatcher::match(
-	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& predicted,
+	const GridMapper& map, const ScanBeams& allBeams, const mrpt::math::TPose2D& predicted,
 	std::mt19937_64& rng, const std::vector<mrpt::math::TPose2D>& seeds, bool odometryPrediction,
 	double priorScale) const
 {
 	MatchResult r;
-	r.pose = predicted;
-	r.predicted = predicted;
+	r.pose = r.predicted = predicted;
 	r.cov.setDiagonal(1.0);
-	if (beams.empty()) return r;
+	if (allBeams.empty()) return r;
+	const ScanBeams beams = staticBeams(opts_, map, allBeams, predicted, r.dynamic_beams);
 
 	std::size_t step = opts_.ga_decimation;
 	if (opts_.ga_max_beams > 0)

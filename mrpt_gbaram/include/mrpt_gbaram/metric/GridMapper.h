@@ -62,6 +62,14 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	 * often as it was hit (issue #10); it is not the default because it
 	 * made some seeds of the public logs worse. */
 	double field_erase_below = -1.0;
+	/** A cell stamps the match field only once this many insertions (scans
+	 * inserted from different poses) have hit it, so that what was there
+	 * for one scan (a person walking, a one-scan map's sparse far hits)
+	 * does not attract the next ones. The first insertion, which starts
+	 * the map, stamps at once. 1: every hit cell stamps at once (the
+	 * paper's behaviour). In [1, 255]. Costs one byte per cell when > 1,
+	 * not counted by gridBytes(). */
+	unsigned field_confirm_hits = 1;
 	/** Bayes mode: MRPT's maxDistanceInsertion [m] and
 	 * maxOccupancyUpdateCertainty. */
 	double max_insert_range = 50.0;

@@ -52,6 +52,14 @@ struct TMatcherOptions : public mrpt::config::CLoadableOptions
 	 * span 0: none. */
 	double seed_rotation_span = mrpt::DEG2RAD(30.0);
 	double seed_rotation_step = mrpt::DEG2RAD(5.0);
+	/** Robust score (issue #10): a beam whose endpoint, with the scan at the
+	 * prediction, falls in a cell the grid holds free with probability >=
+	 * dynamic_min_free, and every cell within dynamic_margin [m] of it too,
+	 * hits a moving object: it is left out of the match (no reward, no
+	 * pull). In (0.5, 1); 0: off (every beam scores). When more than half
+	 * the beams would go, all are kept (the prediction is in doubt). */
+	double dynamic_min_free = 0.0;
+	double dynamic_margin = 0.15;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
@@ -75,6 +83,8 @@ struct MatchResult
 	unsigned generations = 0;
 	bool recovered = false;	 //!< the wide search ran
 	bool refined = false;  //!< Gauss-Newton moved the pose
+	/** Beams left out as hitting a moving object (dynamic_min_free). */
+	std::size_t dynamic_beams = 0;
 	/** Where the search started: the motion prior's prediction. */
 	mrpt::math::TPose2D predicted;
 	/** The final population of the SSGA run that won (the wide search's
