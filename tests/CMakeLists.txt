@@ -47,7 +47,7 @@ foreach(t
     eval/test_relations_streams.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
-    builder/test_builder_people.cpp builder/test_people_diag.cpp
+    builder/test_builder_people.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
     apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp

@@ -72,11 +72,12 @@ struct RunResult
 
 /** The builder (default parameters but field_erase_below, seed 1, no
  * odometry) over `scans`, its map started at the truth's first pose. */
-RunResult run(const ScanList& scans, double eraseBelow)
+RunResult run(const ScanList& scans, double eraseBelow, unsigned confirmHits = 1)
 {
 	TGBARAMParams p;
 	p.builder.seed = 1;
 	p.grid.field_erase_below = eraseBelow;
+	p.grid.field_confirm_hits = confirmHits;
 	const auto& gt = sim().gt;
 	const auto b = gbaram_test::builderAtStart(gt, p);
 	RunResult r;
@@ -102,6 +103,7 @@ const RunResult& cached(const std::string& key)
 	if (it != runs.end()) return it->second;
 	const RunResult r = key == "people-on" ? run(sim().scans, 0.0)
 		: key == "people-off"			   ? run(sim().scans, -1.0)
+		: key == "people-confirm"		   ? run(sim().scans, -1.0, 3)
 										   : run(sim().scansNoPeople, -1.0);
 	std::printf(
 		"[ people   ] %-16s ATE rmse %.4f m (max %.3f; lap 1 %.4f), places lap 1 %zu, later "
@@ -117,10 +119,11 @@ struct MappingGhosts
 {
 	std::size_t grid = 0, field = 0, erased = 0;
 };
-MappingGhosts mapAtTruth(double eraseBelow)
+MappingGhosts mapAtTruth(double eraseBelow, unsigned confirmHits = 1)
 {
-	mrpt_gbaram::TGridOptions o;  // the defaults but for field_erase_below
+	mrpt_gbaram::TGridOptions o;  // the defaults but for these two
 	o.field_erase_below = eraseBelow;
+	o.field_confirm_hits = confirmHits;
 	mrpt_gbaram::GridMapper m(o);
 	const auto& s = sim();
 	for (std::size_t i = 0; i < s.scans.size(); i++)
@@ -137,9 +140,9 @@ MappingGhosts mapAtTruth(double eraseBelow)
 				r.field++;
 	r.erased = m.fieldErased();
 	std::printf(
-		"[ people   ] mapped at the truth, field_erase_below %g: ghost cells %zu in the grid, "
-		"%zu in the field (%zu erased)\n",
-		eraseBelow, r.grid, r.field, r.erased);
+		"[ people   ] mapped at the truth, field_erase_below %g, field_confirm_hits %u: ghost "
+		"cells %zu in the grid, %zu in the field (%zu erased)\n",
+		eraseBelow, confirmHits, r.grid, r.field, r.erased);
 	return r;
 }
 
@@ -149,6 +152,14 @@ MappingGhosts mapAtTruth(double eraseBelow)
 // people) is NOT met: erasing the trails is not enough. This bound catches
 // a regression of what erasing does gain.
 constexpr double kErasingGain = 0.7;  // ATE(on) < 0.7 x ATE(off)
+
+// [GRID] field_confirm_hits = 3 (a cell stamps the field once three
+// insertions have hit it; off by default, docs/ACCURACY.md says why).
+// Measured (2026-12-16, no odometry, seeds 1 / 2 / 3): ATE rmse 0.203 /
+// 0.246 / 0.151 m (default: 4.16 / 3.46 / 2.03 m); without people 0.213 /
+// 0.097 / 0.098 m. The bound leaves 2.5x margin at seed 1; issue #10's
+// 0.10 m target is still not met.
+constexpr double kConfirmedAteMax = 0.5;  // [m]
 }  // namespace
 
 TEST(BuilderPeople, WorldHasPeopleInTheScans)
@@ -221,4 +232,28 @@ TEST(BuilderPeople, ErasingTrailsTracksBetter)
 	// People still cost accuracy (the issue's targets are not met): if this
 	// fails, tighten the bound above instead.
 	EXPECT_GT(on.ate.rmse_m, none.ate.rmse_m);
+}
+
+TEST(BuilderPeople, ConfirmedStampsDoNotFollowPeople)
+{
+	const auto& confirm = cached("people-confirm");
+	const auto& none = cached("no-people");
+	EXPECT_EQ(confirm.ate.matched, sim().gt.size());
+	EXPECT_LT(confirm.ate.rmse_m, kConfirmedAteMax);
+	// Issue #10: at most 1.5x the same world without people (here compared
+	// with the default configuration's run without people).
+	EXPECT_LT(confirm.ate.rmse_m, 1.5 * none.ate.rmse_m);
+	// The places layer recognises lap 1's places on lap 2 (measured: 2 new
+	// places after 69 on lap 1; the default makes 62).
+	EXPECT_LT(confirm.laterPlaces, confirm.lap1Places / 5);
+}
+
+TEST(BuilderPeople, ConfirmedStampsLeaveNoTrail)
+{
+	// Here every scan is inserted (10 Hz, 5 cm apart), so a slow person's
+	// cells are hit by three insertions more often than in the builder
+	// (every 0.1 m). Measured: 751 trail stamps (5388 without).
+	const auto confirm = mapAtTruth(-1, 3);
+	const auto off = mapAtTruth(-1);
+	EXPECT_LT(confirm.field, off.field / 4);
 }

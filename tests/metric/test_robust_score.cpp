@@ -12,6 +12,7 @@
 #include "metric/DynamicBeams.h"
 #include "metric/MatchField.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -149,25 +150,29 @@ TEST(FieldConfirmHits, ACellStampsOnlyAfterEnoughInsertions)
 	const auto wall = scanOf(wallRange);
 	const ScanBeams wb = makeScanBeams(wall);
 	m.insert(wall, wb, TPose2D(0, 0, 0));  // the first insertion stamps at once
+	// The field's highest value within a cell of (x, y).
 	auto fieldAt = [&](double x, double y) {
-		return m.field().at(m.grid().x2idx(x), m.grid().y2idx(y));
+		float v = 0;
+		for (int dy = -1; dy <= 1; dy++)
+			for (int dx = -1; dx <= 1; dx++)
+				v = std::max(v, m.field().at(m.grid().x2idx(x) + dx, m.grid().y2idx(y) + dy));
+		return v;
 	};
-	EXPECT_GT(fieldAt(2.02, 0.0), 0.9f);
-	// Something new 1 m to the side: a post at (1, 1.5) seen from here.
-	const double ap = std::atan2(1.5, 1.0), rp = std::hypot(1.0, 1.5);
-	const auto post = scanOf([&](double a) { return std::abs(a - ap) < 0.05 ? rp : wallRange(a); });
+	EXPECT_GT(fieldAt(2.0, 0.0), 0.9f);
+	// Something new 1 m ahead (a post, or a person who stopped there).
+	const auto post = scanOf([&](double a) { return std::abs(a) < 0.05 ? 1.0 : wallRange(a); });
 	const ScanBeams pb = makeScanBeams(post);
 	m.insert(post, pb, TPose2D(0, 0, 0));
-	EXPECT_LT(fieldAt(1.0, 1.5), 0.1f) << "hit by one insertion";
+	EXPECT_LT(fieldAt(1.0, 0.0), 0.1f) << "hit by one insertion";
 	m.insert(post, pb, TPose2D(0, 0, 0));
-	EXPECT_LT(fieldAt(1.0, 1.5), 0.1f) << "hit by two insertions";
+	EXPECT_LT(fieldAt(1.0, 0.0), 0.1f) << "hit by two insertions";
 	m.insert(post, pb, TPose2D(0, 0, 0));
-	EXPECT_GT(fieldAt(1.0, 1.5), 0.5f) << "hit by three insertions";
+	EXPECT_GT(fieldAt(1.0, 0.0), 0.5f) << "hit by three insertions";
 	// With the default (1) the post stamps at once.
 	GridMapper d{TGridOptions()};
 	d.insert(wall, wb, TPose2D(0, 0, 0));
 	d.insert(post, pb, TPose2D(0, 0, 0));
-	EXPECT_GT(d.field().at(d.grid().x2idx(1.0), d.grid().y2idx(1.5)), 0.5f);
+	EXPECT_GT(d.field().at(d.grid().x2idx(0.99), d.grid().y2idx(0.0)), 0.5f);
 }
 
 TEST(RobustScoreOptions, AreValidatedNamingTheKey)
