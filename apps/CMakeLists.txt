@@ -22,6 +22,12 @@ function(gbaram_app_library name)
   add_library(${name} STATIC ${A_SOURCES})
   target_include_directories(${name} PUBLIC ${GBARAM_APPS_INCLUDE})
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
+  # gbaram_io, the first, hosts the PCH of the static libraries (cmake/Precompiled.cmake).
+  if(name STREQUAL "gbaram_io")
+    gbaram_pch(${name})
+  else()
+    gbaram_pch_reuse(${name} gbaram_io)
+  endif()
 endfunction()
 
 gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl

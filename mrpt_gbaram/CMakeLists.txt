@@ -54,6 +54,7 @@ target_include_directories(mrpt_gbaram PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mrpt_gbaram
   PUBLIC mrpt::slam mrpt::graphslam mrpt::maps mrpt::img mrpt::obs mrpt::poses mrpt::config mrpt::system mrpt::random Boost::graph
   PRIVATE Ceres::ceres $<BUILD_INTERFACE:gbaram_warnings>)
+gbaram_pch(mrpt_gbaram)
 set_target_properties(mrpt_gbaram PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS mrpt_gbaram EXPORT mrpt_gbaramTargets

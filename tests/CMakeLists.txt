@@ -15,6 +15,7 @@ target_link_libraries(gbaram_test_support PUBLIC gbaram_apps mrpt_gbaram_interna
 target_compile_definitions(gbaram_test_support PUBLIC
   GBARAM_DATA_DIR="${GBARAM_DATA_DIR}"
   GBARAM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gbaram_pch_reuse(gbaram_test_support gbaram_io)
 
 # Dataset-scale accuracy tests (whole Radish logs through gbaram-slam's
 # pipeline, with bounds on the relation error): label `heavy`. The GCC run of
@@ -24,16 +25,40 @@ target_compile_definitions(gbaram_test_support PUBLIC
 # the suite does not reach on smaller inputs.
 set(GBARAM_HEAVY_TESTS test_datasets)
 
-# One executable per file; each test is discovered and run by CTest.
+# Tests that open a MRPT CDisplayWindowGUI (nanogui). Under ASan, closing it
+# reports alloc-dealloc-mismatch (operator new vs free) inside MRPT alone:
+# libmrpt-gui's CDisplayWindowGUI::createSubWindowsControlUI() creates a
+# nanogui widget with the global operator new, and libmrpt-nanogui's
+# nanogui::Widget::~Widget() frees it with free() (the widget's own
+# aligned operator delete in one library and not in the other); our code
+# only destroys the window. ASan suppression files cannot name this kind of
+# report, so only these tests' processes (and the gbaram-view they spawn)
+# run with alloc_dealloc_mismatch=0; every other check stays on.
+set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
+
+# One executable per file; each test is discovered and run by CTest. The
+# first test hosts the PCH (with gtest.h) that the others reuse
+# (cmake/Precompiled.cmake): it must link the fewest libraries, so the
+# first foreach list below uses gbaram_test_support.
 function(gbaram_add_test path support timeout)
   get_filename_component(name ${path} NAME_WE)
   add_executable(${name} ${path})
   target_link_libraries(${name} PRIVATE ${support} GTest::gtest_main gbaram_warnings)
-  set(labels)
-  if(name IN_LIST GBARAM_HEAVY_TESTS)
-    set(labels LABELS heavy)
+  get_property(host GLOBAL PROPERTY GBARAM_TEST_PCH_HOST)
+  if(host)
+    gbaram_pch_reuse(${name} ${host})
+  else()
+    set_property(GLOBAL PROPERTY GBARAM_TEST_PCH_HOST ${name})
+    gbaram_pch(${name} <gtest/gtest.h>)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${labels})
+  set(props)
+  if(name IN_LIST GBARAM_HEAVY_TESTS)
+    list(APPEND props LABELS heavy)
+  endif()
+  if(GBARAM_SANITIZE AND name IN_LIST GBARAM_NANOGUI_WINDOW_TESTS)
+    list(APPEND props ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${props})
 endfunction()
 
 foreach(t
@@ -86,6 +111,7 @@ add_library(gbaram_live_test_support STATIC apps/live/LiveRig.cpp)
 target_include_directories(gbaram_live_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/live)
 target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram_scip gbaram_live
   PRIVATE gbaram_warnings)
+gbaram_pch_reuse(gbaram_live_test_support gbaram_io)
 foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp
     apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp)
   gbaram_add_test(${t} gbaram_live_test_support 300)

@@ -78,6 +78,15 @@ std::vector<std::pair<std::string, double>> TGBARAMParams::memoryEstimate() cons
 		? 2 * std::floor(matcher.seed_rotation_span / matcher.seed_rotation_step) + 1
 		: 1;
 	out.emplace_back("[MATCHER] seed_rotation_step_deg", 4 * turns * sizeof(SSGAIndividual));
+	// Loop closing builds a grid and match field per candidate from the
+	// endpoints of its submap (LoopCloser::search): beams reach about
+	// max_insert_range on each side of the keyframes, which lie within a
+	// few metres of each other.
+	if (loop.enabled)
+	{
+		const double subSide = std::ceil(2.0 * grid.max_insert_range / grid.resolution) + 1;
+		out.emplace_back("[LOOP_CLOSURE] enabled", GridMapper::gridBytes(subSide * subSide));
+	}
 	double dims = 0;
 	for (const auto& ch : aram.channels) dims += static_cast<double>(ch.dim);
 	// A node: mean and variance per dimension, and the learning's copies.

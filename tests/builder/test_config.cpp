@@ -101,3 +101,30 @@ TEST(Config, DefaultIniGivesTheSameTrajectoryAsTheDefaults)
 		ASSERT_EQ(a[i].pose.phi, b[i].pose.phi) << "scan " << i;
 	}
 }
+
+TEST(Config, LoopClosureSubmapsCountInTheStartUpMemoryEstimate)
+{
+	// At 1 cm a loop candidate's submap, 2 x 50 m (max_insert_range) a
+	// side, is 1e8 cells: over a 256 MiB budget, while the first grid
+	// (10 m x 10 m, 1e6 cells) alone fits.
+	TGBARAMParams p;
+	p.grid.resolution = 0.01;
+	p.builder.memory_limit_mb = 256;
+	EXPECT_NO_THROW(p.validate());
+	p.loop.enabled = true;
+	try
+	{
+		p.validate();
+		ADD_FAILURE() << "loop closing's submaps are not counted";
+	}
+	catch (const std::invalid_argument& e)
+	{
+		EXPECT_EQ(std::string(e.what()).rfind("[LOOP_CLOSURE] enabled: ", 0), 0u) << e.what();
+	}
+	// The shipped loop-closure configuration fits the default limit.
+	const auto loops = load(gbaram_test::configDir() + "/gbaram-slam-loops.ini");
+	EXPECT_NO_THROW(loops.validate());
+	// A shorter beam reach makes a smaller submap.
+	p.grid.max_insert_range = 5;
+	EXPECT_NO_THROW(p.validate());
+}

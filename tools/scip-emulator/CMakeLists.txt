@@ -11,6 +11,7 @@ add_library(gbaram_scip STATIC
 target_include_directories(gbaram_scip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(gbaram_scip PUBLIC gbaram_apps mrpt::maps Threads::Threads PRIVATE gbaram_warnings)
+gbaram_pch_reuse(gbaram_scip gbaram_io)
 
 add_executable(scip-emulator main.cpp)
 target_link_libraries(scip-emulator PRIVATE gbaram_scip gbaram_warnings)

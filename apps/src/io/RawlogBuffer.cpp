@@ -43,6 +43,13 @@ struct Cursor
 		v = d[p++];
 		return true;
 	}
+	bool u16(std::uint16_t& v)
+	{
+		if (left() < 2) return false;
+		v = static_cast<std::uint16_t>(d[p] | d[p + 1] << 8);
+		p += 2;
+		return true;
+	}
 	bool u32(std::uint32_t& v)
 	{
 		if (left() < 4) return false;
@@ -123,6 +130,63 @@ void checkScan(Cursor c, Marks& bad)
 	std::uint32_t len = 0;
 	if (c.u32(len) && len > kMaxLabel)
 		bad[labelAt] = mrpt::format("a sensor label of %u bytes, over %u", len, kMaxLabel);
+}
+
+/** A std::string (u32 length, bytes) whose length the bytes left hold. */
+bool skipString(Cursor& c, const char* what, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::uint32_t len = 0;
+	if (!c.u32(len)) return false;
+	if (len > c.left())
+	{
+		bad[at] = mrpt::format("a %s of %u bytes, more than the %zu left", what, len, c.left());
+		return false;
+	}
+	return c.skip(len);
+}
+
+/** An image as CObservationRotatingScan writes it: u16 columns, u16 rows,
+ * then rows x cols values of `elem` bytes, which the bytes left must hold
+ * (MRPT sizes the matrix before it reads them). */
+bool skipImage(Cursor& c, std::size_t elem, const char* what, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::uint16_t cols = 0, rows = 0;
+	if (!c.u16(cols) || !c.u16(rows)) return false;
+	const std::size_t bytes = std::size_t(rows) * cols * elem;
+	if (bytes > c.left())
+	{
+		bad[at] = mrpt::format(
+			"a %u x %u %s, more than the %zu bytes left", rows, cols, what, c.left());
+		return false;
+	}
+	return c.skip(bytes);
+}
+
+/** A CObservationRotatingScan body (version 0, MRPT 2.5): the reader does
+ * not use these scans, but MRPT deserializes them to skip them, and its
+ * range and intensity images and label strings are sized from the header.
+ * Every declared size must fit in the bytes left. */
+void checkRotatingScan(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0;
+	// timestamp, label, rowCount, columnCount, 4 doubles, lidarModel,
+	// minRange, maxRange, sensorPose, originalReceivedTimestamp, a bool.
+	if (!c.u8(v) || v != 0 || !c.skip(8) || !skipString(c, "sensor label", bad) ||
+		!c.skip(2 + 2 + 4 * 8) || !skipString(c, "lidar model name", bad) || !c.skip(2 * 8) ||
+		!skipPose3D(c, bad) || !c.skip(8 + 1))
+		return;
+	const std::size_t dimsAt = c.p;
+	std::uint16_t cols = 0, rows = 0;
+	if (!c.u16(cols) || !c.u16(rows)) return;
+	c.p = dimsAt;
+	if (!skipImage(c, 2, "range image", bad) || !skipImage(c, 1, "intensity image", bad)) return;
+	std::uint16_t layers = 0;
+	if (!c.u16(layers)) return;
+	const std::size_t layerBytes = std::size_t(rows) * cols * 2;
+	for (std::uint16_t i = 0; i < layers; ++i)
+		if (!skipString(c, "layer name", bad) || !c.skip(layerBytes)) return;
 }
 
 /** A CSensoryFrame body (version 2: the observation count first). */
@@ -215,6 +279,7 @@ std::map<std::size_t, std::string> findImplausibleHeaders(const std::vector<std:
 	eachHeader(data, "CObservation2DRangeScan", [&](Cursor c) { checkScan(c, bad); });
 	eachHeader(data, "CSensoryFrame", [&](Cursor c) { checkFrame(c, bad); });
 	eachHeader(data, "CActionCollection", [&](Cursor c) { checkActions(c, bad); });
+	eachHeader(data, "CObservationRotatingScan", [&](Cursor c) { checkRotatingScan(c, bad); });
 	return bad;
 }
 

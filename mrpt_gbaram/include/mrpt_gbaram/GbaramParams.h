@@ -45,8 +45,10 @@ struct TGBARAMParams
 	/** What the options cost at start-up [bytes], per key: the first
 	 * 10 m x 10 m grid and its match field ([GRID] resolution), the match
 	 * field's kernel ([GRID] field_sigma), the SSGA population and its
-	 * rotated seeds ([SSGA] population, [MATCHER] seed_rotation_step_deg)
-	 * and one ARAM node ([ARAM] channels). The grid's growth is checked as
+	 * rotated seeds ([SSGA] population, [MATCHER] seed_rotation_step_deg),
+	 * with loop closing on the grid of a candidate's submap, a square of
+	 * 2 x [GRID] max_insert_range a side ([LOOP_CLOSURE] enabled), and one
+	 * ARAM node ([ARAM] channels). The grid's growth is checked as
 	 * it happens (GridMapper::MemoryLimitExceeded). */
 	std::vector<std::pair<std::string, double>> memoryEstimate() const;
 	/** The paper's method: Table I grid, literal eq. 6, mu = 1000,

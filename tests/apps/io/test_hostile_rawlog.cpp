@@ -14,6 +14,7 @@
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationRotatingScan.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
@@ -169,6 +170,53 @@ TEST(HostileRawlog, CorruptFrameCountIsACorruptEntry)
 	const std::string msg = readError(p);
 	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
 	EXPECT_NE(msg.find("a sensory frame of 4000000000 observations"), std::string::npos) << msg;
+}
+
+/** Two 2D scans, then a rotating scan made from a third (MRPT 2.5's
+ * CObservationRotatingScan, which the reader skips), then a 2D scan. */
+Bytes withRotatingScan()
+{
+	mrpt::io::CMemoryStream m;
+	auto a = mrpt::serialization::archiveFrom(m);
+	a << *makeScan(0) << *makeScan(1);
+	mrpt::obs::CObservationRotatingScan rot;
+	rot.fromScan2D(*makeScan(2));
+	a << rot << *makeScan(3);
+	const auto* p = static_cast<const std::uint8_t*>(m.getRawBufferData());
+	return Bytes(p, p + m.getTotalBytesCount());
+}
+
+TEST(HostileRawlog, RotatingScanIsSkippedAndItsCorruptSizesAreACorruptEntry)
+{
+	TempDir tmp("hostile_rawlog");
+	Bytes b = withRotatingScan();
+	{
+		std::vector<ScanRecord> got;
+		gbaram_apps::ScanSourceStats st;
+		EXPECT_EQ(readError(writeGz(tmp, "rot.rawlog", b), &got, &st), "");
+		EXPECT_EQ(got.size(), 3u);
+		EXPECT_EQ(st.skipped_records, 1u);
+	}
+	// The intensity image's dimensions (u16 columns, rows) follow the range
+	// image: 10 columns x 1 row of u16 after its own dimensions.
+	const std::string all(b.begin(), b.end());
+	const std::size_t rot = all.find("CObservationRotatingScan");
+	ASSERT_NE(rot, std::string::npos);
+	const std::size_t range = all.find(std::string("\x0a\x00\x01\x00", 4), rot);
+	ASSERT_NE(range, std::string::npos);
+	const std::size_t intensity = range + 4 + 10 * 2;
+	ASSERT_EQ(b[intensity], 10);
+	b[intensity] = b[intensity + 1] = b[intensity + 2] = b[intensity + 3] = 0xff;
+	const std::string p = writeGz(tmp, "rot-bad.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_EQ(msg.rfind(p + ": corrupt entry 2: a 65535 x 65535 intensity image", 0), 0u) << msg;
+	EXPECT_EQ(msg.find('\n'), std::string::npos);
+	// The kept fuzzing input (a 2.9 GB image): refused before MRPT sizes it.
+	const std::string kept = gbaram_test::configDir() +
+		"/../tests/fuzz/regressions/rawlog/oom-rotating-scan-size";
+	const std::string km = readError(kept);
+	EXPECT_NE(km.find(": corrupt entry 0: a "), std::string::npos) << km;
+	EXPECT_NE(km.find(" image, more than the "), std::string::npos) << km;
 }
 
 /** In a child limited to 2 GiB: `trials` copies of `good` with 1 to 4
