@@ -18,6 +18,7 @@ set(GBARAM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/datasets" CACHE PATH
 include(GNUInstallDirs)
 include(cmake/Sanitizers.cmake)
 include(cmake/Precompiled.cmake)
+include(cmake/Linker.cmake)
 
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-graphslam REQUIRED)

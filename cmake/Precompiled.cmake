@@ -1,9 +1,12 @@
 # Precompiled headers: the heavy third-party headers (MRPT, Eigen through
 # MRPT, Boost.Graph, GoogleTest, the standard library) are parsed once per
 # PCH instead of once per source file. Measured on the 2-core CI machine
-# (issue 12): 1 to 4.4 s of parsing per header per file, out of 3 to 18 s
-# per file, and .ci/run compiles the project twice (GCC, then Clang with the
-# sanitizers).
+# under load (issue 12), the library's sources one at a time:
+#   Clang, the ASan build: the PCH takes 28 s, then a file 2.8 to 16.7 s
+#     instead of 9.8 to 26.9 s (half the time): ON by default.
+#   GCC, Release: the PCH is 300 MB and takes 79 s; a file then takes
+#     about 2 s less on average, some more (loading the PCH costs GCC
+#     seconds), which does not pay for it: OFF by default.
 #
 # Only third-party headers go in: a project header in a PCH would rebuild
 # every file when it changes and would hide a missing include. Each source
@@ -16,9 +19,15 @@
 #   mrpt_gbaram        its own (Ceres' glog macros are private to it)
 #   gbaram_io          its own; the other static libraries reuse it
 #   the first test     its own (with gtest.h); the other tests reuse it
-# GBARAM_PCH=OFF builds without them (e.g. to check that every file
-# includes what it uses).
-option(GBARAM_PCH "Precompile the heavy third-party headers" ON)
+# GBARAM_PCH=OFF builds without them (as the GCC build of .ci/run does, so
+# a missing include still fails CI).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(GBARAM_PCH_DEFAULT ON)
+else()
+  set(GBARAM_PCH_DEFAULT OFF)
+endif()
+option(GBARAM_PCH "Precompile the heavy third-party headers (default: on with Clang)"
+  ${GBARAM_PCH_DEFAULT})
 
 set(GBARAM_PCH_HEADERS
   <algorithm> <chrono> <cmath> <cstdint> <cstdio> <cstdlib> <cstring> <filesystem>

@@ -31,9 +31,15 @@ set(GBARAM_HEAVY_TESTS test_datasets)
 # nanogui widget with the global operator new, and libmrpt-nanogui's
 # nanogui::Widget::~Widget() frees it with free() (the widget's own
 # aligned operator delete in one library and not in the other); our code
-# only destroys the window. ASan suppression files cannot name this kind of
-# report, so only these tests' processes (and the gbaram-view they spawn)
-# run with alloc_dealloc_mismatch=0; every other check stays on.
+# only destroys the window. And LeakSanitizer then reports 2 indirect
+# leaks (112 bytes, calloc) whose only frame is in "<unknown module>": a
+# library unloaded before exit (the offscreen path's Mesa driver; all our
+# code is linked into gbaram-view and would be named), so no suppression
+# entry can name it either. ASan suppression files cannot name these kinds
+# of report, so only these tests' processes (and the gbaram-view they
+# spawn) run with alloc_dealloc_mismatch=0 and detect_leaks=0; every other
+# check stays on, and test_view_app checks gbaram-view's replay and explore
+# code for leaks without a window.
 set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 
 # One executable per file; each test is discovered and run by CTest. The
@@ -56,7 +62,7 @@ function(gbaram_add_test path support timeout)
     list(APPEND props LABELS heavy)
   endif()
   if(GBARAM_SANITIZE AND name IN_LIST GBARAM_NANOGUI_WINDOW_TESTS)
-    list(APPEND props ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0")
+    list(APPEND props ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0:detect_leaks=0")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${props})
 endfunction()

@@ -6,8 +6,9 @@ target_link_libraries(gbaram_fuzz_support PUBLIC gbaram_io PRIVATE gbaram_warnin
 
 # Targets whose kept crashes (regressions/<target>/) are not fixed yet: their
 # seeds replay in the suite, their crashes do not. Remove a name once its
-# parser is fixed, so that the crashes become regression tests.
-set(GBARAM_FUZZ_KNOWN_CRASHES rawlog)
+# parser is fixed, so that the crashes become regression tests. (None now:
+# rawlog's rotating-scan OOM is refused by the reader's pre-check.)
+set(GBARAM_FUZZ_KNOWN_CRASHES)
 function(gbaram_add_fuzzer name)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE gbaram_fuzz_support ${ARGN} gbaram_warnings)

@@ -23,6 +23,7 @@ constexpr std::uint32_t kMaxDeclaredBeams = 1000000;
 constexpr std::uint32_t kMaxLabel = 1 << 20;
 constexpr double kMaxMatrixBytes = 64 << 20;
 constexpr std::uint32_t kMaxFrameObservations = 1000000;
+constexpr std::uint32_t kMaxParticles = 1000000;
 
 /** A cursor over the data for the header checks: every step fails (false)
  * rather than go past the end. */
@@ -189,6 +190,46 @@ void checkRotatingScan(Cursor c, Marks& bad)
 		if (!skipString(c, "layer name", bad) || !c.skip(layerBytes)) return;
 }
 
+/** The object at the cursor must be a pose PDF: MRPT reads it as a
+ * CPosePDF and uses it unchecked (a null pointer otherwise). */
+void checkPosePdf(Cursor c, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::string name;
+	std::uint8_t v = 0;
+	if (c.header(name, v) && name.rfind("CPosePDF", 0) != 0)
+		bad[at] = mrpt::format("a %s where a pose PDF belongs", name.c_str());
+}
+
+/** A CActionRobotMovement2D body (versions 0 to 7): the estimation method
+ * (odometry 0 or scan matching 1) decides what follows; MRPT takes any
+ * other as scan matching. With the odometry method and Thrun's motion
+ * model, MRPT draws the declared number of particles while it
+ * deserializes (an hour for 4e9). */
+void checkMovement2D(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0, poseVersion = 0, end = 0;
+	std::uint32_t method = 0, model = 0, n = 0;
+	std::string name;
+	if (!c.u8(v) || v > 7) return;
+	if (v <= 1) return checkPosePdf(c, bad);  // the PDF first
+	const std::size_t methodAt = c.p;
+	if (!c.u32(method)) return;
+	if (method > 1)
+	{
+		bad[methodAt] = mrpt::format("an odometry action of estimation method %u", method);
+		return;
+	}
+	if (method == 1) return checkPosePdf(c, bad);
+	if (v < 3 || !c.header(name, poseVersion) || name != "CPose2D") return;
+	if (!c.skip(poseVersion == 0 ? 3 * 4 : 3 * 8) || !c.u8(end) || end != kEndFlag) return;
+	// The model, the Gaussian model's 6 floats (5 in version 3), the count.
+	if (!c.u32(model) || !c.skip(v == 3 ? 5 * 4 : 6 * 4)) return;
+	const std::size_t at = c.p;
+	if (c.u32(n) && model != 0 && n > kMaxParticles)
+		bad[at] = mrpt::format("a motion model of %u particles, over %u", n, kMaxParticles);
+}
+
 /** A CSensoryFrame body (version 2: the observation count first). */
 void checkFrame(Cursor c, Marks& bad)
 {
@@ -280,6 +321,7 @@ std::map<std::size_t, std::string> findImplausibleHeaders(const std::vector<std:
 	eachHeader(data, "CSensoryFrame", [&](Cursor c) { checkFrame(c, bad); });
 	eachHeader(data, "CActionCollection", [&](Cursor c) { checkActions(c, bad); });
 	eachHeader(data, "CObservationRotatingScan", [&](Cursor c) { checkRotatingScan(c, bad); });
+	eachHeader(data, "CActionRobotMovement2D", [&](Cursor c) { checkMovement2D(c, bad); });
 	return bad;
 }
 

@@ -7,13 +7,16 @@
  * CObservation2DRangeScan of 4 283 172 260 beams, i.e. 38 GB of zeros
  * written before the read fails. So the file is first decompressed to
  * memory (at most kMaxRawlogBytes), and every CObservation2DRangeScan,
- * CSensoryFrame and CActionCollection header in it is checked beforehand
+ * CSensoryFrame, CActionCollection, CActionRobotMovement2D and
+ * CObservationRotatingScan header in it is checked beforehand
  * (findImplausibleHeaders()): a length no valid object has (over 1e6 beams
- * or observations, a label over 1 MiB, a matrix over 64 MiB) is marked,
- * and the archive throws CorruptEntry as soon as MRPT reads up to a marked
- * length, before MRPT resizes anything. Below those bounds a scan costs
- * MRPT 9 MB at most, and a length the bytes left cannot hold is a
- * truncated file, which MRPT reports as such. */
+ * or observations, a label over 1 MiB, a matrix over 64 MiB, a motion
+ * model of over 1e6 particles; for a rotating scan, which the reader skips
+ * but MRPT must deserialize to skip, any image or string the bytes left
+ * cannot hold) is marked, and the archive throws CorruptEntry as soon as
+ * MRPT reads up to a marked length, before MRPT resizes anything. Below
+ * those bounds a scan costs MRPT 9 MB at most, and a length the bytes left
+ * cannot hold is a truncated file, which MRPT reports as such. */
 #pragma once
 
 #include <mrpt/serialization/CArchive.h>

@@ -219,6 +219,31 @@ TEST(HostileRawlog, RotatingScanIsSkippedAndItsCorruptSizesAreACorruptEntry)
 	EXPECT_NE(km.find(" image, more than the "), std::string::npos) << km;
 }
 
+TEST(HostileRawlog, CorruptParticleCountIsACorruptEntry)
+{
+	// The seed rawlog's first odometry action (MRPT's localization demo):
+	// Thrun's motion model with 4e9 particles, which MRPT would draw while
+	// reading it (a fuzzing timeout).
+	TempDir tmp("hostile_rawlog");
+	const std::string seed = gbaram_test::configDir() +
+		"/../tests/fuzz/corpus/rawlog/localization_demo_head.rawlog";
+	mrpt::io::CFileGZInputStream in(seed);
+	Bytes b(1 << 16);
+	b.resize(in.Read(b.data(), b.size()));
+	const std::string all(b.begin(), b.end());
+	const std::size_t pose = all.find("CPose2D", all.find("CActionRobotMovement2D"));
+	ASSERT_NE(pose, std::string::npos);
+	// The pose (version 1: 3 doubles, end flag), the model, 6 floats, the count.
+	const std::size_t model = pose + 7 + 1 + 24 + 1, count = model + 4 + 24;
+	ASSERT_EQ(b[count] | b[count + 1] << 8, 300) << "MRPT's default count";
+	putU32(b, model, 1);
+	putU32(b, count, 4000000000u);
+	const std::string p = writeGz(tmp, "particles.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_EQ(msg.rfind(p + ": corrupt entry 0: a motion model of 4000000000 particles", 0), 0u)
+		<< msg;
+}
+
 /** In a child limited to 2 GiB: `trials` copies of `good` with 1 to 4
  * random bytes changed; each is read or refused with one line. */
 void expectFlipsAreHarmless(const TempDir& tmp, const Bytes& good, int trials, unsigned seed)

@@ -13,9 +13,10 @@ namespace gbaram_apps
  * action-collection / sensory-frame pairs, or observations only. The file
  * is decompressed to memory at open (at most 4 GiB) and its objects are
  * then deserialized one at a time; before MRPT reads a scan's beam count,
- * its label length, its pose's matrix size or a sensory frame's
- * observation count, the length is checked (src/io/RawlogBuffer.h), so a
- * corrupt length never makes MRPT allocate gigabytes.
+ * its label length, its pose's matrix size, a sensory frame's
+ * observation count or a rotating scan's image sizes, the length is
+ * checked (src/io/RawlogBuffer.h), so a corrupt length never makes MRPT
+ * allocate gigabytes.
  *
  * Selection: CObservation2DRangeScan with sensorLabel == `sensorLabel`; with
  * an empty `sensorLabel` the first 2D scan seen fixes the label. Other
