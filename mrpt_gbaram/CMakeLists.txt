@@ -17,6 +17,7 @@ add_library(mrpt_gbaram
   src/CSSGAMatcher.cpp
   src/metric/LoopClosureOptions.cpp
   src/metric/LoopCloser.cpp
+  src/metric/LoopVerification.cpp
   src/metric/KeyframeGraph.cpp
   src/metric/RobustPoseGraph.cpp
   src/eval/MapImage.cpp

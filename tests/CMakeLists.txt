@@ -39,15 +39,16 @@ endfunction()
 foreach(t
     metric/test_grid_update.cpp metric/test_fitness.cpp metric/test_ssga.cpp
     metric/test_scan_matcher.cpp metric/test_ssga_matcher.cpp metric/test_robust_pose_graph.cpp
-    metric/test_field_erase.cpp metric/test_loop_attempts.cpp
+    metric/test_field_erase.cpp metric/test_loop_attempts.cpp metric/test_loop_verification.cpp
     topology/test_aram_learning.cpp topology/test_aram_competition.cpp
     topology/test_aram_options.cpp topology/test_topological_map.cpp
     topology/test_topology_io.cpp topology/test_topology_dot.cpp topology/test_places_sim.cpp
+    topology/test_topology_loops.cpp
     eval/test_evaluation.cpp eval/test_relations.cpp eval/test_map_picture.cpp
     eval/test_relations_streams.cpp
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
-    builder/test_builder_people.cpp
+    builder/test_builder_people.cpp builder/test_builder_loops.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
     apps/io/test_rawlog_out.cpp apps/io/test_atomic_file.cpp apps/io/test_mrpt_tools_open.cpp

@@ -262,11 +262,7 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 			b.keyframe_lin_distance &&
 		std::abs(mrpt::math::wrapToPi(pose_.phi - last_keyframe_->phi)) < b.keyframe_ang_distance)
 		return false;
-	Keyframe kf;
-	kf.t = t;
-	kf.pose = pose_;
-	kf.beams = beams;
-	kf.scan = mrpt::obs::CObservation2DRangeScan::Create(scan);
+	Keyframe kf{t, pose_, beams, mrpt::obs::CObservation2DRangeScan::Create(scan)};
 	last_keyframe_ = pose_;
 
 	const auto c = graph_.addKeyframe(std::move(kf), rng_);
@@ -275,6 +271,7 @@ bool CMetricMapBuilderGBARAM::insertKeyframeIfNeeded(
 			"keyframe %zu: loop candidate %zu score %.3f%s%s", graph_.size() - 1, c.loop.candidate,
 			c.loop.score, c.loop.closed ? " -> closed" : "",
 			c.loop.reason.empty() ? "" : (": " + c.loop.reason).c_str());
+	if (!c.warning.empty()) MRPT_LOG_WARN(c.warning);
 	if (!c.moved) return false;
 	// The optimizer moved the keyframes: the robot moves with the newest.
 	const auto before = pose_;

@@ -45,7 +45,9 @@ TEST(LoopAttempts, RecordedOnRevisits)
 	ASSERT_FALSE(g.loopAttempts().empty());
 	std::size_t accepted = 0;
 	for (const auto& a : g.loopAttempts())
-		if (a.outcome == LoopAttempt::Outcome::Accepted) accepted++;
+		if (a.outcome == LoopAttempt::Outcome::Accepted ||
+			a.outcome == LoopAttempt::Outcome::SwitchedOff)
+			accepted++;
 	std::printf("[ loops    ] %zu attempts, %zu accepted\n", g.loopAttempts().size(), accepted);
 	EXPECT_EQ(accepted, g.loopClosures());
 	EXPECT_GT(accepted, 0u) << "two laps of the ring close at least one loop";

@@ -7,6 +7,7 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +43,33 @@ mrpt_gbaram::TopologicalMap loadTopology(const std::string& path)
 	}
 }
 
+/** The place that won the scan taken at time t (-1: none). */
+long placeAt(const mrpt_gbaram::Trajectory& traj, const std::vector<long>& places, double t)
+{
+	const auto it = std::lower_bound(
+		traj.begin(), traj.end(), t,
+		[](const mrpt_gbaram::TimedPose2D& p, double v) { return p.t < v; });
+	const auto i = static_cast<std::size_t>(it - traj.begin());
+	return it != traj.end() && it->t == t && i < places.size() ? places[i] : -1;
+}
+
+/** The keyframe graph's loop edges that the back end kept, as loop links
+ * between the places that won their two keyframes' scans. */
+void addLoopLinks(HybridMap& m, const mrpt_gbaram::KeyframeGraph& g)
+{
+	const auto& kfs = g.keyframes();
+	for (const auto& e : g.edges())
+	{
+		if (!e.loop || e.weight < 0.5) continue;
+		const long a = placeAt(m.trajectory, m.scan_places, kfs[e.from].t);
+		const long b = placeAt(m.trajectory, m.scan_places, kfs[e.to].t);
+		const auto n = static_cast<long>(m.topology.numPlaces());
+		if (a >= 0 && b >= 0 && a < n && b < n)
+			m.topology.linkLoop(
+				static_cast<std::size_t>(a), static_cast<std::size_t>(b), kfs[e.to].t);
+	}
+}
+
 }  // namespace
 
 mrpt::maps::COccupancyGridMap2D loadGridFile(const std::string& path)
@@ -71,6 +99,7 @@ HybridMap hybridMapOf(const mrpt_gbaram::CMetricMapBuilderGBARAM& builder)
 	m.topology = builder.places().topology();
 	m.trajectory = builder.trajectory();
 	m.scan_places = builder.scanPlaces();
+	addLoopLinks(m, builder.keyframeGraph());
 	return m;
 }
 

@@ -18,6 +18,29 @@
 
 namespace gbaram_apps
 {
+namespace
+{
+/** trajectory.png: the path on the grid and, when the keyframe graph has
+ * loop edges, each as a segment between its two keyframes: magenta if the
+ * back end kept it, grey-blue if it switched it off. */
+mrpt_gbaram::MapPicture trajectoryWithLoops(const mrpt_gbaram::CMetricMapBuilderGBARAM& builder)
+{
+	const auto& traj = builder.trajectory();
+	auto pic = mrpt_gbaram::trajectoryPicture(
+		builder.grid(), traj, "trajectory, " + std::to_string(traj.size()) + " poses");
+	const auto& g = builder.keyframeGraph();
+	std::vector<mrpt::math::TPoint2D> pts;
+	for (const auto& kf : g.keyframes()) pts.push_back({kf.pose.x, kf.pose.y});
+	std::vector<std::pair<std::size_t, std::size_t>> on, off;
+	for (const auto& e : g.edges())
+		if (e.loop) (e.weight >= 0.5 ? on : off).push_back({e.from, e.to});
+	if (!on.empty()) pic.drawLinks(pts, on, mrpt::img::TColor(230, 0, 180), "loop closures (kept)");
+	if (!off.empty())
+		pic.drawLinks(pts, off, mrpt::img::TColor(120, 140, 200), "loop closures (switched off)");
+	return pic;
+}
+}  // namespace
+
 std::vector<std::string> writeMapFolder(
 	const std::string& dir, const mrpt_gbaram::CMetricMapBuilderGBARAM& builder,
 	const RunSummary& summary, const std::string& configText)
@@ -40,12 +63,7 @@ std::vector<std::string> writeMapFolder(
 	builder.getCurrentlyBuiltMap(sm);
 	writeGzAtomically(path("map.simplemap"), sm);
 	saveImageAtomically(path("grid.png"), mrpt_gbaram::gridPicture(grid).image());
-	const auto& traj = builder.trajectory();
-	saveImageAtomically(
-		path("trajectory.png"),
-		mrpt_gbaram::trajectoryPicture(
-			grid, traj, "trajectory, " + std::to_string(traj.size()) + " poses")
-			.image());
+	saveImageAtomically(path("trajectory.png"), trajectoryWithLoops(builder).image());
 	// map.pgm + map.yaml, trajectory.tum, map.3Dscene (MapExports.h).
 	const auto exports = writeExports(dir, map, allExportFormats());
 	written.insert(written.end(), exports.begin(), exports.end());

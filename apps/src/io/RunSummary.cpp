@@ -26,6 +26,12 @@ std::string RunSummary::toJson() const
 	j["wide_searches"] = recoveries;
 	j["keyframes"] = keyframes;
 	j["degenerate_scans"] = degenerate_scans;
+	j["loop_closures"] = {
+		{"proposed", loops_proposed},
+		{"verified", loops_verified},
+		{"rejected", loops_rejected},
+		{"switched_off", loops_switched_off},
+		{"optimizer_failures", loop_optimizer_failures}};
 	j["nodes"] = nodes;
 	j["edges"] = edges;
 	j["data_duration_s"] = sig6(data_duration_s);

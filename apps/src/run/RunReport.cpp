@@ -51,6 +51,12 @@ RunSummary summarizeRun(
 	s.scans_skipped = builder.scansSkipped();
 	s.recoveries = builder.recoveries();
 	s.keyframes = builder.keyframes().size();
+	const auto& loops = builder.keyframeGraph().loopStats();
+	s.loops_proposed = loops.proposed;
+	s.loops_verified = loops.verified;
+	s.loops_rejected = loops.rejected;
+	s.loops_switched_off = loops.switched_off;
+	s.loop_optimizer_failures = loops.failures;
 	s.degenerate_scans = builder.degenerateScans();
 	s.odometry_rejected = builder.odometryGate().rejected();
 	s.odometry_distrusted = builder.odometryGate().distrusted();

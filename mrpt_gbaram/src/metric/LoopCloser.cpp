@@ -3,7 +3,10 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt_gbaram/metric/LoopCloser.h>
 
+#include "LoopVerification.h"
+
 #include <cmath>
+#include <utility>
 
 namespace mrpt_gbaram
 {
@@ -33,6 +36,7 @@ void LoopCloser::setOptions(
 void LoopCloser::clear()
 {
 	pending_.reset();
+	last_closure_ = 0;
 }
 
 namespace
@@ -69,6 +73,8 @@ LoopCloser::Result LoopCloser::search(const std::vector<Keyframe>& kfs, std::mt1
 	const std::size_t j = r.candidate, w = opts_.submap_keyframes;
 	const std::size_t j0 = j >= w ? j - w : 0;
 	const std::size_t j1 = std::min(j + w, k - opts_.min_keyframe_gap / 2);
+	j0_ = j0;
+	j1_ = j1;
 	std::vector<float> xs, ys;
 	submapPoints(kfs, j0, j1, xs, ys);
 	if (xs.empty()) return r;
@@ -95,8 +101,19 @@ LoopCloser::Result LoopCloser::search(const std::vector<Keyframe>& kfs, std::mt1
 		 (CPose2D(pending_->matched) - CPose2D(kfs[pending_->j].pose)).asTPose()});
 	r.edges.push_back({j, k, (CPose2D(m.pose) - CPose2D(kfs[j].pose)).asTPose()});
 	pending_ = now;
+	last_closure_ = k;
 	r.closed = true;
 	return r;
+}
+
+double LoopCloser::searchRadius(const std::vector<Keyframe>& kfs, std::size_t k) const
+{
+	if (opts_.search_radius_growth <= 0) return opts_.search_radius;
+	double path = 0;
+	for (std::size_t i = last_closure_ + 1; i <= k && i < kfs.size(); i++)
+		path += std::hypot(kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
+	return std::min(
+		opts_.max_search_radius, opts_.search_radius + opts_.search_radius_growth * path);
 }
 
 std::optional<std::size_t> LoopCloser::nearestOldKeyframe(
@@ -104,7 +121,7 @@ std::optional<std::size_t> LoopCloser::nearestOldKeyframe(
 {
 	// The nearest old keyframe within the search radius.
 	const auto& cur = kfs[k].pose;
-	double bestD = opts_.search_radius;
+	double bestD = searchRadius(kfs, k);
 	std::optional<std::size_t> best;
 	for (std::size_t j = 0; j + opts_.min_keyframe_gap <= k; j++)
 	{
@@ -129,8 +146,9 @@ bool LoopCloser::acceptMatch(
 		return false;
 	};
 	if (m.score < opts_.min_score) return reject(mrpt::format("score %.3f < min_score", m.score));
-	if (corr > opts_.search_radius)
-		return reject(mrpt::format("correction %.2f m > search_radius", corr));
+	const double radius = searchRadius(kfs, k);
+	if (corr > radius)
+		return reject(mrpt::format("correction %.2f m > search radius %.2f m", corr, radius));
 	r.conditioning = ScanMatcher::translationConditioning(submap.field(), kfs[k].beams, m.pose);
 	if (r.conditioning < opts_.min_conditioning)
 		return reject(mrpt::format(
@@ -143,6 +161,57 @@ bool LoopCloser::acceptMatch(
 				kfs[i].pose.x - kfs[i - 1].pose.x, kfs[i].pose.y - kfs[i - 1].pose.y);
 		if (corr > 0.1 + opts_.max_drift_ratio * path)
 			return reject(mrpt::format("correction %.2f m > max_drift_ratio allows", corr));
+	}
+	return verifyCovered(kfs, k, submap, m, r);
+}
+
+bool LoopCloser::verifyCovered(
+	const std::vector<Keyframe>& kfs, std::size_t k, const GridMapper& submap, const MatchResult& m,
+	Result& r) const
+{
+	auto reject = [&r](const std::string& why) {
+		r.reason = why;
+		return false;
+	};
+	const bool gain = opts_.min_score_gain > 0, slide = opts_.max_slide_ratio < 1;
+	if (!gain && !slide && opts_.min_coverage <= 0) return true;
+	const auto& beams = kfs[k].beams;
+	const detail::SubmapCoverage cov(kfs, j0_, j1_, submap.field().resolution());
+	const auto at = detail::coveredScore(submap.field(), cov, beams, m.pose);
+	const double n = static_cast<double>(beams.size());
+	if (static_cast<double>(at.covered) < opts_.min_coverage * n)
+		return reject(mrpt::format(
+			"%zu of %zu beams in the submap < min_coverage", at.covered, beams.size()));
+	const auto& cur = kfs[k].pose;
+	const double corr = std::hypot(m.pose.x - cur.x, m.pose.y - cur.y);
+	if (gain && corr > 0.1)
+	{
+		const auto here = detail::coveredScore(submap.field(), cov, beams, cur);
+		if (at.mean - here.mean < opts_.min_score_gain)
+			return reject(mrpt::format(
+				"correction %.2f m scores %.3f vs %.3f unmoved (covered beams): < min_score_gain",
+				corr, at.mean, here.mean));
+	}
+	if (!slide) return true;
+	const auto ax = detail::translationAxes(submap.field(), cov, beams, m.pose);
+	// The principal axes and their diagonals: the information at a wrong
+	// match need not point along the corridor.
+	const double r2 = std::sqrt(0.5);
+	const std::pair<double, double> dirs[] = {
+		{ax.flat_x, ax.flat_y},
+		{ax.firm_x, ax.firm_y},
+		{r2 * (ax.flat_x + ax.firm_x), r2 * (ax.flat_y + ax.firm_y)},
+		{r2 * (ax.flat_x - ax.firm_x), r2 * (ax.flat_y - ax.firm_y)}};
+	for (const auto& [ux, uy] : dirs)
+	{
+		const double reach = std::min(opts_.max_slide, cov.extent(ux, uy));
+		const double best = detail::bestSlidScore(
+			submap.field(), cov, beams, m.pose, ux, uy, 0.5, reach, at.covered / 2);
+		if (best >= opts_.max_slide_ratio * at.mean)
+			return reject(mrpt::format(
+				"slid along (%.2f, %.2f) it scores %.3f vs %.3f: >= max_slide_ratio (a corridor "
+				"slide?)",
+				ux, uy, best, at.mean));
 	}
 	return true;
 }

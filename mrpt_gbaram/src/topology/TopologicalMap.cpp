@@ -76,7 +76,7 @@ bool PlaceEdge::operator==(const PlaceEdge& o) const
 {
 	return bearing == o.bearing && length == o.length && heading_change == o.heading_change &&
 		count == o.count && first_traversed == o.first_traversed &&
-		last_traversed == o.last_traversed;
+		last_traversed == o.last_traversed && loop == o.loop;
 }
 
 bool TopologicalMap::operator==(const TopologicalMap& o) const
@@ -175,6 +175,19 @@ void TopologicalMap::linkOrTraverse(std::size_t from, std::size_t to, double t)
 		e = boost::add_edge(std::min(from, to), std::max(from, to), pe, graph_).first;
 	}
 	refreshGeometry(e);
+}
+
+bool TopologicalMap::linkLoop(std::size_t a, std::size_t b, double t)
+{
+	checkId(a, "linkLoop");
+	checkId(b, "linkLoop");
+	if (a == b || boost::edge(a, b, graph_).second) return false;
+	PlaceEdge pe;
+	pe.count = 0;
+	pe.loop = true;
+	pe.first_traversed = pe.last_traversed = t;
+	refreshGeometry(boost::add_edge(std::min(a, b), std::max(a, b), pe, graph_).first);
+	return true;
 }
 
 // ------------------------------------------------------------ queries

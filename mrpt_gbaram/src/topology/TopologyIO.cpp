@@ -221,6 +221,17 @@ void addEdgeProperties(boost::dynamic_properties& dp, TopologyGraph* pg)
 		if (c < 0) throw std::runtime_error("negative edge count " + std::to_string(c));
 		(*pg)[e].count = static_cast<std::size_t>(c);
 			}});
+	// "traversal" (the robot moved between the places) or "loop" (a loop
+	// closure joined them); files without the key are all traversals.
+	dp.property(
+		"kind",
+		AttrMap<Edge, std::string, std::string>{
+			[pg](const Edge& e) { return std::string((*pg)[e].loop ? "loop" : "traversal"); },
+			[pg](const Edge& e, const std::string& k) {
+		if (k != "loop" && k != "traversal")
+			throw std::runtime_error("unknown edge kind \"" + k + "\" (traversal or loop)");
+		(*pg)[e].loop = k == "loop";
+			}});
 }
 
 /** The one list of GraphML keys, used by both the writer and the reader so
@@ -352,7 +363,8 @@ void writeDot(const TopologicalMap& map, std::ostream& out)
 		  << fmt("%.2f", g[v].y * kDotPointsPerMetre) << "!\"]";
 		},
 		[&](std::ostream& o, Edge e) {
-		o << "[label=\"" << fmt("%.2f", g[e].length) << " m x" << g[e].count << "\"]";
+		o << "[label=\"" << fmt("%.2f", g[e].length) << " m x" << g[e].count << "\""
+		  << (g[e].loop ? ", style=dashed" : "") << "]";
 	},
 		[](std::ostream& o) {
 		o << "// pos in points, " << kDotPointsPerMetre

@@ -16,6 +16,11 @@ struct RunSummary
 	std::size_t scans = 0;	//!< laser scans read from the input
 	std::size_t scans_matched = 0, scans_skipped = 0, recoveries = 0;
 	std::size_t keyframes = 0;
+	/** Loop closure (KeyframeGraph::LoopStats): candidates matched, loop
+	 * closures verified, candidates rejected, closures switched off by the
+	 * back end, failed optimizations. */
+	std::size_t loops_proposed = 0, loops_verified = 0, loops_rejected = 0;
+	std::size_t loops_switched_off = 0, loop_optimizer_failures = 0;
 	/** Scans with a flat fitness direction; odometry increments refused as
 	 * jumps; scans matched with the odometry prior weighed down. */
 	std::size_t degenerate_scans = 0, odometry_rejected = 0, odometry_distrusted = 0;

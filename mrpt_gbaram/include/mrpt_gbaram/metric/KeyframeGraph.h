@@ -3,6 +3,10 @@
  * from the LoopCloser) and of the policy that says when the map must be
  * re-built.
  *
+ * The back end is a pose graph solved with Ceres in which every loop edge is
+ * a switchable constraint (src/metric/RobustPoseGraph.h): a loop edge the
+ * rest of the graph contradicts is switched off instead of folding the map.
+ *
  * The builder hands it each new keyframe and gets back a Correction: whether
  * the optimization moved the keyframes, by how much, and whether the grid
  * must be re-built from them. The builder never edits the keyframes. */
@@ -15,6 +19,7 @@
 #include <cstddef>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -40,12 +45,18 @@ struct LoopAttempt
 	{
 		Proposed,  //!< passed the checks, waits for the next keyframe's confirmation
 		Accepted,  //!< loop edges were added to the graph
-		Rejected  //!< `reason` says why
+		Rejected,  //!< `reason` says why
+		/** Accepted, but the back end switched its loop edges off (weight
+		 * < 0.5): the rest of the graph contradicts it. */
+		SwitchedOff
 	};
 	std::size_t keyframe = 0, candidate = 0;
 	Outcome outcome = Outcome::Proposed;
 	double score = 0;  //!< of the loop match (fitness / beams)
 	std::string reason;	 //!< why it was rejected, or what it waits for; empty when accepted
+	/** Accepted: the smallest back-end weight of its loop edges after the
+	 * latest optimization (1 otherwise). */
+	double weight = 1;
 };
 
 class KeyframeGraph
@@ -58,6 +69,18 @@ class KeyframeGraph
 		bool moved = false;	 //!< the optimizer moved the keyframes
 		double max_correction = 0;	//!< the largest keyframe move [m]
 		bool rebuild = false;  //!< the grid must be re-built (rebuild_min_correction)
+		/** Set when the optimization failed (non-finite values, solver
+		 * failure): the keyframes kept their last good poses. */
+		std::string warning;
+	};
+	/** Loop-closure counts over the run (summary.json). */
+	struct LoopStats
+	{
+		std::size_t proposed = 0;  //!< loop searches that matched a candidate
+		std::size_t verified = 0;  //!< accepted and confirmed: loop edges added
+		std::size_t rejected = 0;  //!< matched but refused (LoopAttempt::reason)
+		std::size_t switched_off = 0;  //!< closures the back end turned off (weight < 0.5)
+		std::size_t failures = 0;  //!< optimizations that failed (estimate kept)
 	};
 
 	void setOptions(
@@ -78,11 +101,16 @@ class KeyframeGraph
 	std::size_t loopClosures() const { return closures_; }
 	/** Every loop search that matched a candidate, oldest first. */
 	const std::vector<LoopAttempt>& loopAttempts() const { return attempts_; }
+	const LoopStats& loopStats() const { return stats_; }
 
    private:
-	/** Optimizes the graph and writes the poses into kfs_; returns the
-	 * largest keyframe move [m]. */
-	double optimize();
+	/** Optimizes the graph (RobustPoseGraph.h) and writes the poses into
+	 * kfs_ and the loop edges' weights; sets c.max_correction, or
+	 * c.warning and returns false when the optimization failed. */
+	bool optimize(Correction& c);
+	/** The accepted attempts' weights and outcomes, and the switched-off
+	 * count, from the loop edges' weights. */
+	void updateSwitches();
 	/** Appends the loop search `r` of keyframe k to attempts_. */
 	void recordAttempt(std::size_t k, const LoopCloser::Result& r);
 
@@ -92,6 +120,9 @@ class KeyframeGraph
 	std::vector<GraphEdge> edges_;
 	std::size_t closures_ = 0;
 	std::vector<LoopAttempt> attempts_;
+	/** For each loop edge (index into edges_), its attempt in attempts_. */
+	std::vector<std::pair<std::size_t, std::size_t>> loop_edge_attempt_;
+	LoopStats stats_;
 };
 
 }  // namespace mrpt_gbaram

@@ -32,8 +32,13 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	bool enabled = false;  //!< on in config/gbaram-slam-loops.ini (see docs/BENCHMARKS.md)
 	/** Candidates are at least this many keyframes older than the new one. */
 	unsigned min_keyframe_gap = 30;
-	/** ... and within this distance of its current estimate [m]. */
+	/** ... and within the pose uncertainty of its current estimate: a
+	 * radius of search_radius [m] right after an accepted closure (or at
+	 * the start), growing by search_radius_growth [m per m] of path driven
+	 * since, up to max_search_radius [m]. */
 	double search_radius = 4.0;
+	double search_radius_growth = 0;
+	double max_search_radius = 15.0;
 	/** A candidate's submap holds it and this many keyframes on each side. */
 	unsigned submap_keyframes = 5;
 	/** Accept a loop match scoring at least this (fitness / beams). */
@@ -41,6 +46,20 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	/** ... whose translation is constrained in both directions (see
 	 * ScanMatcher::translationConditioning): rejects corridor matches. */
 	double min_conditioning = 0.3;
+	/** Verification on the beams the submap covers (its scans' rays and
+	 * endpoints; LoopVerification.h): at least this fraction of the scan's
+	 * beams is covered at the matched pose [0, 1]. */
+	double min_coverage = 0;
+	/** ... the match scores (field mean over covered beams) at least this
+	 * much better than the front end's estimate, for corrections above
+	 * 0.1 m: a correction the submap does not prefer is no evidence [0, 1]. */
+	double min_score_gain = 0.02;
+	/** ... and is a unique peak: the scan slid along either principal axis
+	 * of its translation information or their diagonals, by 0.5 m up to
+	 * the submap's extent (at most max_slide), scores below this fraction
+	 * of the match (1: no check) [0, 1]. */
+	double max_slide_ratio = 1.0;
+	double max_slide = 6.0;
 	/** ... whose correction (matched vs estimated position) is at most
 	 * 0.1 m + this fraction of the path driven since the old keyframe: the
 	 * front end cannot have drifted more (0: no limit). */
@@ -57,6 +76,11 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	double odom_sigma_phi = mrpt::DEG2RAD(1.0);
 	double loop_sigma_xy = 0.05;
 	double loop_sigma_phi = mrpt::DEG2RAD(1.0);
+	/** Back end (KeyframeGraph, Ceres): the std of a loop edge's switch
+	 * prior; a loop edge stays on while its error costs less than being off. */
+	double switch_sigma = 0.1;
+	/** Back end: solver iterations per optimization. */
+	unsigned max_iterations = 50;
 	/** Re-build the grid when the optimization moved a keyframe this far [m]. */
 	double rebuild_min_correction = 0.05;
 	/** A re-built grid holds keyframes only (fewer hits per wall cell than
@@ -67,6 +91,10 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;
 	void validate() const;
+
+   private:
+	/** saveToConfigFile()'s second half (from max_drift_ratio on). */
+	void saveMoreToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const;
 };
 
 /** A loop edge found by the LoopCloser: where keyframe `to` sits in the
@@ -116,15 +144,24 @@ class LoopCloser
 		mrpt::math::TPose2D matched, estimated;
 	};
 
+	/** The search radius for keyframe k (search_radius, growing with the
+	 * path since the last closure). */
+	double searchRadius(const std::vector<Keyframe>& kfs, std::size_t k) const;
 	/** The keyframe nearest to keyframe k, at least min_keyframe_gap older
-	 * and within search_radius; nullopt if none. */
+	 * and within searchRadius(); nullopt if none. */
 	std::optional<std::size_t> nearestOldKeyframe(
 		const std::vector<Keyframe>& kfs, std::size_t k) const;
 	/** The loop match m of keyframe k on the submap of keyframe j passes
-	 * min_score, search_radius, min_conditioning (sets r.conditioning) and
-	 * max_drift_ratio; otherwise sets r.reason. */
+	 * min_score, searchRadius(), min_conditioning (sets r.conditioning),
+	 * max_drift_ratio and the covered-beam checks (verifyCovered);
+	 * otherwise sets r.reason. */
 	bool acceptMatch(
 		const std::vector<Keyframe>& kfs, std::size_t k, std::size_t j, const GridMapper& submap,
+		const MatchResult& m, Result& r) const;
+	/** min_coverage, min_score_gain and max_slide_ratio on the beams the
+	 * submap of keyframes j0..j1 covers (LoopVerification.h). */
+	bool verifyCovered(
+		const std::vector<Keyframe>& kfs, std::size_t k, const GridMapper& submap,
 		const MatchResult& m, Result& r) const;
 	/** The pending match is the previous keyframe's and its correction
 	 * agrees with `now`'s (confirm_xy, confirm_phi). */
@@ -134,6 +171,8 @@ class LoopCloser
 	TGridOptions grid_;
 	ScanMatcher matcher_;
 	std::optional<Pending> pending_;
+	std::size_t last_closure_ = 0;	//!< newest keyframe of the last accepted closure
+	std::size_t j0_ = 0, j1_ = 0;  //!< the submap of the current search
 };
 
 }  // namespace mrpt_gbaram

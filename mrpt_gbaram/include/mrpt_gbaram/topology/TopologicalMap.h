@@ -71,6 +71,10 @@ struct PlaceEdge
 	double heading_change = 0;	//!< theta_target - theta_source, in (-pi, pi]
 	std::size_t count = 1;	//!< traversals (either direction)
 	double first_traversed = 0, last_traversed = 0;	 //!< [s]
+	/** A loop link (GraphML kind "loop"): a loop closure of the keyframe
+	 * graph joined scans these two places won, though the robot never
+	 * moved between them (count 0 until it does). */
+	bool loop = false;
 
 	bool operator==(const PlaceEdge& o) const;
 	bool operator!=(const PlaceEdge& o) const { return !(*this == o); }
@@ -121,6 +125,12 @@ class TopologicalMap
 	 * from == to is not a traversal and does nothing. Throws
 	 * std::out_of_range on a bad id. */
 	void linkOrTraverse(std::size_t from, std::size_t to, double t);
+	/** A loop closure joined places a and b at time t [s]: when no edge
+	 * joins them yet, adds a loop link (loop = true, count 0, geometry from
+	 * the poses, first/last_traversed = t) and returns true; otherwise (or
+	 * a == b) changes nothing and returns false. Throws std::out_of_range on
+	 * a bad id. */
+	bool linkLoop(std::size_t a, std::size_t b, double t);
 
 	std::size_t numPlaces() const;
 	std::size_t numEdges() const;

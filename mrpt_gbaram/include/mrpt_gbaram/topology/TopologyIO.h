@@ -15,7 +15,9 @@ namespace mrpt_gbaram
  *         channels (string: channels joined by '|', each
  *         "mean0 mean1 ...;var0 var1 ...", no channels = "")
  *  edge:  bearing, length, heading_change, first_traversed,
- *         last_traversed (double); count (long)
+ *         last_traversed (double); count (long); kind (string:
+ *         "traversal" or "loop", PlaceEdge::loop; absent in files from
+ *         before loop links = "traversal")
  * Node ids are "n<place id>". Every double is written with %.17g, so
  * write -> read -> write is byte-identical. */
 void writeGraphML(const TopologicalMap& map, std::ostream& out);
@@ -38,7 +40,7 @@ constexpr double kDotPointsPerMetre = 72.0;
 
 /** Graphviz DOT (boost::write_graphviz): a comment line stating the scale,
  * node label "id (N)", pos="X,Y!" in points (X = x * kDotPointsPerMetre,
- * two decimals), pinned; edge label "<length> m x<count>"; small fonts
+ * two decimals), pinned; edge label "<length> m x<count>", loop links dashed; small fonts
  * (places are about a metre apart, an inch in the drawing). `neato -n -Tpng
  * topology.dot` draws the places at their metric positions, 1 m = 1 inch
  * (-n: positions given, in points). */
