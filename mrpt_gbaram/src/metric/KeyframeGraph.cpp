@@ -1,5 +1,8 @@
 /* mrpt_gbaram — the keyframe graph (KeyframeGraph.h). */
+#include <mrpt/graphs/CNetworkOfPoses.h>
+#include <mrpt/graphslam/levmarq.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPosePDFGaussianInf.h>
 #include <mrpt_gbaram/metric/KeyframeGraph.h>
 
 #include "RobustPoseGraph.h"
@@ -89,8 +92,18 @@ bool KeyframeGraph::optimize(Correction& c)
 	std::vector<mrpt::math::TPose2D> init;
 	init.reserve(kfs_.size());
 	for (const auto& kf : kfs_) init.push_back(kf.pose);
-	const auto sol = detail::solveRobustPoseGraph(
-		init, edges_, opts_.switch_sigma, opts_.max_iterations);
+	detail::PoseGraphSolution sol;
+	if (opts_.robust_back_end)
+		sol = detail::solveRobustPoseGraph(init, edges_, opts_.switch_sigma, opts_.max_iterations);
+	else
+	{
+		sol.poses = optimizeLevmarq();
+		sol.weights.assign(edges_.size(), 1.0);
+		sol.ok = true;
+		for (const auto& p : sol.poses)
+			if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.phi))
+				sol = {false, {}, {}, "non-finite pose after optimization"};
+	}
 	if (!sol.ok)
 	{
 		// The last good estimate stays: no keyframe moves, no map rebuild.
@@ -109,6 +122,29 @@ bool KeyframeGraph::optimize(Correction& c)
 		kfs_[i].pose = p;
 	}
 	return true;
+}
+
+std::vector<mrpt::math::TPose2D> KeyframeGraph::optimizeLevmarq() const
+{
+	mrpt::graphs::CNetworkOfPoses2DInf g;
+	g.root = 0;
+	for (std::size_t i = 0; i < kfs_.size(); i++) g.nodes[i] = mrpt::poses::CPose2D(kfs_[i].pose);
+	for (const auto& e : edges_)
+	{
+		mrpt::poses::CPosePDFGaussianInf pdf;
+		pdf.mean = mrpt::poses::CPose2D(e.rel);
+		pdf.cov_inv.setZero();
+		pdf.cov_inv(0, 0) = pdf.cov_inv(1, 1) = 1.0 / (e.sigma_xy * e.sigma_xy);
+		pdf.cov_inv(2, 2) = 1.0 / (e.sigma_phi * e.sigma_phi);
+		g.insertEdge(e.from, e.to, pdf);
+	}
+	mrpt::graphslam::TResultInfoSpaLevMarq info;
+	mrpt::containers::yaml params = mrpt::containers::yaml::Map();
+	params["max_iterations"] = static_cast<int>(opts_.max_iterations);
+	mrpt::graphslam::optimize_graph_spa_levmarq(g, info, nullptr, params);
+	std::vector<mrpt::math::TPose2D> out;
+	for (std::size_t i = 0; i < kfs_.size(); i++) out.push_back(g.nodes.at(i).asTPose());
+	return out;
 }
 
 void KeyframeGraph::updateSwitches()

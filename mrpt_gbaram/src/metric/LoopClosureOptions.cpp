@@ -36,6 +36,7 @@ void TLoopClosureOptions::loadFromConfigFile(
 	loop_sigma_xy = options::readNumber(c, s, "loop_sigma_xy", loop_sigma_xy);
 	loop_sigma_phi = mrpt::DEG2RAD(
 		options::readNumber(c, s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi)));
+	robust_back_end = c.read_bool(s, "robust_back_end", robust_back_end);
 	switch_sigma = options::readNumber(c, s, "switch_sigma", switch_sigma);
 	max_iterations = options::readWhole(c, s, "max_iterations", max_iterations);
 	rebuild_min_correction = options::readNumber(
@@ -110,6 +111,9 @@ void TLoopClosureOptions::saveMoreToConfigFile(
 	c.write(
 		s, "loop_sigma_phi_deg", mrpt::RAD2DEG(loop_sigma_phi), np, vp,
 		"Std of a loop edge, rotation [deg]");
+	c.write(
+		s, "robust_back_end", robust_back_end, np, vp,
+		"Back end: Ceres, switchable loop edges (false: MRPT levmarq, all edges kept)");
 	c.write(
 		s, "switch_sigma", switch_sigma, np, vp,
 		"Std of a loop edge's switch prior (switchable constraints)");

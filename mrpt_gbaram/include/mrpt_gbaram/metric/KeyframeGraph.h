@@ -3,9 +3,11 @@
  * from the LoopCloser) and of the policy that says when the map must be
  * re-built.
  *
- * The back end is a pose graph solved with Ceres in which every loop edge is
- * a switchable constraint (src/metric/RobustPoseGraph.h): a loop edge the
- * rest of the graph contradicts is switched off instead of folding the map.
+ * The back end ([LOOP_CLOSURE] robust_back_end) is a pose graph solved with
+ * Ceres in which every loop edge is a switchable constraint
+ * (src/metric/RobustPoseGraph.h): a loop edge the rest of the graph
+ * contradicts is switched off instead of folding the map; or MRPT's
+ * Levenberg-Marquardt, which keeps every edge.
  *
  * The builder hands it each new keyframe and gets back a Correction: whether
  * the optimization moved the keyframes, by how much, and whether the grid
@@ -108,6 +110,9 @@ class KeyframeGraph
 	 * kfs_ and the loop edges' weights; sets c.max_correction, or
 	 * c.warning and returns false when the optimization failed. */
 	bool optimize(Correction& c);
+	/** The poses MRPT's Levenberg-Marquardt gives (robust_back_end off):
+	 * every edge kept, weight 1. */
+	std::vector<mrpt::math::TPose2D> optimizeLevmarq() const;
 	/** The accepted attempts' weights and outcomes, and the switched-off
 	 * count, from the loop edges' weights. */
 	void updateSwitches();

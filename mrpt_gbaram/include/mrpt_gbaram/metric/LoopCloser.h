@@ -76,7 +76,12 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	double odom_sigma_phi = mrpt::DEG2RAD(1.0);
 	double loop_sigma_xy = 0.05;
 	double loop_sigma_phi = mrpt::DEG2RAD(1.0);
-	/** Back end (KeyframeGraph, Ceres): the std of a loop edge's switch
+	/** Back end (KeyframeGraph): true, a Ceres pose graph whose loop edges
+	 * are switchable constraints; false, MRPT's Levenberg-Marquardt
+	 * (graphslam::optimize_graph_spa_levmarq), every edge kept. Off: on
+	 * Intel and ACES with loops the Ceres graph measured worse (issue #11). */
+	bool robust_back_end = false;
+	/** Back end (robust_back_end): the std of a loop edge's switch
 	 * prior; a loop edge stays on while its error costs less than being off. */
 	double switch_sigma = 0.1;
 	/** Back end: solver iterations per optimization. */
