@@ -173,7 +173,7 @@ bool LoopCloser::verifyCovered(
 		r.reason = why;
 		return false;
 	};
-	const bool gain = opts_.min_score_gain > 0, slide = opts_.max_slide_ratio < 1;
+	const bool gain = opts_.min_score_gain > -1, slide = opts_.max_slide_ratio < 1;
 	if (!gain && !slide && opts_.min_coverage <= 0) return true;
 	const auto& beams = kfs[k].beams;
 	const detail::SubmapCoverage cov(kfs, j0_, j1_, submap.field().resolution());

@@ -76,7 +76,7 @@ void TLoopClosureOptions::saveToConfigFile(
 		"... with this fraction of its beams in what the submap saw [0,1]");
 	c.write(
 		s, "min_score_gain", min_score_gain, np, vp,
-		"... scoring this much above the estimate on those beams (corrections > 0.1 m) [0,1]");
+		"... scoring this much above the estimate on those beams (corrections > 0.1 m; -1: off)");
 	c.write(
 		s, "max_slide_ratio", max_slide_ratio, np, vp,
 		"... a unique peak: slid >= 0.5 m it scores below this x the match (1: no check)");
@@ -143,7 +143,7 @@ void TLoopClosureOptions::validate() const
 		throw std::invalid_argument("[LOOP_CLOSURE] min_score: must be in (0, 1]");
 	requireIn(S, "min_conditioning", min_conditioning, 0, 1);
 	requireIn(S, "min_coverage", min_coverage, 0, 1);
-	requireIn(S, "min_score_gain", min_score_gain, 0, 1);
+	requireIn(S, "min_score_gain", min_score_gain, -1, 1);
 	requireIn(S, "max_slide_ratio", max_slide_ratio, 0, 1);
 	positive("max_slide", max_slide, 1000, "m");
 	requireIn(S, "max_drift_ratio", max_drift_ratio, 0, 1000);

@@ -52,8 +52,9 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	double min_coverage = 0;
 	/** ... the match scores (field mean over covered beams) at least this
 	 * much better than the front end's estimate, for corrections above
-	 * 0.1 m: a correction the submap does not prefer is no evidence [0, 1]. */
-	double min_score_gain = 0.02;
+	 * 0.1 m: a correction the submap does not prefer is no evidence
+	 * [-1, 1]; 0: not worse than the estimate; -1: no check. */
+	double min_score_gain = 0;
 	/** ... and is a unique peak: the scan slid along either principal axis
 	 * of its translation information or their diagonals, by 0.5 m up to
 	 * the submap's extent (at most max_slide), scores below this fraction
