@@ -22,6 +22,12 @@ function(gbaram_app_library name)
   add_library(${name} STATIC ${A_SOURCES})
   target_include_directories(${name} PUBLIC ${GBARAM_APPS_INCLUDE})
   target_link_libraries(${name} PUBLIC ${A_DEPS} PRIVATE gbaram_warnings)
+  # gbaram_io, the first, hosts the PCH of the static libraries (cmake/Precompiled.cmake).
+  if(name STREQUAL "gbaram_io")
+    gbaram_pch(${name})
+  else()
+    gbaram_pch_reuse(${name} gbaram_io)
+  endif()
 endfunction()
 
 gbaram_app_library(gbaram_io DEPS mrpt_gbaram mrpt::io mrpt::img mrpt::opengl
@@ -58,6 +64,7 @@ gbaram_app_library(gbaram_run DEPS gbaram_io CLI11::CLI11 SOURCES
   src/run/GbaramConfig.cpp
   src/run/IcpSlamConfig.cpp
   src/run/StopSignals.cpp
+  src/run/DisplayCheck.cpp
   src/run/Progress.cpp
   src/run/Percentile.cpp
   src/run/RunReport.cpp
@@ -152,11 +159,11 @@ install(TARGETS gbaram-slam-live RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # offscreen rendering with CFBORender (EGL).
 gbaram_app_library(gbaram_view DEPS gbaram_run mrpt::gui mrpt::opengl SOURCES
   src/view/ViewFrame.cpp
+  src/view/ViewControls.cpp
   src/view/ViewCamera.cpp
   src/view/ViewScene.cpp
   src/view/ReplaySession.cpp
   src/view/ExploreSession.cpp
-  src/view/DisplayCheck.cpp
   src/view/ViewWindow.cpp
   src/view/ViewApp.cpp
 )

@@ -23,6 +23,7 @@ constexpr std::uint32_t kMaxDeclaredBeams = 1000000;
 constexpr std::uint32_t kMaxLabel = 1 << 20;
 constexpr double kMaxMatrixBytes = 64 << 20;
 constexpr std::uint32_t kMaxFrameObservations = 1000000;
+constexpr std::uint32_t kMaxParticles = 1000000;
 
 /** A cursor over the data for the header checks: every step fails (false)
  * rather than go past the end. */
@@ -41,6 +42,13 @@ struct Cursor
 	{
 		if (left() < 1) return false;
 		v = d[p++];
+		return true;
+	}
+	bool u16(std::uint16_t& v)
+	{
+		if (left() < 2) return false;
+		v = static_cast<std::uint16_t>(d[p] | d[p + 1] << 8);
+		p += 2;
 		return true;
 	}
 	bool u32(std::uint32_t& v)
@@ -123,6 +131,103 @@ void checkScan(Cursor c, Marks& bad)
 	std::uint32_t len = 0;
 	if (c.u32(len) && len > kMaxLabel)
 		bad[labelAt] = mrpt::format("a sensor label of %u bytes, over %u", len, kMaxLabel);
+}
+
+/** A std::string (u32 length, bytes) whose length the bytes left hold. */
+bool skipString(Cursor& c, const char* what, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::uint32_t len = 0;
+	if (!c.u32(len)) return false;
+	if (len > c.left())
+	{
+		bad[at] = mrpt::format("a %s of %u bytes, more than the %zu left", what, len, c.left());
+		return false;
+	}
+	return c.skip(len);
+}
+
+/** An image as CObservationRotatingScan writes it: u16 columns, u16 rows,
+ * then rows x cols values of `elem` bytes, which the bytes left must hold
+ * (MRPT sizes the matrix before it reads them). */
+bool skipImage(Cursor& c, std::size_t elem, const char* what, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::uint16_t cols = 0, rows = 0;
+	if (!c.u16(cols) || !c.u16(rows)) return false;
+	const std::size_t bytes = std::size_t(rows) * cols * elem;
+	if (bytes > c.left())
+	{
+		bad[at] = mrpt::format(
+			"a %u x %u %s, more than the %zu bytes left", rows, cols, what, c.left());
+		return false;
+	}
+	return c.skip(bytes);
+}
+
+/** A CObservationRotatingScan body (version 0, MRPT 2.5): the reader does
+ * not use these scans, but MRPT deserializes them to skip them, and its
+ * range and intensity images and label strings are sized from the header.
+ * Every declared size must fit in the bytes left. */
+void checkRotatingScan(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0;
+	// timestamp, label, rowCount, columnCount, 4 doubles, lidarModel,
+	// minRange, maxRange, sensorPose, originalReceivedTimestamp, a bool.
+	if (!c.u8(v) || v != 0 || !c.skip(8) || !skipString(c, "sensor label", bad) ||
+		!c.skip(2 + 2 + 4 * 8) || !skipString(c, "lidar model name", bad) || !c.skip(2 * 8) ||
+		!skipPose3D(c, bad) || !c.skip(8 + 1))
+		return;
+	const std::size_t dimsAt = c.p;
+	std::uint16_t cols = 0, rows = 0;
+	if (!c.u16(cols) || !c.u16(rows)) return;
+	c.p = dimsAt;
+	if (!skipImage(c, 2, "range image", bad) || !skipImage(c, 1, "intensity image", bad)) return;
+	std::uint16_t layers = 0;
+	if (!c.u16(layers)) return;
+	const std::size_t layerBytes = std::size_t(rows) * cols * 2;
+	for (std::uint16_t i = 0; i < layers; ++i)
+		if (!skipString(c, "layer name", bad) || !c.skip(layerBytes)) return;
+}
+
+/** The object at the cursor must be a pose PDF: MRPT reads it as a
+ * CPosePDF and uses it unchecked (a null pointer otherwise). */
+void checkPosePdf(Cursor c, Marks& bad)
+{
+	const std::size_t at = c.p;
+	std::string name;
+	std::uint8_t v = 0;
+	if (c.header(name, v) && name.rfind("CPosePDF", 0) != 0)
+		bad[at] = mrpt::format("a %s where a pose PDF belongs", name.c_str());
+}
+
+/** A CActionRobotMovement2D body (versions 0 to 7): the estimation method
+ * (odometry 0 or scan matching 1) decides what follows; MRPT takes any
+ * other as scan matching. With the odometry method and Thrun's motion
+ * model, MRPT draws the declared number of particles while it
+ * deserializes (an hour for 4e9). */
+void checkMovement2D(Cursor c, Marks& bad)
+{
+	std::uint8_t v = 0, poseVersion = 0, end = 0;
+	std::uint32_t method = 0, model = 0, n = 0;
+	std::string name;
+	if (!c.u8(v) || v > 7) return;
+	if (v <= 1) return checkPosePdf(c, bad);  // the PDF first
+	const std::size_t methodAt = c.p;
+	if (!c.u32(method)) return;
+	if (method > 1)
+	{
+		bad[methodAt] = mrpt::format("an odometry action of estimation method %u", method);
+		return;
+	}
+	if (method == 1) return checkPosePdf(c, bad);
+	if (v < 3 || !c.header(name, poseVersion) || name != "CPose2D") return;
+	if (!c.skip(poseVersion == 0 ? 3 * 4 : 3 * 8) || !c.u8(end) || end != kEndFlag) return;
+	// The model, the Gaussian model's 6 floats (5 in version 3), the count.
+	if (!c.u32(model) || !c.skip(v == 3 ? 5 * 4 : 6 * 4)) return;
+	const std::size_t at = c.p;
+	if (c.u32(n) && model != 0 && n > kMaxParticles)
+		bad[at] = mrpt::format("a motion model of %u particles, over %u", n, kMaxParticles);
 }
 
 /** A CSensoryFrame body (version 2: the observation count first). */
@@ -215,6 +320,8 @@ std::map<std::size_t, std::string> findImplausibleHeaders(const std::vector<std:
 	eachHeader(data, "CObservation2DRangeScan", [&](Cursor c) { checkScan(c, bad); });
 	eachHeader(data, "CSensoryFrame", [&](Cursor c) { checkFrame(c, bad); });
 	eachHeader(data, "CActionCollection", [&](Cursor c) { checkActions(c, bad); });
+	eachHeader(data, "CObservationRotatingScan", [&](Cursor c) { checkRotatingScan(c, bad); });
+	eachHeader(data, "CActionRobotMovement2D", [&](Cursor c) { checkMovement2D(c, bad); });
 	return bad;
 }
 
