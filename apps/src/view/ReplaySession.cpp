@@ -112,10 +112,11 @@ std::string fmt(const char* f, double v)
 	return buf;
 }
 
-/** Loop searches so far by outcome: {proposed, accepted, rejected}. */
-std::array<std::size_t, 3> loopCounts(const mrpt_gbaram::KeyframeGraph& g)
+/** Loop searches so far by outcome: {proposed, accepted, rejected,
+ * switched off} (LoopAttempt::Outcome's order). */
+std::array<std::size_t, 4> loopCounts(const mrpt_gbaram::KeyframeGraph& g)
 {
-	std::array<std::size_t, 3> n{0, 0, 0};
+	std::array<std::size_t, 4> n{0, 0, 0, 0};
 	for (const auto& a : g.loopAttempts()) n[static_cast<std::size_t>(a.outcome)]++;
 	return n;
 }
@@ -141,9 +142,11 @@ std::vector<std::string> ReplaySession::panelLines() const
 	p.push_back("keyframes " + std::to_string(builder_.keyframes().size()));
 	const auto lc = loopCounts(builder_.keyframeGraph());
 	p.push_back(
-		"loop searches: " + std::to_string(lc[0] + lc[1] + lc[2]) + ", " + std::to_string(lc[1]) +
-		" accepted");
-	p.push_back("  " + std::to_string(lc[0]) + " proposed, " + std::to_string(lc[2]) + " rejected");
+		"loop searches: " + std::to_string(lc[0] + lc[1] + lc[2] + lc[3]) + ", " +
+		std::to_string(lc[1] + lc[3]) + " accepted");
+	p.push_back(
+		"  " + std::to_string(lc[0]) + " proposed, " + std::to_string(lc[2]) + " rejected" +
+		(lc[3] ? ", " + std::to_string(lc[3]) + " off" : std::string()));
 	p.push_back("loop closures " + std::to_string(builder_.loopClosures()));
 	if (last_loop_scan_ >= 0) p.push_back("  last at scan " + std::to_string(last_loop_scan_ + 1));
 	p.push_back("recoveries " + std::to_string(builder_.recoveries()));

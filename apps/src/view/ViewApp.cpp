@@ -28,7 +28,8 @@ final population (blue = worst .. red = best fitness), the motion prior's
 prediction (magenta cross), the estimate (green arrow), places with ids,
 links, the route (orange), and loop-closure searches from the new keyframe
 to the old one (dark green accepted, yellow waiting for confirmation, thin
-crimson rejected; the panel counts them). Mouse: wheel or right drag zooms,
+crimson rejected, grey-blue switched off by the robust back end; the panel
+counts them). Mouse: wheel or right drag zooms,
 middle drag or Shift + left drag pans, left drag rotates; a left click on a
 place selects it. Panel: play / pause, step, speed, jump to scan N (a
 backward jump replays the log from its start), layers, fit, save picture.

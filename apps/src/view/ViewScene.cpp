@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace gbaram_apps
@@ -162,8 +163,8 @@ void addLinks(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st
 	if (!segs.empty()) s.insert(bands(segs, ViewColours::links, 2.0, 2 * st.dz, st));
 }
 
-/** Rejected searches thin, proposed ones thicker, accepted ones thickest
- * and on top. */
+/** Rejected searches thin, switched-off and proposed ones thicker,
+ * accepted ones thickest and on top. */
 void addLoops(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st)
 {
 	using O = mrpt_gbaram::LoopAttempt::Outcome;
@@ -174,9 +175,10 @@ void addLoops(mrpt::opengl::COpenGLScene& s, const ViewFrame& f, const Stack& st
 		double px;
 	} kinds[] = {
 		{O::Rejected, ViewColours::loop_rejected, 1.5},
+		{O::SwitchedOff, ViewColours::loop_switched_off, 2.0},
 		{O::Proposed, ViewColours::loop_proposed, 2.5},
 		{O::Accepted, ViewColours::loop_accepted, 3.5}};
-	for (std::size_t k = 0; k < 3; k++)
+	for (std::size_t k = 0; k < std::size(kinds); k++)
 	{
 		// Both ends get a square mark: most loops join keyframes a few
 		// metres apart, too short a line to see on a whole map.

@@ -194,7 +194,9 @@ TEST(ViewReplay, ShowsLoopSearchesAtTheirKeyframes)
 	std::size_t accepted = 0, proposed = 0, rejected = 0;
 	using O = mrpt_gbaram::LoopAttempt::Outcome;
 	for (const auto& l : f.loops)
-		(l.outcome == O::Accepted ? accepted : l.outcome == O::Rejected ? rejected : proposed)++;
+		(l.outcome == O::Accepted || l.outcome == O::SwitchedOff ? accepted
+			 : l.outcome == O::Rejected							 ? rejected
+																 : proposed)++;
 	EXPECT_EQ(accepted, g.loopClosures());
 	EXPECT_LE(proposed, 1u) << "only a proposal still waiting is drawn";
 	EXPECT_EQ(accepted + rejected + proposed <= g.loopAttempts().size(), true);

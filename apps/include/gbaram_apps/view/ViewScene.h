@@ -30,6 +30,7 @@ struct ViewColours
 	static constexpr mrpt::img::TColor loop_accepted{0, 120, 60};
 	static constexpr mrpt::img::TColor loop_proposed{220, 190, 0};
 	static constexpr mrpt::img::TColor loop_rejected{200, 0, 90};
+	static constexpr mrpt::img::TColor loop_switched_off{110, 110, 140};
 };
 
 /** Keeps the grid's texture between calls: it is rebuilt only when the

@@ -53,8 +53,11 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	/** ... the match scores (field mean over covered beams) at least this
 	 * much better than the front end's estimate, for corrections above
 	 * 0.1 m: a correction the submap does not prefer is no evidence
-	 * [-1, 1]; 0: not worse than the estimate; -1: no check. */
-	double min_score_gain = 0;
+	 * [-1, 1]; 0: not worse than the estimate; -1: no check. -1 by
+	 * default: 0 refuses the corridor ring's slides (test_builder_loops:
+	 * ATE 1.07 -> 0.084 m) but lost Intel seeds 2 and 3 with the loops
+	 * preset (0.264 / 0.045 -> 0.335 / 1.949 m). */
+	double min_score_gain = -1;
 	/** ... and is a unique peak: the scan slid along either principal axis
 	 * of its translation information or their diagonals, by 0.5 m up to
 	 * the submap's extent (at most max_slide), scores below this fraction
