@@ -42,6 +42,15 @@ set(GBARAM_HEAVY_TESTS test_datasets)
 # code for leaks without a window.
 set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 
+# Files whose cases share one expensive simulated run (a function-local
+# static: the SimWorld laps, the corridor run). CTest runs each discovered
+# case in a process of its own, which would redo that run once per case (5 to
+# 10 times; about 3 minutes of the sanitizer suite), so these run as one
+# CTest test per file. Their cases are still reported one by one in the
+# output; run one alone with `tests/<file> --gtest_filter=Suite.Case`.
+set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_loop_attempts test_places_sim
+  test_localize_sim test_corridor)
+
 # One executable per file; each test is discovered and run by CTest. The
 # first test hosts the PCH (with gtest.h) that the others reuse
 # (cmake/Precompiled.cmake): it must link the fewest libraries, so the
@@ -64,7 +73,13 @@ function(gbaram_add_test path support timeout)
   if(GBARAM_SANITIZE AND name IN_LIST GBARAM_NANOGUI_WINDOW_TESTS)
     list(APPEND props ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0:detect_leaks=0")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${props})
+  if(name IN_LIST GBARAM_WHOLE_FILE_TESTS)
+    # COST: a long test starts first under ctest -j, not last.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} COST 100 ${props})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} ${props})
+  endif()
 endfunction()
 
 foreach(t

@@ -9,7 +9,8 @@
 # tests/fuzz/regressions/<target>/). tests/fuzz/dict/<target>.dict, if there,
 # is the target's libFuzzer dictionary (keywords it mutates with). Exit 1 if
 # a target failed, except those named in GBARAM_FUZZ_ALLOW_FAIL
-# (space-separated; reported, not fatal).
+# (space-separated; reported, not fatal). GBARAM_FUZZ_JOBS: how many
+# targets run at a time (default 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-60}
@@ -22,23 +23,50 @@ build=${GBARAM_FUZZ_BUILD:-build-asan}
 source tools/sanitizers/env.sh
 allow=" ${GBARAM_FUZZ_ALLOW_FAIL:-} "
 
-failed=0
-summary=()
-for t in "${targets[@]}"; do
-  exe="$build/tests/fuzz/fuzz_$t"
-  [ -x "$exe" ] || { echo "fuzz.sh: $exe not built (cmake -DGBARAM_FUZZ=ON, target gbaram_fuzzers)" >&2; exit 2; }
-  work="$build/fuzz/$t"
-  mkdir -p "$work/corpus" "$work/artifacts"
-  log="$work/last.log"
-  echo "== fuzz $t for ${secs}s"
-  dict=()
+# One target's run: its log in <build>/fuzz/<target>/last.log, its exit
+# status in .../rc.
+fuzz_one() {
+  local t=$1 exe="$build/tests/fuzz/fuzz_$1" work="$build/fuzz/$1"
+  local dict=() seed=() rc=0
   [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
-  rc=0
-  seed=()
   [ -n "${GBARAM_FUZZ_SEED:-}" ] && seed=(-seed="$GBARAM_FUZZ_SEED")
   # First folder: where new inputs go; second: the seeds (read only).
   "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    "${seed[@]}" "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" "tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
+    "${seed[@]}" "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" \
+    "tests/fuzz/corpus/$t" > "$work/last.log" 2>&1 || rc=$?
+  echo "$rc" > "$work/rc"
+}
+
+# GBARAM_FUZZ_JOBS targets run at a time (default 1; .ci/run uses one per
+# core). Each is a single libFuzzer process, so the results do not depend
+# on it.
+jobs=${GBARAM_FUZZ_JOBS:-1}
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: GBARAM_FUZZ_JOBS must be a positive integer" >&2; exit 2; }
+for t in "${targets[@]}"; do
+  exe="$build/tests/fuzz/fuzz_$t"
+  [ -x "$exe" ] || { echo "fuzz.sh: $exe not built (cmake -DGBARAM_FUZZ=ON, target gbaram_fuzzers)" >&2; exit 2; }
+  mkdir -p "$build/fuzz/$t/corpus" "$build/fuzz/$t/artifacts"
+  rm -f "$build/fuzz/$t/rc"
+done
+running=0
+for t in "${targets[@]}"; do
+  echo "== fuzz $t for ${secs}s"
+  fuzz_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+
+failed=0
+summary=()
+for t in "${targets[@]}"; do
+  work="$build/fuzz/$t"
+  log="$work/last.log"
+  rc=$(cat "$work/rc" 2> /dev/null || echo "no status")
+  echo "== fuzz $t:"
   grep -E '^(#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::new_units_added)' "$log" || true
   if [ "$rc" = 0 ]; then
     summary+=("$t ok")

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages mrpt_gbaram needs and builds it in ./build.
 # Runs apt-get as root, or through sudo when not root.
+# Two settings for .ci/run (users leave them unset):
+#   GBARAM_EXTRA_PACKAGES  more Debian packages for the same apt-get call;
+#   GBARAM_BUILD_TARGETS   build only these targets (default: everything).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
@@ -15,11 +18,13 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev zlib1g-dev \
   libcli11-dev nlohmann-json3-dev libceres-dev \
   mrpt-apps python3-networkx graphviz \
-  xvfb xauth libgl1-mesa-dri libegl-mesa0 > /dev/null
+  xvfb xauth libgl1-mesa-dri libegl-mesa0 ${GBARAM_EXTRA_PACKAGES:-} > /dev/null
 # lld: the linker (cmake/Linker.cmake; 5 times faster than GNU ld here).
 # xvfb, xauth (xvfb-run) and Mesa's software OpenGL / EGL: the gbaram-view
 # tests open its window on a virtual X server and render offscreen.
 # mrpt-apps (rawlog-edit, observations2map, ros-map-yaml2mrpt) and
 # python3-networkx, graphviz (neato): the tests open the outputs with the tools the README names.
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+targets=()
+for t in ${GBARAM_BUILD_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build build -j"$(nproc)" "${targets[@]}"

@@ -1,5 +1,6 @@
 /* TopologicalMap (mrpt_gbaram) on disk: GraphML written and read back bit
  * for bit, foreign and malformed GraphML, and the DOT drawing. */
+#include <GraphmlText.h>
 #include <PlaceNodes.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/topology/TopologicalMap.h>
@@ -13,23 +14,12 @@
 #include <vector>
 
 using namespace mrpt_gbaram;
+using gbaram_test::fromGraphml;
+using gbaram_test::graphml;
 using gbaram_test::placeAt;
 
 namespace
 {
-std::string graphml(const TopologicalMap& m)
-{
-	std::ostringstream os;
-	m.writeGraphML(os);
-	return os.str();
-}
-
-TopologicalMap fromGraphml(const std::string& s)
-{
-	std::istringstream is(s);
-	return TopologicalMap::readGraphML(is);
-}
-
 /** Bitwise equality: tells 0.1 from 0.1 + 1 ulp, and -0.0 from 0.0. */
 bool sameBits(double a, double b)
 {

@@ -1,6 +1,7 @@
 /* TopologicalMap loop links: a loop closure joins two places the robot
  * never moved between (PlaceEdge::loop, GraphML kind "loop"); files from
  * before loop links (no kind key) read as traversals. */
+#include <GraphmlText.h>
 #include <PlaceNodes.h>
 #include <gtest/gtest.h>
 #include <mrpt_gbaram/topology/TopologicalMap.h>
@@ -11,23 +12,12 @@
 #include <string>
 
 using namespace mrpt_gbaram;
+using gbaram_test::fromGraphml;
+using gbaram_test::graphml;
 using gbaram_test::placeAt;
 
 namespace
 {
-std::string graphml(const TopologicalMap& m)
-{
-	std::ostringstream os;
-	m.writeGraphML(os);
-	return os.str();
-}
-
-TopologicalMap fromGraphml(const std::string& s)
-{
-	std::istringstream is(s);
-	return TopologicalMap::readGraphML(is);
-}
-
 /** Three places in a row, 0-1 traversed, 0-2 joined by a loop closure. */
 TopologicalMap withLoop()
 {

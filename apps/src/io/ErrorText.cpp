@@ -3,6 +3,8 @@
 
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace gbaram_apps
@@ -67,6 +69,11 @@ std::string oneLineError(const std::string& what)
 std::string oneLineError(const std::exception& e)
 {
 	return oneLineError(std::string(e.what()));
+}
+
+void failAtLine(const std::string& path, std::size_t line, const std::string& what)
+{
+	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
 
 }  // namespace gbaram_apps

@@ -24,7 +24,7 @@ namespace gbaram_apps
 namespace
 {
 /** Skipped scans named one by one in the warnings; the rest are counted. */
-constexpr std::size_t kMaxNamedSkips = 20;
+constexpr std::size_t kMaxNamedRawlogSkips = 20;
 
 /** What is unusable in a scan's numbers (ScanLimits.h), or "". */
 std::string badScan(const mrpt::obs::CObservation2DRangeScan& s)
@@ -88,7 +88,7 @@ void RawlogScanSource::Impl::skipUnusable(
 	std::size_t& counter, const std::string& what, std::size_t idx, ScanSourceStats& st)
 {
 	++st.skipped_records;
-	if (++counter <= kMaxNamedSkips)
+	if (++counter <= kMaxNamedRawlogSkips)
 		st.warnings.push_back(path + ":#" + std::to_string(idx) + ": " + what + " (skipped)");
 }
 

@@ -1,5 +1,6 @@
 /* gbaram_apps — relations and ground truth text files.
  * See RelationsFile.h for the formats. */
+#include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/io/RelationsFile.h>
 
 #include <cerrno>
@@ -14,11 +15,6 @@ namespace gbaram_apps
 {
 namespace
 {
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what)
-{
-	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
-}
-
 /** Calls onRow(lineNumber, fields) for each data line (not blank, not '#'),
  * with every whitespace-separated field parsed as a finite double and the
  * field count checked against [minFields, maxFields]. */
@@ -38,26 +34,26 @@ void forEachRow(
 		{
 			if (fields.empty() && tok[0] == '#') break;	 // comment line
 			if (fields.size() == maxFields)
-				fail(
+				failAtLine(
 					path, lineNo,
 					"too many fields (expected at most " + std::to_string(maxFields) + ")");
 			errno = 0;
 			char* end = nullptr;
 			const double v = std::strtod(tok.c_str(), &end);
 			if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-				fail(
+				failAtLine(
 					path, lineNo,
 					"field " + std::to_string(fields.size() + 1) + " is not a number: '" + tok +
 						"'");
 			if (!std::isfinite(v))
-				fail(
+				failAtLine(
 					path, lineNo,
 					"field " + std::to_string(fields.size() + 1) + " is not finite: '" + tok + "'");
 			fields.push_back(v);
 		}
 		if (fields.empty()) continue;  // blank or comment
 		if (fields.size() < minFields)
-			fail(
+			failAtLine(
 				path, lineNo,
 				"too few fields (" + std::to_string(fields.size()) + ", expected " +
 					std::to_string(minFields) + ")");
@@ -71,7 +67,8 @@ mrpt_gbaram::Trajectory loadPoses(std::istream& in, const std::string& path, std
 {
 	mrpt_gbaram::Trajectory traj;
 	forEachRow(in, path, 4, maxFields, [&](std::size_t lineNo, const std::vector<double>& f) {
-		if (!traj.empty() && f[0] < traj.back().t) fail(path, lineNo, "timestamp goes backwards");
+		if (!traj.empty() && f[0] < traj.back().t)
+			failAtLine(path, lineNo, "timestamp goes backwards");
 		traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});
 	});
 	return traj;

@@ -1,4 +1,5 @@
 /* gbaram_apps — trajectory.txt. See TrajectoryFile.h for the format. */
+#include <gbaram_apps/io/ErrorText.h>
 #include <gbaram_apps/io/AtomicFile.h>
 #include <gbaram_apps/io/TrajectoryFile.h>
 
@@ -14,11 +15,6 @@ namespace gbaram_apps
 {
 namespace
 {
-[[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what)
-{
-	throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
-}
-
 double parseDouble(
 	const std::string& path, std::size_t line, std::size_t field, const std::string& tok)
 {
@@ -26,9 +22,10 @@ double parseDouble(
 	char* end = nullptr;
 	const double v = std::strtod(tok.c_str(), &end);
 	if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-		fail(path, line, "field " + std::to_string(field) + " is not a number: '" + tok + "'");
+		failAtLine(
+			path, line, "field " + std::to_string(field) + " is not a number: '" + tok + "'");
 	if (!std::isfinite(v))
-		fail(path, line, "field " + std::to_string(field) + " is not finite: '" + tok + "'");
+		failAtLine(path, line, "field " + std::to_string(field) + " is not finite: '" + tok + "'");
 	return v;
 }
 
@@ -39,9 +36,9 @@ long parsePlace(
 	char* end = nullptr;
 	const long v = std::strtol(tok.c_str(), &end, 10);
 	if (end == tok.c_str() || *end != '\0' || errno == ERANGE)
-		fail(path, line, "field 5 (place) is not an integer: '" + tok + "'");
+		failAtLine(path, line, "field 5 (place) is not an integer: '" + tok + "'");
 	if (v < -1 || (v >= 0 && static_cast<std::size_t>(v) >= places))
-		fail(
+		failAtLine(
 			path, line,
 			"field 5: place " + tok + " is not in the topology (" + std::to_string(places) +
 				" places)");
@@ -109,19 +106,20 @@ TrajectoryFile readTrajectoryFile(const std::string& path, std::optional<std::si
 		splitFields(text, tok);
 		if (tok.empty()) continue;
 		if (tok.size() < 4 || tok.size() > 5)
-			fail(
+			failAtLine(
 				path, lineNo,
 				std::string(tok.size() < 4 ? "too few" : "too many") + " fields (" +
 					std::to_string(tok.size()) + ", expected 't x y theta [place]')");
 		double f[4];
 		for (std::size_t k = 0; k < 4; k++) f[k] = parseDouble(path, lineNo, k + 1, tok[k]);
-		if (!traj.empty() && f[0] < traj.back().t) fail(path, lineNo, "timestamp goes backwards");
+		if (!traj.empty() && f[0] < traj.back().t)
+			failAtLine(path, lineNo, "timestamp goes backwards");
 		if (tok.size() == 4)
 			fourColumnsSeen = true;
 		else if (!numPlaces)
 			parseDouble(path, lineNo, 5, tok[4]);
 		else if (fourColumnsSeen)
-			fail(path, lineNo, "5 fields after a 4-field line (places must come first)");
+			failAtLine(path, lineNo, "5 fields after a 4-field line (places must come first)");
 		else
 			file.scan_places.push_back(parsePlace(path, lineNo, tok[4], *numPlaces));
 		traj.push_back({f[0], mrpt::math::TPose2D(f[1], f[2], f[3])});

@@ -3,6 +3,7 @@
  * location and a call stack); a user gets one line. */
 #pragma once
 
+#include <cstddef>
 #include <exception>
 #include <string>
 
@@ -16,5 +17,9 @@ std::string oneLineError(const std::string& what);
 
 /** oneLineError(e.what()). */
 std::string oneLineError(const std::exception& e);
+
+/** Throws std::runtime_error("PATH:LINE: WHAT"), the error of a bad line in
+ * a text file. */
+[[noreturn]] void failAtLine(const std::string& path, std::size_t line, const std::string& what);
 
 }  // namespace gbaram_apps
