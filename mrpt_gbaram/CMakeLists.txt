@@ -32,6 +32,7 @@ add_library(mrpt_gbaram
   src/localize/LocalizationOptions.cpp
   src/localize/GlobalLocalizer.cpp
   src/localize/GlobalLocalizerTrack.cpp
+  src/localize/ScanAgreement.cpp
   src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp

@@ -1,6 +1,7 @@
 /* mrpt_gbaram — global re-localization. See GlobalLocalizer.h. */
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
+#include <mrpt_gbaram/localize/ScanAgreement.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +14,8 @@ namespace
 using mrpt::math::TPose2D;
 using mrpt::poses::CPose2D;
 
-/** At most this many beams score the coarse search. */
-constexpr std::size_t kCoarseBeams = 60;
+/** At most this many beams score the coarse search, and the contradiction. */
+constexpr std::size_t kCoarseBeams = 60, kAgreementBeams = 90;
 
 struct Scored
 {
@@ -22,12 +23,21 @@ struct Scored
 	double score;
 };
 
+double meanOf(const std::deque<double>& v)
+{
+	if (v.empty()) return 0;
+	return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
 }  // namespace
 
 double LocalizationHypothesis::meanScore() const
 {
-	if (scores.empty()) return 0;
-	return std::accumulate(scores.begin(), scores.end(), 0.0) / static_cast<double>(scores.size());
+	return meanOf(scores);
+}
+double LocalizationHypothesis::meanContradiction() const
+{
+	return meanOf(contradictions);
 }
 
 void GlobalLocalizer::setOptions(const TLocalizationOptions& o)
@@ -143,17 +153,32 @@ void GlobalLocalizer::search(
 		h.pose = m.pose;
 		h.t = t;
 		h.odometry = odometry;
-		addScore(h, m.score);
+		addScore(h, m.score, map, beams);
 		hyps_.push_back(std::move(h));
 	}
 	prune();
 }
 
-void GlobalLocalizer::addScore(LocalizationHypothesis& h, double score) const
+void GlobalLocalizer::addScore(
+	LocalizationHypothesis& h, double score, const GridMapper& map, const ScanBeams& beams) const
 {
+	const ScanAgreement a = scanAgreement(
+		map.grid(), beams, h.pose, opts_.agreement_margin, kAgreementBeams);
+	// Too few beams on known cells: as bad as contradicted (nothing to check).
+	const double c = a.coverage() >= opts_.min_coverage ? a.contradiction() : 1.0;
 	h.scores.push_back(score);
+	h.contradictions.push_back(c);
 	while (h.scores.size() > opts_.fix_scans) h.scores.pop_front();
+	while (h.contradictions.size() > opts_.fix_scans) h.contradictions.pop_front();
 	h.streak = score >= opts_.fix_min_score ? h.streak + 1 : 0;
+	if (h.streak == 0) h.travelled = h.turned = 0;
+}
+
+bool GlobalLocalizer::confirmed(const LocalizationHypothesis& h) const
+{
+	return h.streak >= opts_.fix_scans &&
+		(h.travelled >= opts_.fix_distance || h.turned >= opts_.fix_turn) &&
+		h.meanContradiction() <= opts_.max_contradiction;
 }
 
 bool GlobalLocalizer::distinct(const TPose2D& a, const TPose2D& b) const

@@ -30,6 +30,8 @@ void updateMotion(LocalizationHypothesis& h, const TPose2D& pose, double t)
 	if (dt >= kMinDt && dt <= kMaxDt)
 	{
 		const auto inc = (CPose2D(pose) - CPose2D(h.pose)).asTPose();
+		h.travelled += std::hypot(inc.x, inc.y);
+		h.turned += std::abs(inc.phi);
 		const double s = std::hypot(inc.x, inc.y) / dt;
 		const double k = s > kMaxSpeed ? kMaxSpeed / s : 1.0;
 		h.vel[0] = k * inc.x / dt;
@@ -61,7 +63,10 @@ void GlobalLocalizer::track(
 		if (jumped || m.score < opts_.drop_score) continue;
 		updateMotion(h, m.pose, t);
 		h.odometry = odometry;
-		addScore(h, m.score);
+		addScore(h, m.score, map, beams);
+		if (h.contradictions.size() >= opts_.fix_scans &&
+			h.meanContradiction() > opts_.drop_contradiction)
+			continue;
 		alive.push_back(std::move(h));
 	}
 	hyps_ = std::move(alive);
@@ -72,7 +77,7 @@ std::optional<TPose2D> GlobalLocalizer::checkFix() const
 {
 	const LocalizationHypothesis* best = nullptr;
 	for (const auto& h : hyps_)
-		if (h.streak >= opts_.fix_scans && (!best || h.meanScore() > best->meanScore())) best = &h;
+		if (confirmed(h) && (!best || h.meanScore() > best->meanScore())) best = &h;
 	if (!best) return std::nullopt;
 	// Any other hypothesis about as good: ambiguous, wait.
 	for (const auto& h : hyps_)

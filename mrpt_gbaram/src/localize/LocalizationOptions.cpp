@@ -26,6 +26,12 @@ void TLocalizationOptions::loadFromConfigFile(
 	fix_scans = static_cast<unsigned>(readWhole(c, s, "fix_scans", fix_scans));
 	fix_min_score = readNumber(c, s, "fix_min_score", fix_min_score);
 	ambiguity_margin = readNumber(c, s, "ambiguity_margin", ambiguity_margin);
+	fix_distance = readNumber(c, s, "fix_distance", fix_distance);
+	fix_turn = mrpt::DEG2RAD(readNumber(c, s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn)));
+	max_contradiction = readNumber(c, s, "max_contradiction", max_contradiction);
+	drop_contradiction = readNumber(c, s, "drop_contradiction", drop_contradiction);
+	min_coverage = readNumber(c, s, "min_coverage", min_coverage);
+	agreement_margin = readNumber(c, s, "agreement_margin", agreement_margin);
 	distinct_distance = readNumber(c, s, "distinct_distance", distinct_distance);
 	distinct_angle = mrpt::DEG2RAD(
 		readNumber(c, s, "distinct_angle_deg", mrpt::RAD2DEG(distinct_angle)));
@@ -55,6 +61,13 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "fix_scans", fix_scans, np, vp, "Scans that must agree before a fix");
 	c.write(s, "fix_min_score", fix_min_score, np, vp, "Score (fitness/beams) a fix needs");
 	c.write(s, "ambiguity_margin", ambiguity_margin, np, vp, "Lead over any other hypothesis");
+	c.write(s, "fix_distance", fix_distance, np, vp, "A fix needs this travel [m] ...");
+	c.write(s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn), np, vp, "... or this turn [deg]");
+	c.write(s, "max_contradiction", max_contradiction, np, vp, "Max. beams contradicting the map");
+	c.write(s, "drop_contradiction", drop_contradiction, np, vp, "Drop hypotheses above this");
+	c.write(s, "min_coverage", min_coverage, np, vp, "Min. beams meeting known cells");
+	c.write(
+		s, "agreement_margin", agreement_margin, np, vp, "Endpoint slack for contradictions [m]");
 	c.write(s, "distinct_distance", distinct_distance, np, vp, "Other hypothesis: this far [m]");
 	c.write(s, "distinct_angle_deg", mrpt::RAD2DEG(distinct_angle), np, vp, "... or turned [deg]");
 	c.write(s, "max_jump", max_jump, np, vp, "Max. match jump from the prediction [m]");
@@ -78,6 +91,12 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "fix_scans", fix_scans, 1, 1000);
 	requireIn(kSec, "fix_min_score", fix_min_score, 0, 1);
 	requireIn(kSec, "ambiguity_margin", ambiguity_margin, 0, 1);
+	requireIn(kSec, "fix_distance", fix_distance, 0, 100, "m");
+	requireIn(kSec, "fix_turn_deg", fix_turn, 0, 2 * M_PI, "deg", M_PI / 180);
+	requireIn(kSec, "max_contradiction", max_contradiction, 0, 1);
+	requireIn(kSec, "drop_contradiction", drop_contradiction, 0, 1);
+	requireIn(kSec, "min_coverage", min_coverage, 0, 1);
+	requireIn(kSec, "agreement_margin", agreement_margin, 0, 10, "m");
 	requireIn(kSec, "distinct_distance", distinct_distance, 0, 100, "m");
 	requireIn(kSec, "distinct_angle_deg", distinct_angle, 0, M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "max_jump", max_jump, 0, 100, "m");

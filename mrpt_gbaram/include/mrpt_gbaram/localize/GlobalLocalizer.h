@@ -41,9 +41,14 @@ struct LocalizationHypothesis
 	bool has_vel = false;
 	std::optional<mrpt::poses::CPose2D> odometry;  //!< at t
 	std::deque<double> scores;	//!< the last fix_scans scores, newest last
+	/** The last fix_scans contradictions (ScanAgreement), newest last. */
+	std::deque<double> contradictions;
 	unsigned streak = 0;  //!< consecutive scans with score >= fix_min_score
+	/** Distance [m] and turn [rad] travelled over the streak. */
+	double travelled = 0, turned = 0;
 
 	double meanScore() const;
+	double meanContradiction() const;
 };
 
 /** What the search made of one scan. */
@@ -88,7 +93,13 @@ class GlobalLocalizer
 	void track(
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
-	void addScore(LocalizationHypothesis& h, double score) const;
+	/** Appends a scan's score and the contradiction of its beams at the
+	 * hypothesis's (new) pose on the map. */
+	void addScore(
+		LocalizationHypothesis& h, double score, const GridMapper& map,
+		const ScanBeams& beams) const;
+	/** Whether h may be declared: streak, travel, no contradiction. */
+	bool confirmed(const LocalizationHypothesis& h) const;
 	/** Keeps the better of two hypotheses that are not distinct, then the
 	 * best `hypotheses` ones. */
 	void prune();

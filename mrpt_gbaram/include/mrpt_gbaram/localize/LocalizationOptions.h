@@ -32,6 +32,21 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * distinct_distance [m] or distinct_angle [rad]) scores at least
 	 * ambiguity_margin less on average over those scans. */
 	double ambiguity_margin = 0.08;
+	/** ... and the hypothesis moved at least fix_distance [m] or turned at
+	 * least fix_turn [rad] over those scans (alike corridors agree with a
+	 * few scans taken in one spot) ... */
+	double fix_distance = 1.0;
+	double fix_turn = mrpt::DEG2RAD(45.0);
+	/** ... and on average over them at most max_contradiction of its beams
+	 * that meet known cells contradict the map (ScanAgreement.h: seen
+	 * through a wall, or ending in free space), with at least min_coverage
+	 * of its beams meeting known cells. A hypothesis averaging more than
+	 * drop_contradiction is dropped. agreement_margin [m]: the slack around
+	 * an endpoint. */
+	double max_contradiction = 0.15;
+	double drop_contradiction = 0.4;
+	double min_coverage = 0.5;
+	double agreement_margin = 0.3;
 	double distinct_distance = 0.5;
 	double distinct_angle = mrpt::DEG2RAD(5.0);
 	/** Motion consistency: a hypothesis whose match lands further than this
