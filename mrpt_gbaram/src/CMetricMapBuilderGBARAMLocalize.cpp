@@ -131,10 +131,8 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 	{
 		if (pose_hint_)
 		{
-			// A given pose: matched around, twice (it may be rough).
-			MatchResult m = matcher_.match(mapper_, beams, *pose_hint_, rng_);
-			m = matcher_.match(mapper_, beams, m.pose, rng_);
-			pose_ = m.pose;
+			// A given pose: searched around (it may be rough).
+			pose_ = reloc_.searchNear(mapper_, matcher_, beams, *pose_hint_, rng_).pose;
 			pose_hint_.reset();
 		}
 		else
@@ -159,7 +157,9 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 	{
 		out.match = matchScan(beams, t, odometry, &out.degeneracy);
 		prior_.update(t, pose_, odometry);
-		low_score_run_ = out.match.score < reloc_.options().lost_score ? low_score_run_ + 1 : 0;
+		low_score_run_ = reloc_.badTrackScan(mapper_, beams, pose_, out.match.score)
+			? low_score_run_ + 1
+			: 0;
 	}
 	out.used = true;
 	appendFrozenPose(t, scan);

@@ -204,3 +204,35 @@ void GlobalLocalizer::prune()
 }
 
 }  // namespace mrpt_gbaram
+
+namespace mrpt_gbaram
+{
+MatchResult GlobalLocalizer::searchNear(
+	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, const TPose2D& hint,
+	std::mt19937_64& rng) const
+{
+	const ScanBeams coarse = beams.decimated(
+		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
+	// Steps of a quarter metre and 5 degrees: within the SSGA's reach.
+	const int nxy = static_cast<int>(std::ceil(opts_.hint_radius / 0.25));
+	const int nphi = static_cast<int>(std::ceil(opts_.hint_angle / mrpt::DEG2RAD(5.0)));
+	TPose2D best = hint;
+	double bestScore = map.fitness(coarse, hint);
+	for (int ix = -nxy; ix <= nxy; ix++)
+		for (int iy = -nxy; iy <= nxy; iy++)
+			for (int ip = -nphi; ip <= nphi; ip++)
+			{
+				const double dx = nxy ? ix * opts_.hint_radius / nxy : 0;
+				const double dy = nxy ? iy * opts_.hint_radius / nxy : 0;
+				if (std::hypot(dx, dy) > opts_.hint_radius + 1e-9) continue;
+				const TPose2D p(
+					hint.x + dx, hint.y + dy,
+					mrpt::math::wrapToPi(hint.phi + (nphi ? ip * opts_.hint_angle / nphi : 0)));
+				const double f = map.fitness(coarse, p);
+				if (f > bestScore) bestScore = f, best = p;
+			}
+	MatchResult m = matcher.match(map, beams, best, rng, {hint});
+	return matcher.match(map, beams, m.pose, rng);
+}
+
+}  // namespace mrpt_gbaram

@@ -2,6 +2,7 @@
  * scan and deciding the fix. See GlobalLocalizer.h. */
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
+#include <mrpt_gbaram/localize/ScanAgreement.h>
 
 #include <algorithm>
 #include <cmath>
@@ -79,10 +80,12 @@ std::optional<TPose2D> GlobalLocalizer::checkFix() const
 	for (const auto& h : hyps_)
 		if (confirmed(h) && (!best || h.meanScore() > best->meanScore())) best = &h;
 	if (!best) return std::nullopt;
-	// Any other hypothesis about as good: ambiguous, wait.
+	// Any other hypothesis about as good, and not clearly more contradicted
+	// by the map (then it could be the true one too): ambiguous, wait.
 	for (const auto& h : hyps_)
 		if (&h != best && distinct(h.pose, best->pose) &&
-			h.meanScore() > best->meanScore() - opts_.ambiguity_margin)
+			h.meanScore() > best->meanScore() - opts_.ambiguity_margin &&
+			h.meanContradiction() < best->meanContradiction() + opts_.rival_contradiction_gap)
 			return std::nullopt;
 	return best->pose;
 }
@@ -106,6 +109,16 @@ LocalizationStep GlobalLocalizer::step(
 	out.hypotheses = hyps_.size();
 	if (out.fix) reset();
 	return out;
+}
+
+bool GlobalLocalizer::badTrackScan(
+	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+	double score) const
+{
+	if (score < opts_.lost_score) return true;
+	if (opts_.lost_contradiction >= 1) return false;
+	const ScanAgreement a = scanAgreement(map.grid(), beams, pose, opts_.agreement_margin, 90);
+	return a.coverage() >= opts_.min_coverage && a.contradiction() > opts_.lost_contradiction;
 }
 
 }  // namespace mrpt_gbaram

@@ -29,6 +29,7 @@ void TLocalizationOptions::loadFromConfigFile(
 	fix_distance = readNumber(c, s, "fix_distance", fix_distance);
 	fix_turn = mrpt::DEG2RAD(readNumber(c, s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn)));
 	max_contradiction = readNumber(c, s, "max_contradiction", max_contradiction);
+	rival_contradiction_gap = readNumber(c, s, "rival_contradiction_gap", rival_contradiction_gap);
 	drop_contradiction = readNumber(c, s, "drop_contradiction", drop_contradiction);
 	min_coverage = readNumber(c, s, "min_coverage", min_coverage);
 	agreement_margin = readNumber(c, s, "agreement_margin", agreement_margin);
@@ -39,8 +40,11 @@ void TLocalizationOptions::loadFromConfigFile(
 	max_jump_angle = mrpt::DEG2RAD(
 		readNumber(c, s, "max_jump_angle_deg", mrpt::RAD2DEG(max_jump_angle)));
 	drop_score = readNumber(c, s, "drop_score", drop_score);
+	hint_radius = readNumber(c, s, "hint_radius", hint_radius);
+	hint_angle = mrpt::DEG2RAD(readNumber(c, s, "hint_angle_deg", mrpt::RAD2DEG(hint_angle)));
 	search_interval = static_cast<unsigned>(readWhole(c, s, "search_interval", search_interval));
 	lost_score = readNumber(c, s, "lost_score", lost_score);
+	lost_contradiction = readNumber(c, s, "lost_contradiction", lost_contradiction);
 	lost_scans = static_cast<unsigned>(readWhole(c, s, "lost_scans", lost_scans));
 	validate();
 }
@@ -64,6 +68,9 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "fix_distance", fix_distance, np, vp, "A fix needs this travel [m] ...");
 	c.write(s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn), np, vp, "... or this turn [deg]");
 	c.write(s, "max_contradiction", max_contradiction, np, vp, "Max. beams contradicting the map");
+	c.write(
+		s, "rival_contradiction_gap", rival_contradiction_gap, np, vp,
+		"A rival this much more contradicted is none");
 	c.write(s, "drop_contradiction", drop_contradiction, np, vp, "Drop hypotheses above this");
 	c.write(s, "min_coverage", min_coverage, np, vp, "Min. beams meeting known cells");
 	c.write(
@@ -73,8 +80,11 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "max_jump", max_jump, np, vp, "Max. match jump from the prediction [m]");
 	c.write(s, "max_jump_angle_deg", mrpt::RAD2DEG(max_jump_angle), np, vp, "... and turn [deg]");
 	c.write(s, "drop_score", drop_score, np, vp, "Hypotheses below this score are dropped");
+	c.write(s, "hint_radius", hint_radius, np, vp, "A given pose may be this far off [m]");
+	c.write(s, "hint_angle_deg", mrpt::RAD2DEG(hint_angle), np, vp, "... and turned [deg]");
 	c.write(s, "search_interval", search_interval, np, vp, "Scans between global searches");
 	c.write(s, "lost_score", lost_score, np, vp, "Track lost below this score ...");
+	c.write(s, "lost_contradiction", lost_contradiction, np, vp, "... or contradicted above this");
 	c.write(s, "lost_scans", lost_scans, np, vp, "... for this many scans");
 }
 
@@ -94,6 +104,7 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "fix_distance", fix_distance, 0, 100, "m");
 	requireIn(kSec, "fix_turn_deg", fix_turn, 0, 2 * M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "max_contradiction", max_contradiction, 0, 1);
+	requireIn(kSec, "rival_contradiction_gap", rival_contradiction_gap, 0, 1);
 	requireIn(kSec, "drop_contradiction", drop_contradiction, 0, 1);
 	requireIn(kSec, "min_coverage", min_coverage, 0, 1);
 	requireIn(kSec, "agreement_margin", agreement_margin, 0, 10, "m");
@@ -102,8 +113,11 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "max_jump", max_jump, 0, 100, "m");
 	requireIn(kSec, "max_jump_angle_deg", max_jump_angle, 0, M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "drop_score", drop_score, 0, 1);
+	requireIn(kSec, "hint_radius", hint_radius, 0, 100, "m");
+	requireIn(kSec, "hint_angle_deg", hint_angle, 0, M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "search_interval", search_interval, 1, 100000);
 	requireIn(kSec, "lost_score", lost_score, 0, 1);
+	requireIn(kSec, "lost_contradiction", lost_contradiction, 0, 1);
 	requireIn(kSec, "lost_scans", lost_scans, 1, 100000);
 }
 

@@ -79,6 +79,21 @@ class GlobalLocalizer
 		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
 
+	/** A rough given pose (e.g. --initial-pose): the best pose within
+	 * hint_radius [m] and hint_angle [rad] of it, a coarse grid of offsets
+	 * scored on the map, its best refined by the SSGA (twice). */
+	MatchResult searchNear(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams,
+		const mrpt::math::TPose2D& hint, std::mt19937_64& rng) const;
+
+	/** Whether a tracked scan (its match score, at `pose`) is a bad one for
+	 * the lost-track test: a score below lost_score, or more than
+	 * lost_contradiction of its beams that meet known cells contradicting
+	 * the map (a track slid onto a look-alike corridor still scores). */
+	bool badTrackScan(
+		const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+		double score) const;
+
 	const std::vector<LocalizationHypothesis>& hypotheses() const { return hyps_; }
 	std::size_t searches() const { return searches_; }
 

@@ -44,6 +44,9 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * drop_contradiction is dropped. agreement_margin [m]: the slack around
 	 * an endpoint. */
 	double max_contradiction = 0.15;
+	/** A close-scoring rival whose contradiction is this much above the
+	 * fix's is no rival (the map rules it out). */
+	double rival_contradiction_gap = 0.15;
 	double drop_contradiction = 0.4;
 	double min_coverage = 0.5;
 	double agreement_margin = 0.3;
@@ -55,11 +58,18 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	double max_jump_angle = mrpt::DEG2RAD(15.0);
 	/** A hypothesis below this score is dropped. */
 	double drop_score = 0.35;
+	/** A given pose (relocalize(pose)) may be this far off [m] and turned
+	 * [rad]: the first scan is searched within it. */
+	double hint_radius = 1.0;
+	double hint_angle = mrpt::DEG2RAD(20.0);
 	/** While not localized, a new global search every this many scans
 	 * (when no hypothesis is close to a fix). */
 	unsigned search_interval = 10;
 	/** Lost track: this many consecutive scans below lost_score. */
 	double lost_score = 0.35;
+	/** ... or above lost_contradiction contradicting beams (with at least
+	 * min_coverage of the beams on known cells). 1: off. */
+	double lost_contradiction = 0.5;
 	unsigned lost_scans = 10;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
