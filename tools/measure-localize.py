@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Issue 13 measurements (not part of ctest): split a Radish log in two halves in time, map the
 first, localize the second (with and without --initial-pose), continue, and
-kidnapped cold starts. Usage: measure.py BUILD LOG [N_KIDNAP] [SEED]"""
+kidnapped cold starts. Usage: measure.py BUILD LOG [N_KIDNAP] [SEED]
+Environment: OUT (folder), CFG (config), TAG (folder suffix), SKIP_CONTINUE=1."""
 import gzip, json, math, os, random, subprocess, sys, bisect
 build, log = sys.argv[1], sys.argv[2]
 nk = int(sys.argv[3]) if len(sys.argv) > 3 else 10
@@ -69,16 +70,19 @@ for tag, extra in (('loc', []), ('loc_pose', ['--initial-pose', ip])):
     res[tag] = {k: j[k] for k in ('scans', 'localized_scans', 'first_fix_s', 'relocalizations', 'lost_episodes', 'realtime_factor')}
     res[tag]['posed_pct'] = 100.0 * j['localized_scans'] / max(1, j['scans'])
     res[tag]['cross'] = evalr(merged(f"{root}/map/trajectory.txt", f"{out}/trajectory.txt", f"{out}/merged.txt"))
-slam(f"{root}/cont", second, ['--continue', f"{root}/map"])
-res['continue'] = {'cross': evalr(f"{root}/cont/trajectory.txt")}
+res['continue'] = {}
+if not os.environ.get("SKIP_CONTINUE"):
+    slam(f"{root}/cont", second, ['--continue', f"{root}/map"])
+    res['continue']['cross'] = evalr(f"{root}/cont/trajectory.txt")
 def places(p):
     import xml.etree.ElementTree as ET
     n = 0
     for l in open(p):
         if '<node ' in l: n += 1
     return n
-res['continue']['places_map'] = places(f"{root}/map/topology.graphml")
-res['continue']['places_merged'] = places(f"{root}/cont/topology.graphml")
+if not os.environ.get("SKIP_CONTINUE"):
+    res['continue']['places_map'] = places(f"{root}/map/topology.graphml")
+    res['continue']['places_merged'] = places(f"{root}/cont/topology.graphml")
 # Kidnapping: cold starts on 30 s pieces of the second half; truth = the
 # localization with the initial pose (map frame), else the single run.
 lp = traj(f"{root}/loc_pose/trajectory.txt")

@@ -101,6 +101,7 @@ TEST(LocalizeOffMap, WithoutTravelAndContradictionChecksTheSameStartsFixWrong)
 	o.drop_contradiction = 1;
 	o.min_coverage = 0;
 	o.rival_contradiction_gap = 1;
+	o.rival_contradiction_ratio = 100;
 	o.lost_contradiction = 1;
 	const auto r = coldStarts(o, 80);
 	EXPECT_GT(r.wrong, 0) << r.fixed << " fixed";

@@ -80,12 +80,15 @@ std::optional<TPose2D> GlobalLocalizer::checkFix() const
 	for (const auto& h : hyps_)
 		if (confirmed(h) && (!best || h.meanScore() > best->meanScore())) best = &h;
 	if (!best) return std::nullopt;
-	// Any other hypothesis about as good, and not clearly more contradicted
-	// by the map (then it could be the true one too): ambiguous, wait.
+	// Any other hypothesis about as good, unless the map contradicts it
+	// several times more than the best (then it cannot be the true one):
+	// ambiguous, wait.
+	const double ruledOut = opts_.rival_contradiction_ratio * best->meanContradiction() +
+		opts_.rival_contradiction_gap;
 	for (const auto& h : hyps_)
 		if (&h != best && distinct(h.pose, best->pose) &&
 			h.meanScore() > best->meanScore() - opts_.ambiguity_margin &&
-			h.meanContradiction() < best->meanContradiction() + opts_.rival_contradiction_gap)
+			h.meanContradiction() <= ruledOut)
 			return std::nullopt;
 	return best->pose;
 }

@@ -29,6 +29,8 @@ void TLocalizationOptions::loadFromConfigFile(
 	fix_distance = readNumber(c, s, "fix_distance", fix_distance);
 	fix_turn = mrpt::DEG2RAD(readNumber(c, s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn)));
 	max_contradiction = readNumber(c, s, "max_contradiction", max_contradiction);
+	rival_contradiction_ratio = readNumber(
+		c, s, "rival_contradiction_ratio", rival_contradiction_ratio);
 	rival_contradiction_gap = readNumber(c, s, "rival_contradiction_gap", rival_contradiction_gap);
 	drop_contradiction = readNumber(c, s, "drop_contradiction", drop_contradiction);
 	min_coverage = readNumber(c, s, "min_coverage", min_coverage);
@@ -69,8 +71,9 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn), np, vp, "... or this turn [deg]");
 	c.write(s, "max_contradiction", max_contradiction, np, vp, "Max. beams contradicting the map");
 	c.write(
-		s, "rival_contradiction_gap", rival_contradiction_gap, np, vp,
-		"A rival this much more contradicted is none");
+		s, "rival_contradiction_ratio", rival_contradiction_ratio, np, vp,
+		"A rival contradicted above ratio x the fix's ...");
+	c.write(s, "rival_contradiction_gap", rival_contradiction_gap, np, vp, "... + gap is none");
 	c.write(s, "drop_contradiction", drop_contradiction, np, vp, "Drop hypotheses above this");
 	c.write(s, "min_coverage", min_coverage, np, vp, "Min. beams meeting known cells");
 	c.write(
@@ -104,6 +107,7 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "fix_distance", fix_distance, 0, 100, "m");
 	requireIn(kSec, "fix_turn_deg", fix_turn, 0, 2 * M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "max_contradiction", max_contradiction, 0, 1);
+	requireIn(kSec, "rival_contradiction_ratio", rival_contradiction_ratio, 1, 100);
 	requireIn(kSec, "rival_contradiction_gap", rival_contradiction_gap, 0, 1);
 	requireIn(kSec, "drop_contradiction", drop_contradiction, 0, 1);
 	requireIn(kSec, "min_coverage", min_coverage, 0, 1);

@@ -44,9 +44,11 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * drop_contradiction is dropped. agreement_margin [m]: the slack around
 	 * an endpoint. */
 	double max_contradiction = 0.15;
-	/** A close-scoring rival whose contradiction is this much above the
-	 * fix's is no rival (the map rules it out). */
-	double rival_contradiction_gap = 0.15;
+	/** A close-scoring rival whose mean contradiction is above
+	 * rival_contradiction_ratio x the fix's + rival_contradiction_gap is
+	 * no rival (the map rules it out). */
+	double rival_contradiction_ratio = 3.0;
+	double rival_contradiction_gap = 0.1;
 	double drop_contradiction = 0.4;
 	double min_coverage = 0.5;
 	double agreement_margin = 0.3;
