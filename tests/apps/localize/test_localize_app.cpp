@@ -154,7 +154,9 @@ TEST(LocalizeApp, SecondPassIsLocalizedWithoutInitialPoseAndTheMapIsUntouched)
 	const auto j = nlohmann::json::parse(gbaram_test::readFile(out + "/localization.json"));
 	EXPECT_EQ(j.at("scans").get<std::size_t>(), 300u);
 	const auto posed = j.at("localized_scans").get<std::size_t>();
-	EXPECT_GE(posed, 290u);
+	// A fix needs [LOCALIZATION] fix_distance (1 m) of travel confirmed: 2 s
+	// (20 scans) at 0.5 m/s, plus the first search's scans.
+	EXPECT_GE(posed, 270u);
 	EXPECT_EQ(lines(out + "/trajectory.txt"), posed);
 	ASSERT_FALSE(j.at("first_fix_s").is_null());
 	EXPECT_LE(j.at("first_fix_s").get<double>(), 5.0);
