@@ -85,9 +85,18 @@ if not os.environ.get("SKIP_CONTINUE"):
     res['continue']['places_merged'] = places(f"{root}/cont/topology.graphml")
 # Kidnapping: cold starts on 30 s pieces of the second half; truth = the
 # localization with the initial pose (map frame), else the single run.
+# The map's frame is the first half's run; the whole-log run drifts from it
+# (up to about 1 m on ACES), so where the localization with the initial pose
+# has a pose within 0.15 s, that is the truth, else the whole-log run.
 lp = traj(f"{root}/loc_pose/trajectory.txt")
-if len(lp) > 0.9 * len([t for t in lt if t >= tmid]): full = lp
+lpt = [p[0] for p in lp]
 ft = [p[0] for p in full]
+def truth(t):
+    i = bisect.bisect_left(lpt, t)
+    for k in (i - 1, i):
+        if 0 <= k < len(lp) and abs(lp[k][0] - t) < 0.15: return lp[k]
+    i = min(bisect.bisect_left(ft, t), len(ft) - 1)
+    return full[i]
 rng = random.Random(int(seed) * 1000 + len(name))
 ok5 = fixed = wrong = 0
 sec_t = [t for t in lt if t >= tmid and t < max(lt) - 30]
@@ -102,8 +111,7 @@ for k in range(nk):
     fixed += 1
     if j['first_fix_s'] is not None and j['first_fix_s'] <= 5.0: ok5 += 1
     t, x, y, th = tr[0]
-    i = bisect.bisect_left(ft, t); i = min(i, len(ft) - 1)
-    g = full[i]
+    g = truth(t)
     d = math.hypot(x - g[1], y - g[2]); a = abs(math.degrees(math.remainder(th - g[3], 2 * math.pi)))
     if d > 0.5 or a > 5: wrong += 1; print("wrong fix", name, k, t0, d, a)
 res['kidnap'] = {'starts': nk, 'fixed': fixed, 'fixed_within_5s': ok5, 'wrong': wrong}
