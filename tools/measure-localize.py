@@ -60,10 +60,11 @@ def merged(a, b, out):
     return out
 res = {'log': name, 'seed': seed, 'cross_relations': ncross}
 res['single'] = evalr(f"{root}/full/trajectory.txt")
-t2 = [t for t in lt if t >= tmid][0]
-fi = min(range(len(full)), key=lambda i: abs(full[i][0] - t2))
-ip = f"{full[fi][1]},{full[fi][2]},{math.degrees(full[fi][3])}"
-for tag, extra in (('loc', []), ('loc_pose', ['--initial-pose', ip])):
+# The initial pose: the map's own last pose (one scan before the second
+# half starts, in the map's frame; the whole-log run's frame drifts from it).
+mp = traj(f"{root}/map/trajectory.txt")[-1]
+ip = f"{mp[1]},{mp[2]},{math.degrees(mp[3])}"
+for tag, extra in (('loc', []), ('loc_pose', [f'--initial-pose={ip}'])):
     out = f"{root}/{tag}"
     run([B('gbaram-localize'), '--quiet', '--seed', seed, *extra, '--out', out, cfg, f"{root}/map", second])
     j = json.load(open(f"{out}/localization.json"))
