@@ -10,9 +10,13 @@
  * moved by its own motion since (or by odometry when given); a hypothesis
  * that scores poorly or whose match jumps away from its prediction is
  * dropped. A fix is declared only when one hypothesis scored well on the
- * last fix_scans scans and every other live hypothesis far from it scores
- * clearly less: in a symmetric building two hypotheses stay alike and the
- * search waits rather than guesses. No I/O. */
+ * last fix_scans scans, moved fix_distance (or turned fix_turn) over them,
+ * few of its beams contradict the map (ScanAgreement.h: seen through a
+ * wall, ending in free space; a look-alike corridor fits the walls but not
+ * the open space), and every other live hypothesis far from it scores
+ * clearly less unless the map contradicts that one several times more: in
+ * a symmetric building two hypotheses stay alike and the search waits
+ * rather than guesses. No I/O. */
 #pragma once
 
 #include <mrpt/math/TPose2D.h>
