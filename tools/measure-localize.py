@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Issue 13 measurements (not part of ctest): split a Radish log in two halves in time, map the
 first, localize the second (with and without --initial-pose), continue, and
-kidnapped cold starts. Usage: measure.py BUILD LOG [N_KIDNAP] [SEED]"""
+kidnapped cold starts. Usage: measure.py BUILD LOG [N_KIDNAP] [SEED]
+Environment: OUT (folder), CFG (config), TAG (folder suffix), SKIP_CONTINUE=1."""
 import gzip, json, math, os, random, subprocess, sys, bisect
 build, log = sys.argv[1], sys.argv[2]
 nk = int(sys.argv[3]) if len(sys.argv) > 3 else 10
@@ -59,31 +60,44 @@ def merged(a, b, out):
     return out
 res = {'log': name, 'seed': seed, 'cross_relations': ncross}
 res['single'] = evalr(f"{root}/full/trajectory.txt")
-t2 = [t for t in lt if t >= tmid][0]
-fi = min(range(len(full)), key=lambda i: abs(full[i][0] - t2))
-ip = f"{full[fi][1]},{full[fi][2]},{math.degrees(full[fi][3])}"
-for tag, extra in (('loc', []), ('loc_pose', ['--initial-pose', ip])):
+# The initial pose: the map's own last pose (one scan before the second
+# half starts, in the map's frame; the whole-log run's frame drifts from it).
+mp = traj(f"{root}/map/trajectory.txt")[-1]
+ip = f"{mp[1]},{mp[2]},{math.degrees(mp[3])}"
+for tag, extra in (('loc', []), ('loc_pose', [f'--initial-pose={ip}'])):
     out = f"{root}/{tag}"
     run([B('gbaram-localize'), '--quiet', '--seed', seed, *extra, '--out', out, cfg, f"{root}/map", second])
     j = json.load(open(f"{out}/localization.json"))
     res[tag] = {k: j[k] for k in ('scans', 'localized_scans', 'first_fix_s', 'relocalizations', 'lost_episodes', 'realtime_factor')}
     res[tag]['posed_pct'] = 100.0 * j['localized_scans'] / max(1, j['scans'])
     res[tag]['cross'] = evalr(merged(f"{root}/map/trajectory.txt", f"{out}/trajectory.txt", f"{out}/merged.txt"))
-slam(f"{root}/cont", second, ['--continue', f"{root}/map"])
-res['continue'] = {'cross': evalr(f"{root}/cont/trajectory.txt")}
+res['continue'] = {}
+if not os.environ.get("SKIP_CONTINUE"):
+    slam(f"{root}/cont", second, ['--continue', f"{root}/map"])
+    res['continue']['cross'] = evalr(f"{root}/cont/trajectory.txt")
 def places(p):
     import xml.etree.ElementTree as ET
     n = 0
     for l in open(p):
         if '<node ' in l: n += 1
     return n
-res['continue']['places_map'] = places(f"{root}/map/topology.graphml")
-res['continue']['places_merged'] = places(f"{root}/cont/topology.graphml")
+if not os.environ.get("SKIP_CONTINUE"):
+    res['continue']['places_map'] = places(f"{root}/map/topology.graphml")
+    res['continue']['places_merged'] = places(f"{root}/cont/topology.graphml")
 # Kidnapping: cold starts on 30 s pieces of the second half; truth = the
 # localization with the initial pose (map frame), else the single run.
+# The map's frame is the first half's run; the whole-log run drifts from it
+# (up to about 1 m on ACES), so where the localization with the initial pose
+# has a pose within 0.15 s, that is the truth, else the whole-log run.
 lp = traj(f"{root}/loc_pose/trajectory.txt")
-if len(lp) > 0.9 * len([t for t in lt if t >= tmid]): full = lp
+lpt = [p[0] for p in lp]
 ft = [p[0] for p in full]
+def truth(t):
+    i = bisect.bisect_left(lpt, t)
+    for k in (i - 1, i):
+        if 0 <= k < len(lp) and abs(lp[k][0] - t) < 0.15: return lp[k]
+    i = min(bisect.bisect_left(ft, t), len(ft) - 1)
+    return full[i]
 rng = random.Random(int(seed) * 1000 + len(name))
 ok5 = fixed = wrong = 0
 sec_t = [t for t in lt if t >= tmid and t < max(lt) - 30]
@@ -98,8 +112,7 @@ for k in range(nk):
     fixed += 1
     if j['first_fix_s'] is not None and j['first_fix_s'] <= 5.0: ok5 += 1
     t, x, y, th = tr[0]
-    i = bisect.bisect_left(ft, t); i = min(i, len(ft) - 1)
-    g = full[i]
+    g = truth(t)
     d = math.hypot(x - g[1], y - g[2]); a = abs(math.degrees(math.remainder(th - g[3], 2 * math.pi)))
     if d > 0.5 or a > 5: wrong += 1; print("wrong fix", name, k, t0, d, a)
 res['kidnap'] = {'starts': nk, 'fixed': fixed, 'fixed_within_5s': ok5, 'wrong': wrong}

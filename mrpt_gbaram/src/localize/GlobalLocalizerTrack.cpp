@@ -2,6 +2,7 @@
  * scan and deciding the fix. See GlobalLocalizer.h. */
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
+#include <mrpt_gbaram/localize/ScanAgreement.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,8 @@ void updateMotion(LocalizationHypothesis& h, const TPose2D& pose, double t)
 	if (dt >= kMinDt && dt <= kMaxDt)
 	{
 		const auto inc = (CPose2D(pose) - CPose2D(h.pose)).asTPose();
+		h.travelled += std::hypot(inc.x, inc.y);
+		h.turned += std::abs(inc.phi);
 		const double s = std::hypot(inc.x, inc.y) / dt;
 		const double k = s > kMaxSpeed ? kMaxSpeed / s : 1.0;
 		h.vel[0] = k * inc.x / dt;
@@ -61,7 +64,10 @@ void GlobalLocalizer::track(
 		if (jumped || m.score < opts_.drop_score) continue;
 		updateMotion(h, m.pose, t);
 		h.odometry = odometry;
-		addScore(h, m.score);
+		addScore(h, m.score, map, beams);
+		if (h.contradictions.size() >= opts_.fix_scans &&
+			h.meanContradiction() > opts_.drop_contradiction)
+			continue;
 		alive.push_back(std::move(h));
 	}
 	hyps_ = std::move(alive);
@@ -72,12 +78,17 @@ std::optional<TPose2D> GlobalLocalizer::checkFix() const
 {
 	const LocalizationHypothesis* best = nullptr;
 	for (const auto& h : hyps_)
-		if (h.streak >= opts_.fix_scans && (!best || h.meanScore() > best->meanScore())) best = &h;
+		if (confirmed(h) && (!best || h.meanScore() > best->meanScore())) best = &h;
 	if (!best) return std::nullopt;
-	// Any other hypothesis about as good: ambiguous, wait.
+	// Any other hypothesis about as good, unless the map contradicts it
+	// several times more than the best (then it cannot be the true one):
+	// ambiguous, wait.
+	const double ruledOut = opts_.rival_contradiction_ratio * best->meanContradiction() +
+		opts_.rival_contradiction_gap;
 	for (const auto& h : hyps_)
 		if (&h != best && distinct(h.pose, best->pose) &&
-			h.meanScore() > best->meanScore() - opts_.ambiguity_margin)
+			h.meanScore() > best->meanScore() - opts_.ambiguity_margin &&
+			h.meanContradiction() <= ruledOut)
 			return std::nullopt;
 	return best->pose;
 }
@@ -101,6 +112,16 @@ LocalizationStep GlobalLocalizer::step(
 	out.hypotheses = hyps_.size();
 	if (out.fix) reset();
 	return out;
+}
+
+bool GlobalLocalizer::badTrackScan(
+	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+	double score) const
+{
+	if (score < opts_.lost_score) return true;
+	if (opts_.lost_contradiction >= 1) return false;
+	const ScanAgreement a = scanAgreement(map.grid(), beams, pose, opts_.agreement_margin, 90);
+	return a.coverage() >= opts_.min_coverage && a.contradiction() > opts_.lost_contradiction;
 }
 
 }  // namespace mrpt_gbaram

@@ -10,9 +10,13 @@
  * moved by its own motion since (or by odometry when given); a hypothesis
  * that scores poorly or whose match jumps away from its prediction is
  * dropped. A fix is declared only when one hypothesis scored well on the
- * last fix_scans scans and every other live hypothesis far from it scores
- * clearly less: in a symmetric building two hypotheses stay alike and the
- * search waits rather than guesses. No I/O. */
+ * last fix_scans scans, moved fix_distance (or turned fix_turn) over them,
+ * few of its beams contradict the map (ScanAgreement.h: seen through a
+ * wall, ending in free space; a look-alike corridor fits the walls but not
+ * the open space), and every other live hypothesis far from it scores
+ * clearly less unless the map contradicts that one several times more: in
+ * a symmetric building two hypotheses stay alike and the search waits
+ * rather than guesses. No I/O. */
 #pragma once
 
 #include <mrpt/math/TPose2D.h>
@@ -41,9 +45,14 @@ struct LocalizationHypothesis
 	bool has_vel = false;
 	std::optional<mrpt::poses::CPose2D> odometry;  //!< at t
 	std::deque<double> scores;	//!< the last fix_scans scores, newest last
+	/** The last fix_scans contradictions (ScanAgreement), newest last. */
+	std::deque<double> contradictions;
 	unsigned streak = 0;  //!< consecutive scans with score >= fix_min_score
+	/** Distance [m] and turn [rad] travelled over the streak. */
+	double travelled = 0, turned = 0;
 
 	double meanScore() const;
+	double meanContradiction() const;
 };
 
 /** What the search made of one scan. */
@@ -74,6 +83,21 @@ class GlobalLocalizer
 		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
 
+	/** A rough given pose (e.g. --initial-pose): the best pose within
+	 * hint_radius [m] and hint_angle [rad] of it, a coarse grid of offsets
+	 * scored on the map, its best refined by the SSGA (twice). */
+	MatchResult searchNear(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams,
+		const mrpt::math::TPose2D& hint, std::mt19937_64& rng) const;
+
+	/** Whether a tracked scan (its match score, at `pose`) is a bad one for
+	 * the lost-track test: a score below lost_score, or more than
+	 * lost_contradiction of its beams that meet known cells contradicting
+	 * the map (a track slid onto a look-alike corridor still scores). */
+	bool badTrackScan(
+		const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
+		double score) const;
+
 	const std::vector<LocalizationHypothesis>& hypotheses() const { return hyps_; }
 	std::size_t searches() const { return searches_; }
 
@@ -88,7 +112,13 @@ class GlobalLocalizer
 	void track(
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
-	void addScore(LocalizationHypothesis& h, double score) const;
+	/** Appends a scan's score and the contradiction of its beams at the
+	 * hypothesis's (new) pose on the map. */
+	void addScore(
+		LocalizationHypothesis& h, double score, const GridMapper& map,
+		const ScanBeams& beams) const;
+	/** Whether h may be declared: streak, travel, no contradiction. */
+	bool confirmed(const LocalizationHypothesis& h) const;
 	/** Keeps the better of two hypotheses that are not distinct, then the
 	 * best `hypotheses` ones. */
 	void prune();

@@ -32,6 +32,26 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * distinct_distance [m] or distinct_angle [rad]) scores at least
 	 * ambiguity_margin less on average over those scans. */
 	double ambiguity_margin = 0.08;
+	/** ... and the hypothesis moved at least fix_distance [m] or turned at
+	 * least fix_turn [rad] over those scans (alike corridors agree with a
+	 * few scans taken in one spot) ... */
+	double fix_distance = 1.0;
+	double fix_turn = mrpt::DEG2RAD(45.0);
+	/** ... and on average over them at most max_contradiction of its beams
+	 * that meet known cells contradict the map (ScanAgreement.h: seen
+	 * through a wall, or ending in free space), with at least min_coverage
+	 * of its beams meeting known cells. A hypothesis averaging more than
+	 * drop_contradiction is dropped. agreement_margin [m]: the slack around
+	 * an endpoint. */
+	double max_contradiction = 0.15;
+	/** A close-scoring rival whose mean contradiction is above
+	 * rival_contradiction_ratio x the fix's + rival_contradiction_gap is
+	 * no rival (the map rules it out). */
+	double rival_contradiction_ratio = 3.0;
+	double rival_contradiction_gap = 0.1;
+	double drop_contradiction = 0.4;
+	double min_coverage = 0.5;
+	double agreement_margin = 0.3;
 	double distinct_distance = 0.5;
 	double distinct_angle = mrpt::DEG2RAD(5.0);
 	/** Motion consistency: a hypothesis whose match lands further than this
@@ -40,11 +60,18 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	double max_jump_angle = mrpt::DEG2RAD(15.0);
 	/** A hypothesis below this score is dropped. */
 	double drop_score = 0.35;
+	/** A given pose (relocalize(pose)) may be this far off [m] and turned
+	 * [rad]: the first scan is searched within it. */
+	double hint_radius = 1.0;
+	double hint_angle = mrpt::DEG2RAD(20.0);
 	/** While not localized, a new global search every this many scans
 	 * (when no hypothesis is close to a fix). */
 	unsigned search_interval = 10;
 	/** Lost track: this many consecutive scans below lost_score. */
 	double lost_score = 0.35;
+	/** ... or above lost_contradiction contradicting beams (with at least
+	 * min_coverage of the beams on known cells). 1: off. */
+	double lost_contradiction = 0.5;
 	unsigned lost_scans = 10;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
