@@ -49,7 +49,7 @@ set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 # CTest test per file. Their cases are still reported one by one in the
 # output; run one alone with `tests/<file> --gtest_filter=Suite.Case`.
 set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_loop_attempts test_places_sim
-  test_localize_sim test_corridor)
+  test_localize_sim test_localize_offmap test_corridor)
 
 # One executable per file; each test is discovered and run by CTest. The
 # first test hosts the PCH (with gtest.h) that the others reuse
