@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <cstdio>
 #include <memory>
+#include <set>
+#include <utility>
 
 using mrpt_gbaram::CMetricMapBuilderGBARAM;
 using mrpt_gbaram::LoopAttempt;
@@ -85,6 +87,33 @@ TEST(LoopAttempts, AcceptedClosureWasProposedJustBefore)
 		EXPECT_EQ(at[i - 1].keyframe + 1, at[i].keyframe);
 		EXPECT_NE(at[i - 1].outcome, LoopAttempt::Outcome::Rejected);
 	}
+}
+
+TEST(LoopAttempts, NoLoopEdgeTwice)
+{
+	// Consecutive closures share a keyframe: the second one's confirming
+	// match is the first one's edge, which must not be added again (it would
+	// count twice in the pose graph).
+	const auto& g = loopRun().keyframeGraph();
+	std::set<std::pair<std::size_t, std::size_t>> seen;
+	std::size_t loops = 0, consecutive = 0;
+	for (const auto& e : g.edges())
+	{
+		if (!e.loop) continue;
+		loops++;
+		EXPECT_TRUE(seen.insert({e.from, e.to}).second)
+			<< "loop edge " << e.from << " -> " << e.to << " added twice";
+	}
+	const auto& at = g.loopAttempts();
+	for (std::size_t i = 1; i < at.size(); i++)
+		consecutive += at[i].outcome != LoopAttempt::Outcome::Rejected &&
+			at[i].outcome != LoopAttempt::Outcome::Proposed &&
+			at[i - 1].outcome != LoopAttempt::Outcome::Rejected &&
+			at[i - 1].outcome != LoopAttempt::Outcome::Proposed &&
+			at[i - 1].keyframe + 1 == at[i].keyframe;
+	std::printf("[ loops    ] %zu loop edges, %zu consecutive closures\n", loops, consecutive);
+	// One closure adds two edges, a closure right after another only one.
+	EXPECT_EQ(loops, 2 * g.loopClosures() - consecutive);
 }
 
 TEST(LoopAttempts, ClearedWithTheGraph)

@@ -95,12 +95,16 @@ LoopCloser::Result LoopCloser::search(const std::vector<Keyframe>& kfs, std::mt1
 		return r;
 	}
 	// Loop edges: where each keyframe sits relative to its old one.
+	// The previous keyframe's edge is already in the graph when it closed a
+	// loop itself (consecutive closures): it is not added twice.
 	using mrpt::poses::CPose2D;
-	r.edges.push_back(
-		{pending_->j, pending_->k,
-		 (CPose2D(pending_->matched) - CPose2D(kfs[pending_->j].pose)).asTPose()});
+	if (!pending_->added)
+		r.edges.push_back(
+			{pending_->j, pending_->k,
+			 (CPose2D(pending_->matched) - CPose2D(kfs[pending_->j].pose)).asTPose()});
 	r.edges.push_back({j, k, (CPose2D(m.pose) - CPose2D(kfs[j].pose)).asTPose()});
 	pending_ = now;
+	pending_->added = true;
 	last_closure_ = k;
 	r.closed = true;
 	return r;

@@ -151,6 +151,7 @@ class LoopCloser
 	{
 		std::size_t k = 0, j = 0;
 		mrpt::math::TPose2D matched, estimated;
+		bool added = false;	 //!< its loop edge is in the graph (it closed a loop)
 	};
 
 	/** The search radius for keyframe k (search_radius, growing with the
