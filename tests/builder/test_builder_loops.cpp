@@ -50,7 +50,6 @@ const LoopRun& ring()
 		mrpt_gbaram::TGBARAMParams p;
 		p.builder.seed = 1;
 		p.loop.enabled = true;
-		p.loop.min_score_gain = 0;	// off by default (LoopCloser.h)
 		out.b = std::make_unique<CMetricMapBuilderGBARAM>(p);
 		for (const auto& s : scans) out.b->processScan(*s);
 		for (const auto& a : out.b->keyframeGraph().loopAttempts())

@@ -46,12 +46,13 @@ constexpr double kFr079BoundM = 0.10;
 constexpr double kAcesOdometryBoundM = 0.15;  // use_odometry = true
 constexpr double kIntelOdometryBoundM = 0.06;  // use_odometry = true
 // config/gbaram-slam-loops.ini (loop closure), no odometry, seed 1. Measured
-// over seeds 1, 2, 3: Intel 0.071 / 0.264 / 0.045, ACES 0.049 / 0.080 /
-// 0.046. Intel's bound is issue #4's gate (the published scan-matching
-// figure, 0.220 m), which seed 1 meets 3x over; ACES keeps 1.5x over its
-// worst seed.
-constexpr double kIntelLoopsBoundM = 0.22;
-constexpr double kAcesLoopsBoundM = 0.12;
+// on 2026-12-16 over seeds 1-5 (issue #11: one loop edge per keyframe,
+// min_score_gain 0, loop edges 0.035 m / 0.7 deg): Intel 0.068 / 0.096 /
+// 0.047 / 0.054 / 0.071, ACES 0.048 / 0.049 / 0.047 / 0.048 / 0.050 (it was
+// Intel 0.071 / 0.264 / 0.045, ACES 0.049 / 0.080 / 0.046 over seeds 1-3).
+// Bounds: 1.5x the worst seed.
+constexpr double kIntelLoopsBoundM = 0.15;
+constexpr double kAcesLoopsBoundM = 0.075;
 /** SENA ("one loop only") does NOT end where it started: its odometry
  * (76.4 m of path) puts the last pose 21.70 m and -106.7 deg from the
  * first, the scan matcher 18.97 m and -88.5 deg. So the test compares the

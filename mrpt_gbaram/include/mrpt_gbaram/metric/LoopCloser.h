@@ -53,11 +53,10 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	/** ... the match scores (field mean over covered beams) at least this
 	 * much better than the front end's estimate, for corrections above
 	 * 0.1 m: a correction the submap does not prefer is no evidence
-	 * [-1, 1]; 0: not worse than the estimate; -1: no check. -1 by
-	 * default: 0 refuses the corridor ring's slides (test_builder_loops:
-	 * ATE 1.07 -> 0.084 m) but lost Intel seeds 2 and 3 with the loops
-	 * preset (0.264 / 0.045 -> 0.335 / 1.949 m). */
-	double min_score_gain = -1;
+	 * [-1, 1]; 0: not worse than the estimate; -1: no check. 0 refuses
+	 * the corridor ring's slides (test_builder_loops: ATE 1.07 -> 0.084 m);
+	 * -0.1 lets one through (0.41 m). */
+	double min_score_gain = 0;
 	/** ... and is a unique peak: the scan slid along either principal axis
 	 * of its translation information or their diagonals, by 0.5 m up to
 	 * the submap's extent (at most max_slide), scores below this fraction
@@ -78,8 +77,13 @@ struct TLoopClosureOptions : public mrpt::config::CLoadableOptions
 	/** Edge uncertainties: consecutive keyframes (front end) and loops. */
 	double odom_sigma_xy = 0.05;
 	double odom_sigma_phi = mrpt::DEG2RAD(1.0);
-	double loop_sigma_xy = 0.05;
-	double loop_sigma_phi = mrpt::DEG2RAD(1.0);
+	/** Loop edges are stiffer than consecutive ones: a closure is one edge
+	 * per keyframe (issue #11 removed the duplicate that consecutive
+	 * closures added), and at the consecutive edges' 0.05 m / 1 deg ACES
+	 * with loops lost its closures (seeds 1-5: 0.19-0.55 m; 0.047-0.050 m
+	 * at these values). */
+	double loop_sigma_xy = 0.035;
+	double loop_sigma_phi = mrpt::DEG2RAD(0.7);
 	/** Back end (KeyframeGraph): true, a Ceres pose graph whose loop edges
 	 * are switchable constraints; false, MRPT's Levenberg-Marquardt
 	 * (graphslam::optimize_graph_spa_levmarq), every edge kept. Off: on
