@@ -14,8 +14,8 @@ namespace
 using mrpt::math::TPose2D;
 using mrpt::poses::CPose2D;
 
-/** At most this many beams score the coarse search, and the contradiction. */
-constexpr std::size_t kCoarseBeams = 60, kAgreementBeams = 90;
+/** At most this many beams score the coarse search. */
+constexpr std::size_t kCoarseBeams = 60;
 
 struct Scored
 {
@@ -203,10 +203,6 @@ void GlobalLocalizer::prune()
 	hyps_ = std::move(kept);
 }
 
-}  // namespace mrpt_gbaram
-
-namespace mrpt_gbaram
-{
 MatchResult GlobalLocalizer::searchNear(
 	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, const TPose2D& hint,
 	std::mt19937_64& rng) const

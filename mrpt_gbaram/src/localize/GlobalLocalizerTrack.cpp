@@ -120,7 +120,8 @@ bool GlobalLocalizer::badTrackScan(
 {
 	if (score < opts_.lost_score) return true;
 	if (opts_.lost_contradiction >= 1) return false;
-	const ScanAgreement a = scanAgreement(map.grid(), beams, pose, opts_.agreement_margin, 90);
+	const ScanAgreement a = scanAgreement(
+		map.grid(), beams, pose, opts_.agreement_margin, kAgreementBeams);
 	return a.coverage() >= opts_.min_coverage && a.contradiction() > opts_.lost_contradiction;
 }
 

@@ -41,6 +41,9 @@ struct ScanAgreement
 	}
 };
 
+/** The beams a localization check looks at (an evenly spread subset). */
+constexpr std::size_t kAgreementBeams = 90;
+
 /** Checks at most `max_beams` beams (evenly spread) of `beams` at `pose`:
  * a cell of free probability below 0.35 is occupied, above 0.65 free;
  * `margin` [m] is the slack around the endpoint (pose and map error). */
