@@ -22,12 +22,17 @@ namespace
 {
 /** trajectory.png: the path on the grid and, when the keyframe graph has
  * loop edges, each as a segment between its two keyframes: magenta if the
- * back end kept it, grey-blue if it switched it off. */
+ * back end kept it, grey-blue if it switched it off. The start and end
+ * marks go on top, so loop segments never hide them. */
 mrpt_gbaram::MapPicture trajectoryWithLoops(const mrpt_gbaram::CMetricMapBuilderGBARAM& builder)
 {
+	using mrpt_gbaram::MapPicture;
 	const auto& traj = builder.trajectory();
-	auto pic = mrpt_gbaram::trajectoryPicture(
-		builder.grid(), traj, "trajectory, " + std::to_string(traj.size()) + " poses");
+	mrpt_gbaram::MapPictureOptions o;
+	o.title = "trajectory, " + std::to_string(traj.size()) + " poses";
+	MapPicture pic(builder.grid(), MapPicture::pointsOf(traj), o);
+	if (traj.empty()) return pic;
+	pic.drawPath(traj, MapPicture::kPath, "path");
 	const auto& g = builder.keyframeGraph();
 	std::vector<mrpt::math::TPoint2D> pts;
 	for (const auto& kf : g.keyframes()) pts.push_back({kf.pose.x, kf.pose.y});
@@ -37,6 +42,8 @@ mrpt_gbaram::MapPicture trajectoryWithLoops(const mrpt_gbaram::CMetricMapBuilder
 	if (!on.empty()) pic.drawLinks(pts, on, mrpt::img::TColor(230, 0, 180), "loop closures (kept)");
 	if (!off.empty())
 		pic.drawLinks(pts, off, mrpt::img::TColor(120, 140, 200), "loop closures (switched off)");
+	pic.drawStart(traj.front().pose);
+	pic.drawEnd(traj.back().pose);
 	return pic;
 }
 }  // namespace
