@@ -29,8 +29,10 @@ add_library(mrpt_gbaram
   src/GbaramParams.cpp
   src/CMetricMapBuilderGBARAM.cpp
   src/CMetricMapBuilderGBARAMLocalize.cpp
+  src/CMetricMapBuilderGBARAMGap.cpp
   src/localize/LocalizationOptions.cpp
   src/localize/GlobalLocalizer.cpp
+  src/localize/GapRelocalizer.cpp
   src/localize/GlobalLocalizerTrack.cpp
   src/localize/ScanAgreement.cpp
   src/eval/PoseHelpers.cpp

@@ -137,12 +137,13 @@ target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram
   PRIVATE gbaram_warnings)
 gbaram_pch_reuse(gbaram_live_test_support gbaram_io)
 foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp
-    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp)
+    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp apps/live/test_live_reloc.cpp)
   gbaram_add_test(${t} gbaram_live_test_support 300)
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)
 add_dependencies(test_live_link_drop gbaram-slam-live)
+add_dependencies(test_live_reloc gbaram-slam-live)
 add_dependencies(test_rawlog_recorder gbaram-slam-live)
 
 # ---- the data that ships with the code ----

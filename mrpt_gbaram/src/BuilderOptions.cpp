@@ -74,6 +74,10 @@ void TBuilderOptions::loadTrackingKeys(const mrpt::config::CConfigFileBase& c, c
 	odometry_jump_factor = options::readNumber(c, s, "odometry_jump_factor", odometry_jump_factor);
 	odometry_max_time_offset = options::readNumber(
 		c, s, "odometry_max_time_offset", odometry_max_time_offset);
+	relocalize_after_gap_s = options::readNumber(
+		c, s, "relocalize_after_gap_s", relocalize_after_gap_s);
+	relocalize_local_scans = options::readWhole(
+		c, s, "relocalize_local_scans", relocalize_local_scans);
 }
 
 void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -101,6 +105,12 @@ void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "odometry_max_time_offset", odometry_max_time_offset, np, vp,
 		"Odometry-scan time offset searched within +-this [s]");
+	c.write(
+		s, "relocalize_after_gap_s", relocalize_after_gap_s, np, vp,
+		"Longer scan gap: pause mapping, re-localize on the map (0: off) [s]");
+	c.write(
+		s, "relocalize_local_scans", relocalize_local_scans, np, vp,
+		"... near the last pose for this many scans, then the whole map");
 }
 
 void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const
@@ -178,6 +188,8 @@ void TBuilderOptions::validate() const
 	requirePositive(S, "odometry_gate_phi_deg", odometry_gate_phi, M_PI, "deg", deg);
 	requireIn(S, "odometry_jump_factor", odometry_jump_factor, 1, 1000);
 	requireIn(S, "odometry_max_time_offset", odometry_max_time_offset, 0, 10, "s");
+	requireIn(S, "relocalize_after_gap_s", relocalize_after_gap_s, 0, 3600, "s");
+	requireIn(S, "relocalize_local_scans", relocalize_local_scans, 0, 100000);
 }
 
 }  // namespace mrpt_gbaram

@@ -46,6 +46,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 		p.builder.odometry_jump_factor * p.builder.cv_max_speed,
 		p.builder.odometry_jump_factor * p.builder.cv_max_turn_rate);
 	offset_.configure(p.builder.odometry_max_time_offset);
+	gap_.setOptions(reloc_.options(), p.builder.relocalize_local_scans);
 	initialize();
 }
 
@@ -123,12 +124,13 @@ ScanOutcome CMetricMapBuilderGBARAM::processScan(
 	beam_counts_ += beams.counts;
 	scans_++;
 	const double t = mrpt::Clock::toDouble(scan.timestamp);
-	if (loc_.frozen || !loc_.localized)
-		if (auto done = localizeScan(scan, beams, t, odometry); done)
-		{
-			done->beams = beams.counts;
-			return *done;
-		}
+	auto done = afterGap(scan, beams, t, odometry);
+	if (!done && (loc_.frozen || !loc_.localized)) done = localizeScan(scan, beams, t, odometry);
+	if (done)
+	{
+		done->beams = beams.counts;
+		return *done;
+	}
 	// The very first scan defines the map frame, unless a prior map exists:
 	// then it is matched against that map around the initial pose.
 	const bool startsMap = !prior_.hasPose();

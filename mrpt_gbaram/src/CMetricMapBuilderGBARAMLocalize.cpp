@@ -14,12 +14,15 @@ void CMetricMapBuilderGBARAM::resetLocalization()
 	pose_hint_.reset();
 	low_score_run_ = 0;
 	reloc_.reset();
+	gap_.clear();
+	last_scan_t_.reset();
 }
 
 void CMetricMapBuilderGBARAM::setLocalizationOptions(const TLocalizationOptions& o)
 {
 	std::lock_guard<std::mutex> lock(critZoneChangingMap);
 	reloc_.setOptions(o);
+	gap_.setOptions(o, params_.builder.relocalize_local_scans);
 }
 
 void CMetricMapBuilderGBARAM::loadMap(
@@ -70,6 +73,11 @@ void CMetricMapBuilderGBARAM::setLocalizationOnly(bool on)
 	std::lock_guard<std::mutex> lock(critZoneChangingMap);
 	// A map built here: the global search looks along its own trajectory.
 	if (on && !loc_.frozen) reloc_.setSearchCentres(trajectory_, scan_places_, places_.topology());
+	if (on && gap_.active())
+	{
+		gap_.stop();  // the search goes on as localization's own
+		loc_.localized = false;
+	}
 	loc_.frozen = on;
 }
 
@@ -79,6 +87,7 @@ void CMetricMapBuilderGBARAM::relocalize()
 	loc_.localized = false;
 	pose_hint_.reset();
 	reloc_.reset();
+	gap_.stop();
 }
 
 void CMetricMapBuilderGBARAM::relocalize(const mrpt::math::TPose2D& pose)
@@ -87,6 +96,7 @@ void CMetricMapBuilderGBARAM::relocalize(const mrpt::math::TPose2D& pose)
 	loc_.localized = false;
 	pose_hint_ = pose;
 	reloc_.reset();
+	gap_.stop();
 }
 
 void CMetricMapBuilderGBARAM::acceptFix(double t, const std::optional<mrpt::poses::CPose2D>& odo)

@@ -195,9 +195,12 @@ void LiveSlamApp::event(const std::string& m, bool warn)
 
 void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
 {
+	const auto& gap = builder_->gapRelocalization();
+	const std::size_t gaps = gap.gaps, fixes = gap.fixes();
 	const auto t0 = steady::now();
 	builder_->processScan(*s.scan, std::nullopt);
 	const auto t1 = steady::now();
+	reportGap(gaps, fixes);
 	ss.scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
 	live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
 	live_.seq.push_back(s.seq);
@@ -209,6 +212,33 @@ void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
 	if (processed_ == 0) ss.tFirst = t;
 	ss.tLast = t;
 	processed_++;
+}
+
+void LiveSlamApp::reportGap(std::size_t gaps, std::size_t fixes)
+{
+	const auto& g = builder_->gapRelocalization();
+	char b[200];
+	if (g.gaps > gaps)
+	{
+		std::snprintf(
+			b, sizeof b, "%.2f s without scans: mapping paused, re-localizing on the map",
+			g.gap_s.back());
+		event(b, true);
+	}
+	if (g.fixes() > fixes)
+	{
+		const auto p = builder_->currentPose();
+		std::snprintf(
+			b, sizeof b,
+			"re-localized %.2f s (of scans) after the gap, %s: x=%.3f y=%.3f theta=%.1f deg; "
+			"mapping on",
+			g.time_to_fix_s.back(),
+			g.local_fixes > live_.relocalization.local_fixes ? "near the last pose"
+															 : "on the whole map",
+			p.x, p.y, mrpt::RAD2DEG(p.phi));
+		event(b, false);
+	}
+	live_.relocalization = g;
 }
 
 void LiveSlamApp::mapUntilStopped(Session& ss)
@@ -306,6 +336,8 @@ void LiveSlamApp::finishLiveStats(const Session& ss)
 	live_.outages = ss.watchdog.outages();
 	live_.downtime_s = ss.watchdog.downtimeSeconds();
 	live_.stopped_by_signal = ss.stoppedBySignal;
+	live_.relocalization = builder_->gapRelocalization();
+	live_.searching = builder_->relocalizingAfterGap();
 }
 
 void LiveSlamApp::writeResults(const Session& ss)

@@ -44,6 +44,19 @@ std::string LiveStats::toJson() const
 	j["wall_s"] = ms3(wall_s);
 	j["stopped_by_signal"] = stopped_by_signal;
 	j["sensor_stopped_cleanly"] = sensor_stopped_cleanly;
+	const auto& r = relocalization;
+	std::vector<double> gaps, fixes;
+	for (const double v : r.gap_s) gaps.push_back(ms3(v));
+	for (const double v : r.time_to_fix_s) fixes.push_back(ms3(v));
+	j["gap_relocalization"] = {
+		{"gaps", r.gaps},
+		{"fixes", r.fixes()},
+		{"near_last_pose", r.local_fixes},
+		{"whole_map", r.global_fixes},
+		{"unposed_scans", r.unposed_scans},
+		{"searching", searching},
+		{"gap_s", gaps},
+		{"time_to_fix_s", fixes}};
 	j["events"] = events;
 	return jsonText(j);
 }

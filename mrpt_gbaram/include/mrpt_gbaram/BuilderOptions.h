@@ -79,6 +79,14 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	double odometry_jump_factor = 4.0;
 	/** The odometry-scan time offset is searched within +-this [s]. */
 	double odometry_max_time_offset = 1.0;
+	/** A gap longer than this [s] between two scans (a link outage; the
+	 * robot may have moved): the motion prior is not trusted, mapping
+	 * pauses and the robot is re-localized on the map built so far
+	 * (GapRelocalizer.h) within gap x cv_max_speed of the last pose, then
+	 * on the whole map after relocalize_local_scans scans (0: at once).
+	 * 0: off (the prior bridges any gap, as before). */
+	double relocalize_after_gap_s = 1.0;
+	unsigned relocalize_local_scans = 20;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;

@@ -13,6 +13,7 @@
 #include <mrpt_gbaram/BuilderOptions.h>
 #include <mrpt_gbaram/GbaramParams.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
+#include <mrpt_gbaram/localize/GapRelocalizer.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
 #include <mrpt_gbaram/localize/LocalizationStatus.h>
 #include <mrpt_gbaram/metric/Degeneracy.h>
@@ -154,6 +155,17 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	const LocalizationStatus& localizationStatus() const { return loc_; }
 	const GlobalLocalizer& globalLocalizer() const { return reloc_; }
 
+	// ---- a gap in the scans (CMetricMapBuilderGBARAMGap.cpp) ----
+	/** Gaps longer than [GBARAM] relocalize_after_gap_s and the
+	 * re-localizations after them. After such a gap the motion prior is not
+	 * trusted: mapping pauses and the robot is searched on the map built so
+	 * far (GapRelocalizer.h), near the last pose first, then everywhere;
+	 * the scans until the fix have no pose (no trajectory entry) and are
+	 * not mapped. */
+	const GapRelocalizationStats& gapRelocalization() const { return gap_.stats(); }
+	/** Searching after a gap (isLocalized() is false meanwhile). */
+	bool relocalizingAfterGap() const { return gap_.active(); }
+
    private:
 	/** A scan's pose, kept relative to its keyframe so that it follows
 	 * the keyframe when the graph is optimized. */
@@ -194,6 +206,12 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	/** Appends the pose of a scan on the frozen map, with its place. */
 	void appendFrozenPose(double t, const mrpt::obs::CObservation2DRangeScan& scan);
 	void resetLocalization();
+	/** A scan after a gap, while not found again. nullopt: no gap, or the
+	 * fix was found on this scan, which goes the usual way. */
+	std::optional<ScanOutcome> afterGap(
+		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry);
+	void startGapSearch(double t, double gap);
 	void recomputeTrajectory();
 	void syncMetricMap();
 
@@ -225,6 +243,8 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	LocalizationStatus loc_;
 	std::optional<mrpt::math::TPose2D> pose_hint_;
 	unsigned low_score_run_ = 0;
+	GapRelocalizer gap_;
+	std::optional<double> last_scan_t_;	 //!< the last scan's time (gaps)
 };
 
 }  // namespace mrpt_gbaram

@@ -192,7 +192,9 @@ bool ScipEmulator::takeCut()
 	std::lock_guard<std::mutex> lk(mtx_);
 	if (!cut_) return false;
 	cut_ = false;
-	down_until_ = clock_type::now() +
+	// The robot goes on (pause_while_down off): the scans of the outage are lost.
+	down_since_ = clock_type::now();
+	down_until_ = down_since_ +
 		std::chrono::duration_cast<clock_type::duration>(
 					  std::chrono::duration<double>(cut_down_s_));
 	return true;
@@ -294,6 +296,7 @@ bool ScipEmulator::sendNextScan(int fd, ScipResponder& r, clock_type::time_point
 	next_++;
 	stats_.scans_sent++;
 	stats_.sent_at_s.push_back(sentAt);
+	stats_.sent_index.push_back(idx);
 	return true;
 }
 

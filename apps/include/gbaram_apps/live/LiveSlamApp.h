@@ -64,6 +64,9 @@ class LiveSlamApp : public AppBase
 	/** Once a loop: link watchdog, periodic map save, view, status line. */
 	void periodicWork(Session& ss);
 	void showStatus(Session& ss, std::chrono::steady_clock::time_point now, double quietS);
+	/** Reports a gap in the scans and the re-localization after it (the
+	 * builder's counts before the scan: gaps, fixes). */
+	void reportGap(std::size_t gaps, std::size_t fixes);
 	/** A link event: into live.json (with the time since start) and the log. */
 	void event(const std::string& message, bool warn);
 	void finishLiveStats(const Session& ss);

@@ -4,6 +4,8 @@
  * outages, drops; written to live.json and shown in the status line. */
 #pragma once
 
+#include <mrpt_gbaram/localize/GapRelocalizer.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -30,6 +32,11 @@ struct LiveStats
 	double wall_s = 0;
 	bool stopped_by_signal = false, sensor_stopped_cleanly = true;
 	std::vector<std::string> events;  //!< link events, with time since start
+	/** Gaps in the scans (an outage during which the robot may have moved)
+	 * and the re-localizations after them; `searching`: still not found at
+	 * the end. */
+	mrpt_gbaram::GapRelocalizationStats relocalization;
+	bool searching = false;
 
 	std::string toJson() const;
 };

@@ -60,7 +60,7 @@ struct EmulatorOptions
 	uint16_t port = 0;	//!< TCP port on 127.0.0.1 (0: any free port)
 	double rate_hz = 0;	 //!< scans per second (0: from the device's SCAN rpm)
 	bool loop = false;	//!< start the list again at its end (else: stop sending)
-	/** While the link is down (disconnect, stall) the scan list pauses (the
+	/** While the link is down (disconnect, stall, cut) the scan list pauses (the
 	 * robot's safety stop) — false: it keeps running and those scans are
 	 * lost, as a robot that keeps driving. */
 	bool pause_while_down = true;
@@ -79,6 +79,9 @@ struct EmulatorStats
 	/** Steady-clock time (seconds since the clock's epoch) at which each
 	 * scan was written to the socket, in order: for lag measurements. */
 	std::vector<double> sent_at_s;
+	/** The list index of each scan sent, in order (a robot that kept moving
+	 * while the link was down skips indices). */
+	std::vector<std::size_t> sent_index;
 };
 
 class ScipEmulator
