@@ -1,4 +1,5 @@
 #include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/run/LocalizationConfig.h>
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/live/LidarSensor.h>
 #include <gbaram_apps/live/LinkWatchdog.h>
@@ -58,7 +59,9 @@ void LiveSlamApp::addOptions(CLI::App& cli)
 void LiveSlamApp::configure()
 {
 	const std::string& cfg = args_.config_file;
-	params_ = readConfig(cfg, args_.overrides, kLiveKeys);	// as gbaram-slam reads it
+	KnownKeys known = localizationKnownKeys();
+	known.insert(kLiveKeys.begin(), kLiveKeys.end());
+	params_ = readConfig(cfg, args_.overrides, known);	// as gbaram-slam reads it
 	try
 	{
 		opts_.loadFromConfigFile(ini_, "LIVE");
@@ -74,12 +77,15 @@ void LiveSlamApp::configure()
 
 	out_dir_ = outputDir(args_.out_dir, "gbaram_live_out");
 	builder_ = makeBuilder(params_);
+	// The search after a gap in the scans (a link outage) uses these.
+	builder_->setLocalizationOptions(loadLocalizationOptions(ini_, cfg));
 }
 
 std::string LiveSlamApp::configText() const
 {
 	mrpt::config::CConfigFileMemory used;
 	params_.saveToConfigFile(used);
+	builder_->localizationOptions().saveToConfigFile(used, "LOCALIZATION");
 	opts_.saveToConfigFile(used, "LIVE");
 	std::vector<std::string> keys;
 	ini_.getAllKeys("LIDAR_SENSOR", keys);

@@ -129,6 +129,8 @@ void SlamApp::configure()
 				"cannot write '" + args_.out_rawlog + "': it is the input log");
 	}
 	builder_ = makeBuilder(params_);
+	// The search after a gap in the scans ([GBARAM] relocalize_after_gap_s).
+	builder_->setLocalizationOptions(loadLocalizationOptions(ini_, cfg));
 	if (!args_.continue_dir.empty()) loadContinuedMap();
 }
 

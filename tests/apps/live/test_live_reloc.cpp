@@ -16,6 +16,7 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/system/datetime.h>
+#include <nlohmann/json.hpp>
 
 #include <signal.h>
 
@@ -153,7 +154,18 @@ TEST(LiveRelocalization, RobotMovingThroughA3sCutIsFoundAgainWithin2s)
 	}
 	EXPECT_GE(after, static_cast<std::size_t>(8 * kHz)) << "mapping went on after the fix";
 
-	const std::string live = gbaram_test::readFile(out + "/live.json");
-	EXPECT_NE(live.find("\"gap_relocalizations\": 1"), std::string::npos) << live;
-	EXPECT_NE(live.find("re-localized"), std::string::npos) << live;
+	// live.json reports the outage's gap and the re-localization.
+	const std::string text = gbaram_test::readFile(out + "/live.json");
+	const auto live = nlohmann::json::parse(text);
+	const auto& g = live.at("gap_relocalization");
+	EXPECT_EQ(g.at("gaps"), 1) << text;
+	EXPECT_EQ(g.at("fixes"), 1) << text;
+	EXPECT_FALSE(g.at("searching").get<bool>());
+	ASSERT_EQ(g.at("time_to_fix_s").size(), 1u) << text;
+	EXPECT_NEAR(g.at("time_to_fix_s")[0].get<double>(), *fixedAt - tr.gapEnd, 1e-3);
+	EXPECT_NEAR(g.at("gap_s")[0].get<double>(), tr.gapEnd - tr.gapStart, 1e-3);
+	bool reported = false;
+	for (const auto& e : live.at("events"))
+		reported = reported || e.get<std::string>().find("re-localized") != std::string::npos;
+	EXPECT_TRUE(reported) << text;
 }
