@@ -7,6 +7,9 @@
 
 namespace mrpt_gbaram
 {
+using mrpt::math::TPose2D;
+using mrpt::poses::CPose2D;
+
 std::optional<ScanOutcome> CMetricMapBuilderGBARAM::afterGap(
 	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
 	const std::optional<mrpt::poses::CPose2D>& odometry)
@@ -52,7 +55,19 @@ void CMetricMapBuilderGBARAM::startGapSearch(double t, double gap)
 		"%.3f s without scans before t=%.3f: mapping paused, re-localizing within %.1f m of the "
 		"last pose, then on the whole map",
 		gap, t, radius);
-	gap_.start(mapper_, pose_, radius, t, gap, trajectory_, scan_places_, places_.topology());
+	// The robot's own speed over the last second, continued over the gap.
+	std::size_t k = trajectory_.size();
+	while (k > 0 && trajectory_.back().t - trajectory_[k - 1].t < 1.0) k--;
+	TPose2D predicted = pose_;
+	if (k > 0 && trajectory_.back().t > trajectory_[k - 1].t)
+	{
+		const auto& a = trajectory_[k - 1];
+		const double f = gap / (trajectory_.back().t - a.t);
+		const auto inc = (CPose2D(trajectory_.back().pose) - CPose2D(a.pose)).asTPose();
+		predicted = (CPose2D(pose_) + CPose2D(f * inc.x, f * inc.y, f * inc.phi)).asTPose();
+	}
+	gap_.start(
+		mapper_, pose_, predicted, radius, t, gap, trajectory_, scan_places_, places_.topology());
 	loc_.localized = false;
 }
 

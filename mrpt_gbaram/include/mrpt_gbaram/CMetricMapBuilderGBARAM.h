@@ -165,6 +165,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	const GapRelocalizationStats& gapRelocalization() const { return gap_.stats(); }
 	/** Searching after a gap (isLocalized() is false meanwhile). */
 	bool relocalizingAfterGap() const { return gap_.active(); }
+	const GapRelocalizer& gapRelocalizer() const { return gap_; }
 
    private:
 	/** A scan's pose, kept relative to its keyframe so that it follows

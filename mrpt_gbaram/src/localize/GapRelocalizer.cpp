@@ -1,5 +1,6 @@
 /* mrpt_gbaram — re-localization after a gap in the scans. See
  * GapRelocalizer.h. */
+#include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/localize/GapRelocalizer.h>
 
 #include <algorithm>
@@ -15,6 +16,9 @@ using mrpt::math::TPose2D;
 constexpr std::size_t kMaxLocalCentres = 400;
 /** A cell with a free probability above this is known free. */
 constexpr float kFree = 0.65f;
+/** Look-alikes this much further [m] from the motion prior's prediction
+ * than the best hypothesis do not block its fix (nearFix()). */
+constexpr double kPriorMargin = 2.0;
 
 bool knownFree(const mrpt::maps::COccupancyGridMap2D& g, double x, double y)
 {
@@ -45,13 +49,59 @@ std::vector<TPose2D> latticeCentres(
 		}
 	return out;
 }
+/** Distance [m] plus heading difference [rad] x 1 m: how far a pose is
+ * from where the robot would be had it kept its speed over the gap. */
+double offPrediction(const TPose2D& p, const TPose2D& q)
+{
+	return std::hypot(p.x - q.x, p.y - q.y) + std::abs(mrpt::math::wrapToPi(p.phi - q.phi));
+}
 }  // namespace
+
+std::optional<TPose2D> GapRelocalizer::nearFix() const
+{
+	// The hypotheses the local search would confirm, but for rivals.
+	const auto& o = local_.options();
+	const LocalizationHypothesis* best = nullptr;
+	for (const auto& h : local_.hypotheses())
+		if (h.streak >= o.fix_scans && h.meanContradiction() <= o.max_contradiction &&
+			(!best || h.meanScore() > best->meanScore()))
+			best = &h;
+	if (!best) return std::nullopt;
+	// A rival as good and as little contradicted blocks the fix unless it
+	// is much further from the robot's own motion continued over the gap
+	// (a robot that turned back and drove off as fast, versus one that
+	// kept going): the prior decides only between look-alikes.
+	const double ruledOut = o.rival_contradiction_ratio * best->meanContradiction() +
+		o.rival_contradiction_gap;
+	const double off = offPrediction(best->pose, predicted_);
+	for (const auto& h : local_.hypotheses())
+	{
+		const bool far = std::hypot(h.pose.x - best->pose.x, h.pose.y - best->pose.y) >
+				o.distinct_distance ||
+			std::abs(mrpt::math::wrapToPi(h.pose.phi - best->pose.phi)) > o.distinct_angle;
+		if (&h != best && far && h.meanScore() > best->meanScore() - o.ambiguity_margin &&
+			h.meanContradiction() <= ruledOut &&
+			offPrediction(h.pose, predicted_) < off + kPriorMargin)
+			return std::nullopt;
+	}
+	return best->pose;
+}
 
 void GapRelocalizer::setOptions(const TLocalizationOptions& o, unsigned localScans)
 {
 	TLocalizationOptions near = o;
 	near.fix_distance = 0;
 	near.fix_turn = 0;
+	// The robot is often at the map's frontier after a gap (it was mapping
+	// new ground): the true pose then scores less than look-alikes inside
+	// the map, whose beams meet only mapped walls but more of them
+	// contradict the map. A rival blocks the fix only when the map
+	// contradicts it about as little as the fix; more hypotheses, searched
+	// more often, for the true one to be among them early.
+	near.rival_contradiction_ratio = std::min(o.rival_contradiction_ratio, 1.5);
+	near.rival_contradiction_gap = std::min(o.rival_contradiction_gap, 0.05);
+	near.hypotheses = 2 * o.hypotheses;
+	near.search_interval = std::max(1u, o.search_interval / 2);
 	global_.setOptions(o);
 	local_.setOptions(near);
 	local_scans_ = localScans;
@@ -73,9 +123,11 @@ void GapRelocalizer::clear()
 }
 
 void GapRelocalizer::start(
-	const GridMapper& map, const TPose2D& last, double radius, double t, double gap,
-	const Trajectory& traj, const std::vector<long>& scanPlaces, const TopologicalMap& topo)
+	const GridMapper& map, const TPose2D& last, const TPose2D& predicted, double radius, double t,
+	double gap, const Trajectory& traj, const std::vector<long>& scanPlaces,
+	const TopologicalMap& topo)
 {
+	predicted_ = predicted;
 	stats_.gaps++;
 	stats_.gap_s.push_back(gap);
 	t_start_ = t;
@@ -101,7 +153,8 @@ LocalizationStep GapRelocalizer::step(
 	// The motion since the gap is the scans' own (no odometry: the prior is
 	// what the gap made untrustworthy).
 	auto& loc = near ? local_ : global_;
-	const LocalizationStep s = loc.step(map, matcher, places, scan, beams, t, std::nullopt, rng);
+	LocalizationStep s = loc.step(map, matcher, places, scan, beams, t, std::nullopt, rng);
+	if (near && !s.fix) s.fix = nearFix();
 	scans_++;
 	if (s.fix)
 	{

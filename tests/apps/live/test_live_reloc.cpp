@@ -21,6 +21,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <sstream>
 #include <thread>
 
 #include "LiveRig.h"
@@ -134,13 +135,18 @@ TEST(LiveRelocalization, RobotMovingThroughA3sCutIsFoundAgainWithin2s)
 
 	// Found again within 2 s of data after the link came back ...
 	std::optional<double> fixedAt;
+	std::ostringstream seen;  // the first poses after the outage, for a failure
 	for (const auto& e : map.trajectory)
 	{
 		const PoseError err = errorAt(tr, e.t, e.pose);
+		if (e.t >= tr.gapEnd && e.t < tr.gapEnd + 3)
+			seen << "\n  t=+" << e.t - tr.gapEnd << " s: " << err.xy << " m, "
+				 << mrpt::RAD2DEG(err.phi) << " deg";
 		if (e.t >= tr.gapEnd && !fixedAt && err.xy < 0.3 && err.phi < mrpt::DEG2RAD(3.0))
 			fixedAt = e.t;
 	}
-	ASSERT_TRUE(fixedAt) << "never found again after the outage";
+	ASSERT_TRUE(fixedAt) << "never found again after the outage:" << seen.str() << "\n"
+						 << gbaram_test::readFile(out + "/live.json");
 	EXPECT_LE(*fixedAt - tr.gapEnd, 2.0);
 	// ... and every pose, before and after, stays on the truth: no pose on
 	// the way (a scan without a fix has none) and a map not corrupted.

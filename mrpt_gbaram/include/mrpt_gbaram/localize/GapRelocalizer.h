@@ -19,6 +19,7 @@
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace mrpt_gbaram
@@ -46,11 +47,13 @@ class GapRelocalizer
 	void setOptions(const TLocalizationOptions& o, unsigned localScans);
 
 	/** A gap of `gap` s ends with the scan at t: the robot is within
-	 * `radius` [m] of `last`. The map's trajectory, its places and the place
-	 * of each pose are the whole-map search's centres (as
-	 * GlobalLocalizer::setSearchCentres). */
+	 * `radius` [m] of `last`; `predicted`: where it would be had it kept its
+	 * speed (only a tie-break between look-alikes near the last pose). The
+	 * map's trajectory, its places and the place of each pose are the
+	 * whole-map search's centres (as GlobalLocalizer::setSearchCentres). */
 	void start(
-		const GridMapper& map, const mrpt::math::TPose2D& last, double radius, double t, double gap,
+		const GridMapper& map, const mrpt::math::TPose2D& last,
+		const mrpt::math::TPose2D& predicted, double radius, double t, double gap,
 		const Trajectory& traj, const std::vector<long>& scanPlaces, const TopologicalMap& topo);
 	/** Searching (between start() and a fix). */
 	bool active() const { return phase_ != Phase::Idle; }
@@ -70,6 +73,8 @@ class GapRelocalizer
 	void stop();
 	/** Stops any search and forgets the statistics. */
 	void clear();
+	/** The search of the current phase (its hypotheses, for tests). */
+	const GlobalLocalizer& localizer() const { return phase_ == Phase::Local ? local_ : global_; }
 	/** The search centres of the local phase (for tests). */
 	const std::vector<mrpt::math::TPose2D>& localCentres() const { return local_centres_; }
 
@@ -80,7 +85,11 @@ class GapRelocalizer
 		Local,
 		Global
 	};
+	/** The local fix with the prior's tie-break (see start()). */
+	std::optional<mrpt::math::TPose2D> nearFix() const;
+
 	GlobalLocalizer local_, global_;
+	mrpt::math::TPose2D predicted_;
 	unsigned local_scans_ = 20;
 	Phase phase_ = Phase::Idle;
 	unsigned scans_ = 0;  //!< scans of the current phase
