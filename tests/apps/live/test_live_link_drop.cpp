@@ -9,6 +9,7 @@
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/io/RawlogScanSource.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <TestData.h>
 #include <signal.h>
@@ -115,7 +116,12 @@ TEST_P(LiveLinkDrop, ReconnectsKeepsMappingAndWritesTheFinalMap)
 
 	const auto map = gbaram_apps::loadHybridMap(out.string());	// throws if incomplete
 	const std::size_t n = rawlogEntries(out / "session.rawlog");
-	EXPECT_EQ(map.trajectory.size(), n) << "every received scan was mapped";
+	// Every received scan was mapped, but those between a gap of more than
+	// [GBARAM] relocalize_after_gap_s and the re-localization after it.
+	const auto json = nlohmann::json::parse(gbaram_test::readFile((out / "live.json").string()));
+	const std::size_t unposed = json.at("gap_relocalization").at("unposed_scans");
+	EXPECT_EQ(map.trajectory.size() + unposed, n) << "every received scan was mapped";
+	EXPECT_LT(unposed, 40u) << "found again within 1 s of scans";
 	EXPECT_GE(n, c.inject ? atFault + 60 : 140u) << "scans from after the reconnection";
 	for (const char* f : {"summary.json", "live.json", "map.simplemap", "hybrid.png", "config.ini"})
 		EXPECT_EQ(gbaram_test::mapFileProblem(out / f), "") << f;
