@@ -19,6 +19,14 @@ using mrpt_gbaram::TGBARAMParams;
 
 namespace
 {
+/** The options with the re-localization after a gap on (off by default). */
+TGBARAMParams withGapSearch()
+{
+	TGBARAMParams p;
+	p.builder.relocalize_after_gap_s = 1.0;
+	return p;
+}
+
 /** 40 s of the loop at 0.5 m/s, 10 Hz, 361 beams; the gap drops scans
  * [150, 190): 4 s, 2 m driven, just before the first corner. */
 constexpr std::size_t kScans = 400, kGapFrom = 150, kGapTo = 190;
@@ -100,7 +108,7 @@ void expectFoundAgain(const CMetricMapBuilderGBARAM& b)
 
 TEST(GapRelocalization, RobotThatDroveOnIsFoundNearItsLastPose)
 {
-	const auto b = feed(TGBARAMParams());
+	const auto b = feed(withGapSearch());
 	expectFoundAgain(*b);
 	EXPECT_EQ(b->gapRelocalization().local_fixes, 1u);
 	EXPECT_GT(b->gapRelocalization().unposed_scans, 0u) << "the fix waits for the next scans";
@@ -114,7 +122,7 @@ TEST(GapRelocalization, FarFromTheLastPoseTheWholeMapSearchFindsIt)
 	// restamped 16 s later.
 	const SimData& r = simRun();
 	constexpr double kShift = 16.0;
-	auto b = gbaram_test::builderAtStart(r.gt);
+	auto b = gbaram_test::builderAtStart(r.gt, withGapSearch());
 	for (std::size_t i = 0; i < 200; i++) b->processScan(*r.scans[i]);
 	const std::size_t before = b->trajectory().size();
 	for (std::size_t i = 60; i < 160; i++)
@@ -146,7 +154,7 @@ TEST(GapRelocalization, WithoutAGapNothingChanges)
 	TGBARAMParams off;
 	off.builder.relocalize_after_gap_s = 0;
 	// 0.9 s without scans is below the 1 s default: no search either.
-	const auto a = feed(TGBARAMParams(), 150, 159, 250), b = feed(off, 150, 159, 250);
+	const auto a = feed(withGapSearch(), 150, 159, 250), b = feed(off, 150, 159, 250);
 	EXPECT_EQ(a->gapRelocalization().gaps, 0u);
 	ASSERT_EQ(a->trajectory().size(), b->trajectory().size());
 	for (std::size_t i = 0; i < a->trajectory().size(); i++)
@@ -160,8 +168,8 @@ TEST(GapRelocalization, WithoutAGapNothingChanges)
 
 TEST(GapRelocalization, OffBridgesTheGapWithThePrior)
 {
-	TGBARAMParams off;
-	off.builder.relocalize_after_gap_s = 0;
+	const TGBARAMParams off;  // the default
+	EXPECT_EQ(off.builder.relocalize_after_gap_s, 0.0);
 	const auto b = feed(off, kGapFrom, kGapTo, kGapTo + 5);
 	EXPECT_EQ(b->gapRelocalization().gaps, 0u);
 	EXPECT_EQ(b->trajectory().size(), kGapFrom + 5) << "every scan posed, none searched";

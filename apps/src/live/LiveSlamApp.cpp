@@ -62,6 +62,9 @@ void LiveSlamApp::configure()
 	KnownKeys known = localizationKnownKeys();
 	known.insert(kLiveKeys.begin(), kLiveKeys.end());
 	params_ = readConfig(cfg, args_.overrides, known);	// as gbaram-slam reads it
+	// Live, a link outage is a gap in the scans: re-localize after it.
+	if (!ini_.keyExists("GBARAM", "relocalize_after_gap_s"))
+		params_.builder.relocalize_after_gap_s = kLiveGapRelocalizeS;
 	try
 	{
 		opts_.loadFromConfigFile(ini_, "LIVE");

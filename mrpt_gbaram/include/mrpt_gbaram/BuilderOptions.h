@@ -84,8 +84,12 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	 * pauses and the robot is re-localized on the map built so far
 	 * (GapRelocalizer.h) within gap x cv_max_speed of the last pose, then
 	 * on the whole map after relocalize_local_scans scans (0: at once).
-	 * 0: off (the prior bridges any gap, as before). */
-	double relocalize_after_gap_s = 1.0;
+	 * 0 (the default): off, the prior bridges any gap; gbaram-slam-live
+	 * uses 1 s unless its INI sets the key (kLiveGapRelocalizeS). Off by
+	 * default offline: Intel has 221 gaps over 1 s, ACES one (the robot
+	 * hardly moved in them), and re-localizing there leaves scans without
+	 * a pose (Intel: 841 of 2984 relations missing). */
+	double relocalize_after_gap_s = 0.0;
 	unsigned relocalize_local_scans = 20;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;

@@ -9,6 +9,10 @@
 
 namespace gbaram_apps
 {
+/** gbaram-slam-live's [GBARAM] relocalize_after_gap_s when its INI does
+ * not set it [s] (the library's default is 0, off). */
+constexpr double kLiveGapRelocalizeS = 1.0;
+
 struct TLiveOptions : public mrpt::config::CLoadableOptions
 {
 	double save_period_s = 10.0;  //!< rewrite the hybrid map folder every N s (0: only at the end)
