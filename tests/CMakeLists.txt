@@ -96,6 +96,7 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
     localize/test_localize_offmap.cpp localize/test_scan_agreement.cpp
+    localize/test_gap_relocalize.cpp
     builder/test_builder_people.cpp builder/test_builder_loops.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp
@@ -137,12 +138,13 @@ target_link_libraries(gbaram_live_test_support PUBLIC gbaram_test_support gbaram
   PRIVATE gbaram_warnings)
 gbaram_pch_reuse(gbaram_live_test_support gbaram_io)
 foreach(t apps/live/test_scip_protocol.cpp apps/live/test_scip_emulator.cpp apps/live/test_slam_live.cpp
-    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp)
+    apps/live/test_live_link_drop.cpp apps/live/test_rawlog_recorder.cpp apps/live/test_live_reloc.cpp)
   gbaram_add_test(${t} gbaram_live_test_support 300)
 endforeach()
 # The signal tests run the real program.
 add_dependencies(test_slam_live gbaram-slam-live)
 add_dependencies(test_live_link_drop gbaram-slam-live)
+add_dependencies(test_live_reloc gbaram-slam-live)
 add_dependencies(test_rawlog_recorder gbaram-slam-live)
 
 # ---- the data that ships with the code ----

@@ -1,4 +1,5 @@
 #include <gbaram_apps/run/GbaramConfig.h>
+#include <gbaram_apps/run/LocalizationConfig.h>
 #include <gbaram_apps/io/HybridMap.h>
 #include <gbaram_apps/live/LidarSensor.h>
 #include <gbaram_apps/live/LinkWatchdog.h>
@@ -58,7 +59,12 @@ void LiveSlamApp::addOptions(CLI::App& cli)
 void LiveSlamApp::configure()
 {
 	const std::string& cfg = args_.config_file;
-	params_ = readConfig(cfg, args_.overrides, kLiveKeys);	// as gbaram-slam reads it
+	KnownKeys known = localizationKnownKeys();
+	known.insert(kLiveKeys.begin(), kLiveKeys.end());
+	params_ = readConfig(cfg, args_.overrides, known);	// as gbaram-slam reads it
+	// Live, a link outage is a gap in the scans: re-localize after it.
+	if (!ini_.keyExists("GBARAM", "relocalize_after_gap_s"))
+		params_.builder.relocalize_after_gap_s = kLiveGapRelocalizeS;
 	try
 	{
 		opts_.loadFromConfigFile(ini_, "LIVE");
@@ -74,12 +80,15 @@ void LiveSlamApp::configure()
 
 	out_dir_ = outputDir(args_.out_dir, "gbaram_live_out");
 	builder_ = makeBuilder(params_);
+	// The search after a gap in the scans (a link outage) uses these.
+	builder_->setLocalizationOptions(loadLocalizationOptions(ini_, cfg));
 }
 
 std::string LiveSlamApp::configText() const
 {
 	mrpt::config::CConfigFileMemory used;
 	params_.saveToConfigFile(used);
+	builder_->localizationOptions().saveToConfigFile(used, "LOCALIZATION");
 	opts_.saveToConfigFile(used, "LIVE");
 	std::vector<std::string> keys;
 	ini_.getAllKeys("LIDAR_SENSOR", keys);
@@ -195,9 +204,12 @@ void LiveSlamApp::event(const std::string& m, bool warn)
 
 void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
 {
+	const auto& gap = builder_->gapRelocalization();
+	const std::size_t gaps = gap.gaps, fixes = gap.fixes();
 	const auto t0 = steady::now();
 	builder_->processScan(*s.scan, std::nullopt);
 	const auto t1 = steady::now();
+	reportGap(gaps, fixes);
 	ss.scanMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
 	live_.lag_ms.push_back(std::chrono::duration<double, std::milli>(t1 - s.received).count());
 	live_.seq.push_back(s.seq);
@@ -209,6 +221,33 @@ void LiveSlamApp::processScan(Session& ss, const LiveScan& s)
 	if (processed_ == 0) ss.tFirst = t;
 	ss.tLast = t;
 	processed_++;
+}
+
+void LiveSlamApp::reportGap(std::size_t gaps, std::size_t fixes)
+{
+	const auto& g = builder_->gapRelocalization();
+	char b[200];
+	if (g.gaps > gaps)
+	{
+		std::snprintf(
+			b, sizeof b, "%.2f s without scans: mapping paused, re-localizing on the map",
+			g.gap_s.back());
+		event(b, true);
+	}
+	if (g.fixes() > fixes)
+	{
+		const auto p = builder_->currentPose();
+		std::snprintf(
+			b, sizeof b,
+			"re-localized %.2f s (of scans) after the gap, %s: x=%.3f y=%.3f theta=%.1f deg; "
+			"mapping on",
+			g.time_to_fix_s.back(),
+			g.local_fixes > live_.relocalization.local_fixes ? "near the last pose"
+															 : "on the whole map",
+			p.x, p.y, mrpt::RAD2DEG(p.phi));
+		event(b, false);
+	}
+	live_.relocalization = g;
 }
 
 void LiveSlamApp::mapUntilStopped(Session& ss)
@@ -306,6 +345,8 @@ void LiveSlamApp::finishLiveStats(const Session& ss)
 	live_.outages = ss.watchdog.outages();
 	live_.downtime_s = ss.watchdog.downtimeSeconds();
 	live_.stopped_by_signal = ss.stoppedBySignal;
+	live_.relocalization = builder_->gapRelocalization();
+	live_.searching = builder_->relocalizingAfterGap();
 }
 
 void LiveSlamApp::writeResults(const Session& ss)
