@@ -33,6 +33,8 @@ add_library(mrpt_gbaram
   src/localize/GlobalLocalizer.cpp
   src/localize/GlobalLocalizerTrack.cpp
   src/localize/ScanAgreement.cpp
+  src/localize/LocalSubmap.cpp
+  src/localize/MapTrack.cpp
   src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp

@@ -49,7 +49,7 @@ set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 # CTest test per file. Their cases are still reported one by one in the
 # output; run one alone with `tests/<file> --gtest_filter=Suite.Case`.
 set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_loop_attempts test_places_sim
-  test_localize_sim test_localize_offmap test_corridor)
+  test_localize_sim test_localize_offmap test_localize_beyond_map test_corridor)
 
 # One executable per file; each test is discovered and run by CTest. The
 # first test hosts the PCH (with gtest.h) that the others reuse
@@ -96,6 +96,7 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
     localize/test_localize_offmap.cpp localize/test_scan_agreement.cpp
+    localize/test_localize_beyond_map.cpp
     builder/test_builder_people.cpp builder/test_builder_loops.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp

@@ -184,8 +184,9 @@ void CMetricMapBuilderGBARAM::skipScan(
 
 MatchResult CMetricMapBuilderGBARAM::matchScan(
 	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
-	Degeneracy* degeneracy)
+	Degeneracy* degeneracy, const GridMapper* reference)
 {
+	const GridMapper& map = reference ? *reference : mapper_;
 	const auto& b = params_.builder;
 	// Odometry is a prior only while it is plausible (OdometryGate.h).
 	const bool gated = b.odometry_gate && prior_.usesOdometry(odometry);
@@ -200,10 +201,10 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	// the laser-only hypotheses.
 	if (b.seed_zero_motion && (!useOdo || trust < 1.0)) seeds.push_back(prior_.lastPose());
 	if (useOdo && trust < 1.0) seeds.push_back(prior_.predict(t, std::nullopt));
-	MatchResult m = matcher_.match(mapper_, beams, predicted, rng_, seeds, useOdo, trust);
+	MatchResult m = matcher_.match(map, beams, predicted, rng_, seeds, useOdo, trust);
 	// Along a degenerate scan's flat direction the prediction is trusted.
 	const Degeneracy d = measureDegeneracy(
-		mapper_, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
+		map, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
 	if (d.degenerate) degenerate_++;
 	if (degeneracy) *degeneracy = d;
 	using DP = TBuilderOptions::DegeneracyPrior;

@@ -14,12 +14,21 @@ void CMetricMapBuilderGBARAM::resetLocalization()
 	pose_hint_.reset();
 	low_score_run_ = 0;
 	reloc_.reset();
+	configureTrack();
+}
+
+void CMetricMapBuilderGBARAM::configureTrack()
+{
+	const auto& b = params_.builder;
+	track_.setOptions(
+		reloc_.options(), params_.grid, b.insertion_lin_distance, b.insertion_ang_distance);
 }
 
 void CMetricMapBuilderGBARAM::setLocalizationOptions(const TLocalizationOptions& o)
 {
 	std::lock_guard<std::mutex> lock(critZoneChangingMap);
 	reloc_.setOptions(o);
+	configureTrack();
 }
 
 void CMetricMapBuilderGBARAM::loadMap(
@@ -94,6 +103,7 @@ void CMetricMapBuilderGBARAM::acceptFix(double t, const std::optional<mrpt::pose
 	loc_.localized = true;
 	if (!loc_.first_fix_t) loc_.first_fix_t = t;
 	low_score_run_ = 0;
+	track_.reset();
 	cov_.setDiagonal(1e-6);
 	prior_.reset();
 	prior_.update(t, pose_, odo);
@@ -113,6 +123,43 @@ void CMetricMapBuilderGBARAM::appendFrozenPose(
 	scan_covs_.push_back(cov_);
 	const auto place = places_.recognize(pose_, scan);
 	scan_places_.push_back(place ? static_cast<long>(*place) : -1);
+}
+
+bool CMetricMapBuilderGBARAM::rejoinMap(const ScanBeams& beams)
+{
+	// Back where the map has cells: matched on the saved map around the
+	// local track's pose (the SSGA, its wide search if the fit is poor);
+	// taken only when the map supports the result and does not contradict
+	// it (a look-alike corridor fits the walls but not the open space).
+	const MatchResult m = matcher_.match(mapper_, beams, pose_, rng_);
+	const auto& o = reloc_.options();
+	if (m.score < o.map_support) return false;
+	const ScanAgreement a = scanAgreement(
+		mapper_.grid(), beams, m.pose, o.agreement_margin, kAgreementBeams);
+	if (a.coverage() < o.min_coverage || a.contradiction() > o.max_contradiction) return false;
+	pose_ = m.pose;
+	cov_ = m.cov;
+	return true;
+}
+
+void CMetricMapBuilderGBARAM::trackScan(
+	const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
+	ScanOutcome& out)
+{
+	// On the saved map where it supports the scan, else on the local submap
+	// of the last scans (MapTrack.h).
+	const bool offMap = track_.offMap();
+	out.match = matchScan(beams, t, odometry, &out.degeneracy, &track_.reference(mapper_));
+	bool bad = track_.badScan(mapper_, beams, pose_, out.match.score);
+	if (offMap && track_.rejoinDue(bad) && rejoinMap(beams))
+	{
+		out.match.pose = pose_;
+		out.match.score = mapper_.fitness(beams, pose_) / static_cast<double>(beams.size());
+		bad = track_.badScan(mapper_, beams, pose_, out.match.score);
+	}
+	prior_.update(t, pose_, odometry);
+	low_score_run_ = bad ? low_score_run_ + 1 : 0;
+	loc_.offmap_scans += offMap ? 1 : 0;
 }
 
 std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
@@ -155,14 +202,11 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 	}
 	else
 	{
-		out.match = matchScan(beams, t, odometry, &out.degeneracy);
-		prior_.update(t, pose_, odometry);
-		low_score_run_ = reloc_.badTrackScan(mapper_, beams, pose_, out.match.score)
-			? low_score_run_ + 1
-			: 0;
+		trackScan(beams, t, odometry, out);
 	}
 	out.used = true;
 	appendFrozenPose(t, scan);
+	track_.insert(scan, beams, pose_);
 	syncMetricMap();
 	if (low_score_run_ >= reloc_.options().lost_scans)
 	{
@@ -171,6 +215,7 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 		loc_.localized = false;
 		low_score_run_ = 0;
 		reloc_.reset();
+		track_.reset();
 	}
 	return out;
 }

@@ -50,6 +50,7 @@ std::string localizationJson(const LocalizeReport& r)
 	j["relocalizations"] = r.relocalizations;
 	j["lost_episodes"] = r.lost_episodes;
 	j["global_searches"] = r.searches;
+	j["offmap_scans"] = r.offmap_scans;
 	j["data_s"] = roundedFixed(r.data_s, 3);
 	j["wall_s"] = roundedSignificant(r.wall_s, 6);
 	j["realtime_factor"] = r.wall_s > 0 ? Json(roundedSignificant(r.data_s / r.wall_s, 4))
@@ -77,6 +78,7 @@ void LocalizeApp::writeOutputs()
 	r.relocalizations = st.relocalizations;
 	r.lost_episodes = st.lost_episodes;
 	r.searches = st.searches;
+	r.offmap_scans = st.offmap_scans;
 	r.config = fs::absolute(args_.config_file).string();
 	r.map_dir = fs::absolute(args_.map_dir).string();
 	r.dataset = fs::absolute(args_.dataset).string();

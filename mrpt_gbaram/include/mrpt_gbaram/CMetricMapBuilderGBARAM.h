@@ -15,6 +15,7 @@
 #include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/localize/GlobalLocalizer.h>
 #include <mrpt_gbaram/localize/LocalizationStatus.h>
+#include <mrpt_gbaram/localize/MapTrack.h>
 #include <mrpt_gbaram/metric/Degeneracy.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/Keyframe.h>
@@ -171,7 +172,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	 * if given, `degeneracy` (the fitness's curvature at the match). */
 	MatchResult matchScan(
 		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
-		Degeneracy* degeneracy = nullptr);
+		Degeneracy* degeneracy = nullptr, const GridMapper* reference = nullptr);
 	/** Inserts the scan at the current pose when the robot moved enough
 	 * since the last insertion and the score is in the insertion range. */
 	bool insertIfMoved(
@@ -191,9 +192,20 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry);
 	void acceptFix(double t, const std::optional<mrpt::poses::CPose2D>& odometry);
+	/** A localized scan on the frozen map: matched on the saved map or the
+	 * local submap (MapTrack), the lost-track count updated. */
+	void trackScan(
+		const ScanBeams& beams, double t, const std::optional<mrpt::poses::CPose2D>& odometry,
+		ScanOutcome& out);
+	/** Off the map's edge, where the saved map has cells again: searches
+	 * on it around the current pose; true (and the pose moved) when the
+	 * map supports the result (MapTrack::rejoinDue()). */
+	bool rejoinMap(const ScanBeams& beams);
 	/** Appends the pose of a scan on the frozen map, with its place. */
 	void appendFrozenPose(double t, const mrpt::obs::CObservation2DRangeScan& scan);
 	void resetLocalization();
+	/** Sets the MapTrack's options from [LOCALIZATION], [GRID], [GBARAM]. */
+	void configureTrack();
 	void recomputeTrajectory();
 	void syncMetricMap();
 
@@ -222,6 +234,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	std::string label_;
 	std::size_t scans_ = 0, skipped_ = 0, recoveries_ = 0, degenerate_ = 0;
 	GlobalLocalizer reloc_;
+	MapTrack track_;  //!< localization only: the saved map or the local submap
 	LocalizationStatus loc_;
 	std::optional<mrpt::math::TPose2D> pose_hint_;
 	unsigned low_score_run_ = 0;

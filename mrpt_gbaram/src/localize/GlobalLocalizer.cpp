@@ -52,6 +52,8 @@ void GlobalLocalizer::reset()
 	hyps_.clear();
 	since_search_ = 0;
 	searched_once_ = false;
+	round_.clear();
+	round_next_ = 0;
 }
 
 void GlobalLocalizer::setSearchCentres(
@@ -106,21 +108,34 @@ std::vector<TPose2D> GlobalLocalizer::candidateCentres(
 	return out;
 }
 
-void GlobalLocalizer::search(
-	const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
-	const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
-	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+void GlobalLocalizer::startRound(
+	const PlaceLayer& places, const mrpt::obs::CObservation2DRangeScan& scan)
 {
 	searches_++;
 	searched_once_ = true;
 	since_search_ = 0;
+	round_ = candidateCentres(places, scan);
+	round_next_ = 0;
+}
+
+void GlobalLocalizer::searchSlice(
+	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
+	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	// This scan's share of the round: at most search_budget centres.
+	const std::size_t first = round_next_;
+	const std::size_t last = std::min(round_.size(), first + opts_.search_budget);
+	round_next_ = last;
+	if (first >= last) return;
 	const ScanBeams coarse = beams.decimated(
 		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
 	const double n = static_cast<double>(coarse.size());
 	std::vector<Scored> cands;
 	const int turns = static_cast<int>(std::ceil(2 * M_PI / opts_.coarse_heading_step));
 	const double d = opts_.coarse_offset;
-	for (const auto& c : candidateCentres(places, scan))
+	for (std::size_t i = first; i < last; i++)
+	{
+		const TPose2D& c = round_[i];
 		for (int ix = -1; ix <= 1; ix++)
 			for (int iy = -1; iy <= 1; iy++)
 				for (int h = 0; h < turns; h++)
@@ -130,15 +145,19 @@ void GlobalLocalizer::search(
 						mrpt::math::wrapToPi(c.phi + h * opts_.coarse_heading_step));
 					cands.push_back({p, map.fitness(coarse, p) / n});
 				}
+	}
 	std::sort(cands.begin(), cands.end(), [](const Scored& a, const Scored& b) {
 		return a.score > b.score;
 	});
-	// The best distinct coarse poses, refined by the SSGA (twice: the
-	// coarse grid can be a quarter of a step off).
+	// The best distinct coarse poses (2 x hypotheses per round, spread over
+	// its slices), refined by the SSGA (twice: the coarse grid can be a
+	// quarter of a step off).
+	const std::size_t picks = std::max<std::size_t>(
+		1, (2 * opts_.hypotheses * (last - first) + round_.size() - 1) / round_.size());
 	std::vector<TPose2D> picked;
 	for (const auto& c : cands)
 	{
-		if (picked.size() >= 2 * opts_.hypotheses) break;
+		if (picked.size() >= picks) break;
 		if (std::all_of(picked.begin(), picked.end(), [&](const TPose2D& q) {
 				return distinct(c.pose, q);
 			}))

@@ -101,28 +101,22 @@ LocalizationStep GlobalLocalizer::step(
 	LocalizationStep out;
 	if (!hyps_.empty()) track(map, matcher, beams, t, odometry, rng);
 	since_search_++;
-	const bool due = !searched_once_ || since_search_ >= opts_.search_interval ||
-		(hyps_.empty() && since_search_ >= 3);
+	const bool inRound = round_next_ < round_.size();
+	const bool due = !inRound &&
+		(!searched_once_ || since_search_ >= opts_.search_interval ||
+		 (hyps_.empty() && since_search_ >= 3));
 	if (due)
 	{
-		search(map, matcher, places, scan, beams, t, odometry, rng);
+		startRound(places, scan);
 		out.searched = true;
 	}
-	out.fix = checkFix();
+	if (due || inRound) searchSlice(map, matcher, beams, t, odometry, rng);
+	// No fix while a round is still adding hypotheses: a rival may be in
+	// the part not searched yet.
+	if (round_next_ >= round_.size()) out.fix = checkFix();
 	out.hypotheses = hyps_.size();
 	if (out.fix) reset();
 	return out;
-}
-
-bool GlobalLocalizer::badTrackScan(
-	const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
-	double score) const
-{
-	if (score < opts_.lost_score) return true;
-	if (opts_.lost_contradiction >= 1) return false;
-	const ScanAgreement a = scanAgreement(
-		map.grid(), beams, pose, opts_.agreement_margin, kAgreementBeams);
-	return a.coverage() >= opts_.min_coverage && a.contradiction() > opts_.lost_contradiction;
 }
 
 }  // namespace mrpt_gbaram

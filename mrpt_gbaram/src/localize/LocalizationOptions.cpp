@@ -48,6 +48,10 @@ void TLocalizationOptions::loadFromConfigFile(
 	lost_score = readNumber(c, s, "lost_score", lost_score);
 	lost_contradiction = readNumber(c, s, "lost_contradiction", lost_contradiction);
 	lost_scans = static_cast<unsigned>(readWhole(c, s, "lost_scans", lost_scans));
+	search_budget = static_cast<unsigned>(readWhole(c, s, "search_budget", search_budget));
+	offmap_tracking = c.read_bool(s, "offmap_tracking", offmap_tracking);
+	map_support = readNumber(c, s, "map_support", map_support);
+	submap_scans = static_cast<unsigned>(readWhole(c, s, "submap_scans", submap_scans));
 	validate();
 }
 
@@ -89,6 +93,10 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "lost_score", lost_score, np, vp, "Track lost below this score ...");
 	c.write(s, "lost_contradiction", lost_contradiction, np, vp, "... or contradicted above this");
 	c.write(s, "lost_scans", lost_scans, np, vp, "... for this many scans");
+	c.write(s, "search_budget", search_budget, np, vp, "Search centres per scan");
+	c.write(s, "offmap_tracking", offmap_tracking, np, vp, "Track beyond the map's edge");
+	c.write(s, "map_support", map_support, np, vp, "Map score to match on the map, else submap");
+	c.write(s, "submap_scans", submap_scans, np, vp, "Scans per local submap (off the map)");
 }
 
 void TLocalizationOptions::validate() const
@@ -123,6 +131,9 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "lost_score", lost_score, 0, 1);
 	requireIn(kSec, "lost_contradiction", lost_contradiction, 0, 1);
 	requireIn(kSec, "lost_scans", lost_scans, 1, 100000);
+	requireIn(kSec, "search_budget", search_budget, 1, 100000);
+	requireIn(kSec, "map_support", map_support, 0, 1);
+	requireIn(kSec, "submap_scans", submap_scans, 2, 100000);
 }
 
 }  // namespace mrpt_gbaram

@@ -37,6 +37,7 @@ struct LocalizeReport
 	std::size_t scans = 0, localized_scans = 0;
 	std::optional<double> first_fix_s;
 	std::size_t relocalizations = 0, lost_episodes = 0, searches = 0;
+	std::size_t offmap_scans = 0;  //!< posed on the local submap, off the map's edge
 	double data_s = 0, wall_s = 0;
 	std::string config, map_dir, dataset;
 	uint64_t seed = 0;

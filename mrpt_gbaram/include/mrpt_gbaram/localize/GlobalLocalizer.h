@@ -90,14 +90,6 @@ class GlobalLocalizer
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams,
 		const mrpt::math::TPose2D& hint, std::mt19937_64& rng) const;
 
-	/** Whether a tracked scan (its match score, at `pose`) is a bad one for
-	 * the lost-track test: a score below lost_score, or more than
-	 * lost_contradiction of its beams that meet known cells contradicting
-	 * the map (a track slid onto a look-alike corridor still scores). */
-	bool badTrackScan(
-		const GridMapper& map, const ScanBeams& beams, const mrpt::math::TPose2D& pose,
-		double score) const;
-
 	const std::vector<LocalizationHypothesis>& hypotheses() const { return hyps_; }
 	std::size_t searches() const { return searches_; }
 
@@ -105,9 +97,13 @@ class GlobalLocalizer
 	/** Centres of the candidate places, best-ranked first. */
 	std::vector<mrpt::math::TPose2D> candidateCentres(
 		const PlaceLayer& places, const mrpt::obs::CObservation2DRangeScan& scan) const;
-	void search(
-		const GridMapper& map, const ScanMatcher& matcher, const PlaceLayer& places,
-		const mrpt::obs::CObservation2DRangeScan& scan, const ScanBeams& beams, double t,
+	/** A new round of the global search: the candidate places' centres,
+	 * ranked on this scan. */
+	void startRound(const PlaceLayer& places, const mrpt::obs::CObservation2DRangeScan& scan);
+	/** This scan's share of the round (search_budget centres): scored on a
+	 * coarse grid, the best refined by the SSGA into hypotheses. */
+	void searchSlice(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
 	void track(
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
@@ -129,6 +125,8 @@ class GlobalLocalizer
 	std::vector<std::vector<mrpt::math::TPose2D>> centres_;	 //!< per place
 	std::vector<mrpt::math::TPose2D> unplaced_;	 //!< poses with no place
 	std::vector<LocalizationHypothesis> hyps_;
+	std::vector<mrpt::math::TPose2D> round_;  //!< centres of the search round
+	std::size_t round_next_ = 0;  //!< the next centre of round_ to score
 	unsigned since_search_ = 0;
 	bool searched_once_ = false;
 	std::size_t searches_ = 0;

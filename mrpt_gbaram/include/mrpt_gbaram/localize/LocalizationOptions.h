@@ -73,6 +73,22 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * min_coverage of the beams on known cells). 1: off. */
 	double lost_contradiction = 0.5;
 	unsigned lost_scans = 10;
+	/** The global search is spread over scans: each scan scores at most
+	 * this many search centres (of the candidate places' centres), so no
+	 * scan waits for a whole search; no fix is declared before a round of
+	 * the search has seen all its centres. */
+	unsigned search_budget = 16;
+	/** Once localized, keep tracking beyond the saved map's edge: after a
+	 * scan that scored less than map_support (fitness per beam) on the
+	 * saved map, the next one is matched against a temporary local
+	 * submap of the last scans (submap_scans insertions per grid, two
+	 * overlapping; in the map's frame, never saved). The lost-track test
+	 * then is about contradicting the map, not about leaving it. false:
+	 * the saved map only (a scan off the map scores low, the track is
+	 * lost). */
+	bool offmap_tracking = true;
+	double map_support = 0.55;
+	unsigned submap_scans = 40;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
 	void saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const override;

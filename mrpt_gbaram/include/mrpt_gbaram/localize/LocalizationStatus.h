@@ -19,6 +19,9 @@ struct LocalizationStatus
 	std::size_t searches = 0;  //!< global searches run
 	/** Scans seen while not localized (they have no pose). */
 	std::size_t unposed_scans = 0;
+	/** Localized scans matched against the local submap of the last scans
+	 * because the saved map did not support them (off the map's edge). */
+	std::size_t offmap_scans = 0;
 	std::optional<double> first_scan_t;	 //!< time of the first scan after loadMap()
 	std::optional<double> first_fix_t;	//!< time of the first fix after loadMap()
 };
