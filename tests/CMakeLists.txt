@@ -96,7 +96,7 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
     localize/test_localize_offmap.cpp localize/test_scan_agreement.cpp
-    localize/test_localize_beyond_map.cpp
+    localize/test_localize_beyond_map.cpp localize/test_local_submap.cpp
     builder/test_builder_people.cpp builder/test_builder_loops.cpp
     apps/io/test_carmen_reader.cpp apps/io/test_rawlog_source.cpp apps/io/test_hybrid_map.cpp
     apps/io/test_map_exports.cpp apps/export/test_export_app.cpp

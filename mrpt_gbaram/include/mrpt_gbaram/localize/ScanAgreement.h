@@ -34,12 +34,6 @@ struct ScanAgreement
 		return covered ? static_cast<double>(through + in_free) / static_cast<double>(covered)
 					   : 0.0;
 	}
-	/** Beams ending near a wall of the map per checked beam: how much of
-	 * the scan the map can match. */
-	double support() const
-	{
-		return beams ? static_cast<double>(hits) / static_cast<double>(beams) : 0.0;
-	}
 	/** Covered beams per checked beam. */
 	double coverage() const
 	{
