@@ -35,6 +35,8 @@ add_library(mrpt_gbaram
   src/localize/GapRelocalizer.cpp
   src/localize/GlobalLocalizerTrack.cpp
   src/localize/ScanAgreement.cpp
+  src/localize/LocalSubmap.cpp
+  src/localize/MapTrack.cpp
   src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp
