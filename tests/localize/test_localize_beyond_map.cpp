@@ -7,6 +7,7 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 
+#include <PartMap.h>
 #include <SimRun.h>
 #include <SimWorld.h>
 
@@ -21,29 +22,8 @@ using mrpt_gbaram::CMetricMapBuilderGBARAM;
 using mrpt_gbaram::TGBARAMParams;
 using mrpt_gbaram::TLocalizationOptions;
 
-/** Two laps simulated; the map made from the first `mapped` scans only. */
-struct PartMap
-{
-	gbaram_test::SimLaps sim;
-	std::size_t lap = 0, mapped = 0;
-	std::unique_ptr<CMetricMapBuilderGBARAM> mapper;
-	mrpt::maps::CSimpleMap keyframes;
-};
-
-const PartMap& partMap()
-{
-	static const PartMap m = [] {
-		PartMap r;
-		r.sim = gbaram_test::simulateLaps(2);
-		r.lap = r.sim.scans.size() / 2;
-		r.mapped = r.lap * 2 / 5;
-		r.mapper = gbaram_test::builderAtStart(r.sim.gt);
-		for (std::size_t i = 0; i < r.mapped; i++) r.mapper->processScan(*r.sim.scans[i]);
-		r.mapper->getCurrentlyBuiltMap(r.keyframes);
-		return r;
-	}();
-	return m;
-}
+using gbaram_test::partMap;
+using gbaram_test::PartMap;
 
 /** Distance from p to the mapped part of the first lap (ground truth). */
 double distanceToMapped(const PartMap& m, const mrpt::math::TPose2D& p)
