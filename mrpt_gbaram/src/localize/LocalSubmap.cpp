@@ -35,10 +35,7 @@ void LocalSubmap::clear()
 void LocalSubmap::restart(std::size_t k, const mrpt::math::TPose2D& pose)
 {
 	const float x = static_cast<float>(pose.x), y = static_cast<float>(pose.y);
-	const mrpt::maps::COccupancyGridMap2D g(
-		x - kHalfSide, x + kHalfSide, y - kHalfSide, y + kHalfSide,
-		static_cast<float>(opts_.resolution));
-	grids_[k].setGrid(g);
+	grids_[k].resetEmpty(x - kHalfSide, x + kHalfSide, y - kHalfSide, y + kHalfSide);
 	count_[k] = 0;
 }
 

@@ -206,6 +206,21 @@ void GridMapper::setGrid(const mrpt::maps::COccupancyGridMap2D& g)
 	field_->rebuildFrom(*grid_, static_cast<float>(opts_.field_min_value));
 }
 
+void GridMapper::resetEmpty(float x0, float x1, float y0, float y1)
+{
+	const float r = static_cast<float>(opts_.resolution);
+	if (grid_.use_count() == 1 && grid_->getResolution() == r)
+		grid_->setSize(x0, x1, y0, y1, r, 0.5f);
+	else
+	{
+		const auto io = grid_->insertionOptions;
+		grid_ = mrpt::maps::COccupancyGridMap2D::Create(x0, x1, y0, y1, r);
+		grid_->insertionOptions = io;
+	}
+	if (!field_) field_ = std::make_unique<MatchField>(opts_.field_sigma);
+	field_->reset(*grid_);
+}
+
 void GridMapper::checkGrowth(const ScanExtent& e) const
 {
 	if (memory_limit_ <= 0) return;

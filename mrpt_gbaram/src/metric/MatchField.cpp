@@ -80,6 +80,23 @@ void MatchField::syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid)
 	if (resChanged || kernel_.empty()) buildKernel();
 }
 
+void MatchField::reset(const mrpt::maps::COccupancyGridMap2D& grid)
+{
+	const double nres = grid.getResolution();
+	const bool resChanged = res_ != nres;
+	sx_ = static_cast<int>(grid.getSizeX());
+	sy_ = static_cast<int>(grid.getSizeY());
+	res_ = nres;
+	x0_ = grid.getXMin();
+	y0_ = grid.getYMin();
+	const std::size_t n = static_cast<std::size_t>(sx_) * static_cast<std::size_t>(sy_);
+	data_.assign(n, 0.0f);
+	stamped_.assign(n, 0);
+	if (hit_counts_) hits_.assign(n, 0);
+	stamped_count_ = 0;
+	if (resChanged || kernel_.empty()) buildKernel();
+}
+
 void MatchField::enableHitCounts()
 {
 	if (hit_counts_) return;

@@ -32,6 +32,9 @@ class MatchField
 
 	/** Adopts the grid's geometry, keeping values already stamped. */
 	void syncGeometry(const mrpt::maps::COccupancyGridMap2D& grid);
+	/** Adopts the grid's geometry, empty: nothing stamped, no hits. Keeps
+	 * its memory when the size does not grow (a fresh local submap). */
+	void reset(const mrpt::maps::COccupancyGridMap2D& grid);
 
 	/** Stamps the kernel around grid cell (cx, cy), scaled by `weight` in
 	 * (0, 1] (how sure the grid is that the cell is occupied). A cell is

@@ -136,6 +136,11 @@ class GridMapper
 
 	/** Replaces the grid (e.g. loaded from disk) and rebuilds the field. */
 	void setGrid(const mrpt::maps::COccupancyGridMap2D& g);
+	/** As setGrid() with an all-unknown grid over [x0, x1] x [y0, y1] at the
+	 * options' resolution, but in the grid's and field's own memory when no
+	 * copy shares the grid: no allocation, no page faults (LocalSubmap
+	 * restarts a grid every few insertions). */
+	void resetEmpty(float x0, float x1, float y0, float y1);
 
 	const mrpt::maps::COccupancyGridMap2D& grid() const { return *grid_; }
 	mrpt::maps::COccupancyGridMap2D::Ptr gridPtr() const { return grid_; }
