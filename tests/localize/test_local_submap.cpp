@@ -82,3 +82,40 @@ TEST(GridMapperResetEmpty, EmptiesInPlaceAndLeavesSharersAlone)
 	EXPECT_NEAR(g.grid().getXMin(), 0.0, 0.05);
 	EXPECT_NEAR(copy.grid().getXMin(), -6.0, 0.05);
 }
+
+TEST(LocalSubmap, GridWrittenLateIsTheGridWrittenAtOnce)
+{
+	// The insertions wait until grid() is asked for: a submap asked only
+	// now and then must match against exactly the grid of one asked after
+	// every insertion (same restarts, same scans, same order).
+	const auto world = gbaram_test::makeCorridorLoopWorld();
+	mrpt_gbaram::Trajectory gt;
+	for (int k = 0; k < 70; k++) gt.push_back({0.1 * k, {2.0 + 0.2 * k, 1.0, 0.01 * k}});
+	gbaram_test::ScanSimOptions so;
+	so.beams = 181;
+	const auto scans = gbaram_test::simulateScans(world, gt, so);
+	mrpt_gbaram::LocalSubmap eager, late;
+	eager.setOptions(mrpt_gbaram::TGridOptions(), 10, 0.1, 0.05);
+	late.setOptions(mrpt_gbaram::TGridOptions(), 10, 0.1, 0.05);
+	std::size_t compared = 0;
+	for (std::size_t i = 0; i < scans.size(); i++)
+	{
+		const auto beams = mrpt_gbaram::makeScanBeams(*scans[i], 0.05f);
+		eager.insert(*scans[i], beams, gt[i].pose);
+		late.insert(*scans[i], beams, gt[i].pose);
+		const auto& e = eager.grid();
+		if (i % 13 != 12) continue;
+		const auto& l = late.grid();
+		ASSERT_EQ(l.grid().getSizeX(), e.grid().getSizeX()) << i;
+		ASSERT_EQ(l.grid().getSizeY(), e.grid().getSizeY()) << i;
+		EXPECT_EQ(l.grid().getXMin(), e.grid().getXMin()) << i;
+		for (unsigned y = 0; y < e.grid().getSizeY(); y++)
+			for (unsigned x = 0; x < e.grid().getSizeX(); x++)
+				ASSERT_EQ(l.grid().getRow(y)[x], e.grid().getRow(y)[x]) << i << ": " << x << "," << y;
+		const TPose2D q{gt[i].pose.x + 0.05, gt[i].pose.y, gt[i].pose.phi};
+		EXPECT_EQ(l.fitness(beams, q), e.fitness(beams, q)) << i;
+		EXPECT_GT(l.fitness(beams, gt[i].pose), 0.0) << i << ": the scans are in it";
+		compared++;
+	}
+	EXPECT_EQ(compared, 5u);
+}

@@ -27,6 +27,8 @@ void LocalSubmap::setOptions(const TGridOptions& grid, unsigned span, double lin
 
 void LocalSubmap::clear()
 {
+	for (auto& q : queue_) q.clear();
+	fresh_ = {};
 	count_ = {0, 0};
 	active_ = 0;
 	last_.reset();
@@ -34,9 +36,23 @@ void LocalSubmap::clear()
 
 void LocalSubmap::restart(std::size_t k, const mrpt::math::TPose2D& pose)
 {
-	const float x = static_cast<float>(pose.x), y = static_cast<float>(pose.y);
-	grids_[k].resetEmpty(x - kHalfSide, x + kHalfSide, y - kHalfSide, y + kHalfSide);
+	fresh_[k] = pose;
+	queue_[k].clear();
 	count_[k] = 0;
+}
+
+const GridMapper& LocalSubmap::grid() const
+{
+	const std::size_t k = active_;
+	if (fresh_[k])
+	{
+		const float x = static_cast<float>(fresh_[k]->x), y = static_cast<float>(fresh_[k]->y);
+		grids_[k].resetEmpty(x - kHalfSide, x + kHalfSide, y - kHalfSide, y + kHalfSide);
+		fresh_[k].reset();
+	}
+	for (const auto& q : queue_[k]) grids_[k].insert(q.scan, q.beams, q.pose);
+	queue_[k].clear();
+	return grids_[k];
 }
 
 bool LocalSubmap::insert(
@@ -52,11 +68,11 @@ bool LocalSubmap::insert(
 	// The younger grid runs from half a span on.
 	const bool both = count_[active_] >= span_ / 2;
 	if (both && count_[other] == 0) restart(other, pose);
-	grids_[active_].insert(scan, beams, pose);
+	queue_[active_].push_back({scan, beams, pose});
 	count_[active_]++;
 	if (both)
 	{
-		grids_[other].insert(scan, beams, pose);
+		queue_[other].push_back({scan, beams, pose});
 		count_[other]++;
 	}
 	if (count_[active_] >= span_)

@@ -10,7 +10,10 @@
  * into both, the older one is matched against, and once it holds `span`
  * insertions the younger one (holding span / 2) takes over and a fresh one
  * starts, so the grid matched against always holds the last span / 2 to
- * span insertions and old drift does not pile up. Never saved. No I/O. */
+ * span insertions and old drift does not pile up. The grids are written
+ * only when matched against: while the robot is on the saved map, the
+ * insertions wait in a queue (at most span per grid), so tracking on the
+ * map pays no grid updates. Never saved. No I/O. */
 #pragma once
 
 #include <mrpt/math/TPose2D.h>
@@ -21,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace mrpt_gbaram
 {
@@ -41,19 +45,30 @@ class LocalSubmap
 
 	/** Whether the grid matched against holds any scan. */
 	bool empty() const { return count_[active_] == 0; }
-	/** The grid to match against (the older one). */
-	const GridMapper& grid() const { return grids_[active_]; }
+	/** The grid to match against (the older one), with every insertion so
+	 * far applied. */
+	const GridMapper& grid() const;
 	/** Scans in the grid matched against. */
 	std::size_t scans() const { return count_[active_]; }
 
    private:
-	/** Starts grid k afresh around `pose`. */
+	/** An insertion not yet applied to its grid. */
+	struct Queued
+	{
+		mrpt::obs::CObservation2DRangeScan scan;
+		ScanBeams beams;
+		mrpt::math::TPose2D pose;
+	};
+	/** Grid k starts afresh around `pose` (when next matched against). */
 	void restart(std::size_t k, const mrpt::math::TPose2D& pose);
 
 	TGridOptions opts_;
 	unsigned span_ = 40;
 	double lin_ = 0.1, ang_ = 0.05;
-	std::array<GridMapper, 2> grids_;
+	/** Written lazily by grid(): the restarts and insertions pending. */
+	mutable std::array<GridMapper, 2> grids_;
+	mutable std::array<std::optional<mrpt::math::TPose2D>, 2> fresh_;
+	mutable std::array<std::vector<Queued>, 2> queue_;
 	std::array<std::size_t, 2> count_{0, 0};
 	std::size_t active_ = 0;
 	std::optional<mrpt::math::TPose2D> last_;
