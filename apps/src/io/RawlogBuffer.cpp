@@ -230,13 +230,16 @@ void checkMovement2D(Cursor c, Marks& bad)
 		bad[at] = mrpt::format("a motion model of %u particles, over %u", n, kMaxParticles);
 }
 
-/** A CSensoryFrame body (version 2: the observation count first). */
+/** A CSensoryFrame body: the observation count first (version 2), after
+ * a 4-byte ID (version 1), or after the ID and an 8-byte timestamp
+ * (version 0); MRPT resizes to it before reading any observation. */
 void checkFrame(Cursor c, Marks& bad)
 {
 	std::uint8_t v = 0;
 	std::uint32_t n = 0;
-	const std::size_t at = c.p + 1;
-	if (c.u8(v) && v == 2 && c.u32(n) && n > kMaxFrameObservations)
+	if (!c.u8(v) || v > 2 || !c.skip(v == 2 ? 0 : v == 1 ? 4 : 4 + 8)) return;
+	const std::size_t at = c.p;
+	if (c.u32(n) && n > kMaxFrameObservations)
 		bad[at] = mrpt::format(
 			"a sensory frame of %u observations, over %u", n, kMaxFrameObservations);
 }

@@ -172,6 +172,36 @@ TEST(HostileRawlog, CorruptFrameCountIsACorruptEntry)
 	EXPECT_NE(msg.find("a sensory frame of 4000000000 observations"), std::string::npos) << msg;
 }
 
+TEST(HostileRawlog, CorruptFrameCountOfOlderVersionsIsACorruptEntry)
+{
+	// Versions 1 and 0 of CSensoryFrame put a 4-byte ID (and, in version 0,
+	// an 8-byte timestamp) before the count: a frame whose version byte
+	// reads 1 made MRPT resize to 1.65e9 observations (fuzz_rawlog, out of
+	// memory).
+	TempDir tmp("hostile_rawlog");
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
+	mrpt::io::CFileGZInputStream in(sena);
+	Bytes orig(4 << 20);
+	orig.resize(in.Read(orig.data(), orig.size()));
+	const std::string all(orig.begin(), orig.end());
+	const std::size_t at = all.find("CSensoryFrame");
+	ASSERT_NE(at, std::string::npos);
+	for (const std::uint8_t version : {1, 0})
+	{
+		Bytes b = orig;
+		b[at + 13] = version;
+		putU32(b, at + 14 + (version == 1 ? 4 : 12), 3000000000u);
+		const std::string p =
+			writeGz(tmp, "frame_v" + std::to_string(version) + ".rawlog", b);
+		const std::string msg = readError(p);
+		EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << version << ": " << msg;
+		EXPECT_NE(msg.find("a sensory frame of 3000000000 observations"), std::string::npos)
+			<< version << ": " << msg;
+		EXPECT_EQ(msg.find('\n'), std::string::npos);
+	}
+}
+
 /** Two 2D scans, then a rotating scan made from a third (MRPT 2.5's
  * CObservationRotatingScan, which the reader skips), then a 2D scan. */
 Bytes withRotatingScan()
