@@ -4,6 +4,8 @@
 
 #include <mrpt/core/format.h>
 #include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/obs/CAction.h>
+#include <mrpt/rtti/CObject.h>
 
 #include <algorithm>
 #include <cstring>
@@ -244,15 +246,29 @@ void checkFrame(Cursor c, Marks& bad)
 			"a sensory frame of %u observations, over %u", n, kMaxFrameObservations);
 }
 
-/** A CActionCollection body (version 0: the action count first). */
+/** A CActionCollection body (version 0: the action count first, then the
+ * actions). MRPT copies each action it reads through a deep-copy pointer,
+ * which dereferences it: an element that is not an action (another class,
+ * or MRPT's "nullptr") crashes it. The first element's class is checked. */
 void checkActions(Cursor c, Marks& bad)
 {
 	std::uint8_t v = 0;
 	std::uint32_t n = 0;
 	const std::size_t at = c.p + 1;
-	if (c.u8(v) && v == 0 && c.u32(n) && n > kMaxFrameObservations)
+	if (!c.u8(v) || v != 0 || !c.u32(n)) return;
+	if (n > kMaxFrameObservations)
+	{
 		bad[at] = mrpt::format(
 			"an action collection of %u actions, over %u", n, kMaxFrameObservations);
+		return;
+	}
+	std::uint8_t h = 0;
+	const std::size_t first = c.p;
+	if (n == 0 || !c.u8(h) || !(h & 0x80) || c.left() < (h & 0x7fu)) return;
+	const std::string name(reinterpret_cast<const char*>(&c.d[c.p]), h & 0x7fu);
+	const auto* id = mrpt::rtti::findRegisteredClass(name);
+	if (!id || !id->derivedFrom(CLASS_ID(mrpt::obs::CAction)))
+		bad[first] = "an action collection holding a '" + name + "', not an action";
 }
 
 /** Calls f(cursor after the name) at each object header named `name`. */

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <stdexcept>
@@ -200,6 +201,11 @@ void RawlogScanSource::Impl::processObservation(
 	}
 	if (const auto w = badScan(*scan); !w.empty())
 		return skipUnusable(badScans, "2D scan: " + w, idx, st);
+	// MRPT reads `rightToLeft` as a raw byte: any byte but 0 or 1 is no
+	// valid bool, and using it is undefined. Read its byte, store 0 or 1.
+	unsigned char rtl = 0;
+	std::memcpy(&rtl, &scan->rightToLeft, 1);
+	scan->rightToLeft = rtl != 0;
 	for (std::size_t i = 0; i < scan->getScanSize(); ++i)
 	{
 		const float r = scan->getScanRange(i);

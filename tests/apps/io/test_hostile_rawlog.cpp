@@ -202,6 +202,32 @@ TEST(HostileRawlog, CorruptFrameCountOfOlderVersionsIsACorruptEntry)
 	}
 }
 
+TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
+{
+	// MRPT deep-copies each action of a CActionCollection as it reads it:
+	// an element that is not an action (here MRPT's "nullptr" object, put
+	// before SENA's first action) crashed it (fuzz_rawlog, SEGV).
+	TempDir tmp("hostile_rawlog");
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
+	mrpt::io::CFileGZInputStream in(sena);
+	Bytes b(4 << 20);
+	b.resize(in.Read(b.data(), b.size()));
+	const std::string all(b.begin(), b.end());
+	const std::size_t at = all.find("CActionCollection");
+	ASSERT_NE(at, std::string::npos);
+	ASSERT_EQ(b[at + 17], 0) << "SENA's action collections are of version 0";
+	const std::size_t element = at + 17 + 1 + 4;  // name, version, count
+	ASSERT_EQ(all.compare(element + 1, 20, "CActionRobotMovement"), 0);
+	const std::string nullObject = "\x87nullptr";
+	b.insert(b.begin() + static_cast<std::ptrdiff_t>(element), nullObject.begin(), nullObject.end());
+	const std::string p = writeGz(tmp, "actions.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
+	EXPECT_NE(msg.find("an action collection holding a 'nullptr', not an action"), std::string::npos)
+		<< msg;
+}
+
 /** Two 2D scans, then a rotating scan made from a third (MRPT 2.5's
  * CObservationRotatingScan, which the reader skips), then a 2D scan. */
 Bytes withRotatingScan()
