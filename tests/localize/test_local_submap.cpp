@@ -111,7 +111,8 @@ TEST(LocalSubmap, GridWrittenLateIsTheGridWrittenAtOnce)
 		EXPECT_EQ(l.grid().getXMin(), e.grid().getXMin()) << i;
 		for (unsigned y = 0; y < e.grid().getSizeY(); y++)
 			for (unsigned x = 0; x < e.grid().getSizeX(); x++)
-				ASSERT_EQ(l.grid().getRow(y)[x], e.grid().getRow(y)[x]) << i << ": " << x << "," << y;
+				ASSERT_EQ(l.grid().getRow(y)[x], e.grid().getRow(y)[x])
+					<< i << ": " << x << "," << y;
 		const TPose2D q{gt[i].pose.x + 0.05, gt[i].pose.y, gt[i].pose.phi};
 		EXPECT_EQ(l.fitness(beams, q), e.fitness(beams, q)) << i;
 		EXPECT_GT(l.fitness(beams, gt[i].pose), 0.0) << i << ": the scans are in it";

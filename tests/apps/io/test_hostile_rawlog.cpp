@@ -192,8 +192,7 @@ TEST(HostileRawlog, CorruptFrameCountOfOlderVersionsIsACorruptEntry)
 		Bytes b = orig;
 		b[at + 13] = version;
 		putU32(b, at + 14 + (version == 1 ? 4 : 12), 3000000000u);
-		const std::string p =
-			writeGz(tmp, "frame_v" + std::to_string(version) + ".rawlog", b);
+		const std::string p = writeGz(tmp, "frame_v" + std::to_string(version) + ".rawlog", b);
 		const std::string msg = readError(p);
 		EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << version << ": " << msg;
 		EXPECT_NE(msg.find("a sensory frame of 3000000000 observations"), std::string::npos)
@@ -220,11 +219,13 @@ TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
 	const std::size_t element = at + 17 + 1 + 4;  // name, version, count
 	ASSERT_EQ(all.compare(element + 1, 20, "CActionRobotMovement"), 0);
 	const std::string nullObject = "\x87nullptr";
-	b.insert(b.begin() + static_cast<std::ptrdiff_t>(element), nullObject.begin(), nullObject.end());
+	b.insert(
+		b.begin() + static_cast<std::ptrdiff_t>(element), nullObject.begin(), nullObject.end());
 	const std::string p = writeGz(tmp, "actions.rawlog", b);
 	const std::string msg = readError(p);
 	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
-	EXPECT_NE(msg.find("an action collection holding a 'nullptr', not an action"), std::string::npos)
+	EXPECT_NE(
+		msg.find("an action collection holding a 'nullptr', not an action"), std::string::npos)
 		<< msg;
 }
 
