@@ -116,6 +116,17 @@ void limitTo2GiB()
 {
 	gbaram_test::limitAddressSpace(2ull << 30);
 }
+/** The decompressed bytes of the SENA rawlog (sensory frames and actions,
+ * MRPT of 2006); empty if it is not installed. */
+Bytes senaBytes()
+{
+	const std::string sena = gbaram_test::senaRawlog();
+	if (!gbaram_test::fileExists(sena)) return {};
+	mrpt::io::CFileGZInputStream in(sena);
+	Bytes b(4 << 20);
+	b.resize(in.Read(b.data(), b.size()));
+	return b;
+}
 }  // namespace
 
 TEST(HostileRawlog, CorruptBeamCountIsACorruptEntryNotAnAllocation)
@@ -154,13 +165,10 @@ TEST(HostileRawlog, CorruptLabelLengthIsACorruptEntry)
 TEST(HostileRawlog, CorruptFrameCountIsACorruptEntry)
 {
 	TempDir tmp("hostile_rawlog");
-	// The SENA rawlog (sensory frames and actions, MRPT of 2006): the count
-	// of observations of its first sensory frame set to 4e9.
-	const std::string sena = gbaram_test::senaRawlog();
-	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
-	mrpt::io::CFileGZInputStream in(sena);
-	Bytes b(4 << 20);
-	b.resize(in.Read(b.data(), b.size()));
+	// The SENA rawlog: the count of observations of its first sensory frame
+	// set to 4e9.
+	Bytes b = senaBytes();
+	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
 	const std::string all(b.begin(), b.end());
 	const std::size_t at = all.find("CSensoryFrame");
 	ASSERT_NE(at, std::string::npos);
@@ -179,11 +187,8 @@ TEST(HostileRawlog, CorruptFrameCountOfOlderVersionsIsACorruptEntry)
 	// reads 1 made MRPT resize to 1.65e9 observations (fuzz_rawlog, out of
 	// memory).
 	TempDir tmp("hostile_rawlog");
-	const std::string sena = gbaram_test::senaRawlog();
-	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
-	mrpt::io::CFileGZInputStream in(sena);
-	Bytes orig(4 << 20);
-	orig.resize(in.Read(orig.data(), orig.size()));
+	const Bytes orig = senaBytes();
+	if (orig.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
 	const std::string all(orig.begin(), orig.end());
 	const std::size_t at = all.find("CSensoryFrame");
 	ASSERT_NE(at, std::string::npos);
@@ -207,11 +212,8 @@ TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
 	// an element that is not an action (here MRPT's "nullptr" object, put
 	// before SENA's first action) crashed it (fuzz_rawlog, SEGV).
 	TempDir tmp("hostile_rawlog");
-	const std::string sena = gbaram_test::senaRawlog();
-	if (!gbaram_test::fileExists(sena)) GTEST_SKIP() << "no " << sena;
-	mrpt::io::CFileGZInputStream in(sena);
-	Bytes b(4 << 20);
-	b.resize(in.Read(b.data(), b.size()));
+	Bytes b = senaBytes();
+	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
 	const std::string all(b.begin(), b.end());
 	const std::size_t at = all.find("CActionCollection");
 	ASSERT_NE(at, std::string::npos);
