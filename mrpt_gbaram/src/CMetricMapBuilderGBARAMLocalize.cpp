@@ -224,7 +224,7 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 		loc_.lost_episodes++;
 		loc_.localized = false;
 		low_score_run_ = 0;
-		reloc_.reset();
+		reloc_.reset(true);
 		track_.reset();
 	}
 	return out;

@@ -157,6 +157,78 @@ TEST(LocalizeSim, KidnappedColdStartsAreFixedOrWaitNeverWrong)
 	EXPECT_GE(fixed, starts * 3 / 4);
 }
 
+/** An 8 m x 4 m room (walls 0.2 m thick) with square boxes of 0.6 m at
+ * `boxes` (their centres): free inside, unknown outside. */
+mrpt::maps::COccupancyGridMap2D room(const std::vector<mrpt::math::TPoint2D>& boxes)
+{
+	mrpt::maps::COccupancyGridMap2D world(-1.0f, 9.0f, -1.0f, 5.0f, 0.05f);
+	for (unsigned y = 0; y < world.getSizeY(); y++)
+		for (unsigned x = 0; x < world.getSizeX(); x++)
+		{
+			const double wx = world.idx2x(x), wy = world.idx2y(y);
+			const bool inRoom = wx > 0 && wx < 8 && wy > 0 && wy < 4;
+			const bool wall = !inRoom && wx > -0.2 && wx < 8.2 && wy > -0.2 && wy < 4.2;
+			bool inBox = false;
+			for (const auto& c : boxes)
+				inBox = inBox || (std::abs(wx - c.x) < 0.3 && std::abs(wy - c.y) < 0.3);
+			world.setCell(x, y, inRoom && !inBox ? 1.0f : (wall || inBox ? 0.0f : 0.5f));
+		}
+	return world;
+}
+
+/** Cold start in `world` (also the map, with a path through it) on a
+ * robot standing still at `pose`: 40 scans 0.1 s apart. */
+std::unique_ptr<CMetricMapBuilderGBARAM> standingStill(
+	const mrpt::maps::COccupancyGridMap2D& world, const mrpt::math::TPose2D& pose,
+	double decisiveMargin)
+{
+	mrpt_gbaram::Trajectory gt;
+	for (int k = 0; k < 40; k++) gt.push_back({0.1 * k, pose});
+	gbaram_test::ScanSimOptions so;
+	so.beams = 361;
+	const auto scans = gbaram_test::simulateScans(world, gt, so);
+	mrpt_gbaram::Trajectory path;
+	for (int k = 0; k < 7; k++) path.push_back({0.0, {1.0 + k, 2.0, 0.0}});
+	auto b = std::make_unique<CMetricMapBuilderGBARAM>();
+	b->loadMap(world, mrpt::maps::CSimpleMap(), mrpt_gbaram::TopologicalMap(), path, {}, false);
+	auto o = b->localizationOptions();
+	o.decisive_margin = decisiveMargin;
+	b->setLocalizationOptions(o);
+	for (const auto& s : scans)
+		if (b->trajectory().empty()) b->processScan(*s);
+	return b;
+}
+
+TEST(LocalizeSim, RobotStandingStillIsFixedWhenOnePoseIsFarAhead)
+{
+	// The fix test asks for travel (fix_distance, fix_turn) so that alike
+	// corridors fall apart; a robot that stands still never travels. When
+	// one hypothesis leads every other by decisive_margin, it is declared
+	// anyway, and it is the right pose; without that rule nothing is.
+	const auto world = room({{1.5, 0.8}, {5.2, 3.1}, {6.6, 1.2}, {2.4, 3.4}, {7.3, 3.3}});
+	for (const mrpt::math::TPose2D pose :
+		 {mrpt::math::TPose2D(3.0, 2.0, 0.3), mrpt::math::TPose2D(6.0, 2.2, -2.0),
+		  mrpt::math::TPose2D(2.2, 2.8, 1.6)})
+	{
+		const auto still = standingStill(world, pose, 0.25);
+		ASSERT_FALSE(still->trajectory().empty()) << "at " << pose.asString();
+		const auto err = errorOf(still->trajectory().front().pose, pose);
+		EXPECT_LT(err.d, 0.1) << "at " << pose.asString();
+		EXPECT_LT(err.a, mrpt::DEG2RAD(2.0)) << "at " << pose.asString();
+		EXPECT_TRUE(standingStill(world, pose, 0)->trajectory().empty())
+			<< "at " << pose.asString() << ": fixed without travel or the rule";
+	}
+}
+
+TEST(LocalizeSim, RobotStandingStillInASymmetricRoomWaits)
+{
+	// Without boxes a pose and its twin turned 180 deg about the room's
+	// centre see the same scan: no hypothesis leads, nothing is declared.
+	const auto still = standingStill(room({}), {3.0, 1.4, 0.3}, 0.25);
+	EXPECT_TRUE(still->trajectory().empty())
+		<< "fixed at " << still->trajectory().front().pose.asString();
+}
+
 TEST(LocalizeSim, SymmetricRoomWaitsRatherThanGuesses)
 {
 	// An empty 8 m x 4 m room: a pose and the same pose turned by 180 deg

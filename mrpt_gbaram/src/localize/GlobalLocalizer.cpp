@@ -47,8 +47,9 @@ void GlobalLocalizer::setOptions(const TLocalizationOptions& o)
 	reset();
 }
 
-void GlobalLocalizer::reset()
+void GlobalLocalizer::reset(bool afterLostTrack)
 {
+	after_lost_ = afterLostTrack;
 	hyps_.clear();
 	since_search_ = 0;
 	searched_once_ = false;
@@ -193,11 +194,10 @@ void GlobalLocalizer::addScore(
 	if (h.streak == 0) h.travelled = h.turned = 0;
 }
 
-bool GlobalLocalizer::confirmed(const LocalizationHypothesis& h) const
+bool GlobalLocalizer::confirmed(const LocalizationHypothesis& h, bool moved) const
 {
-	return h.streak >= opts_.fix_scans &&
-		(h.travelled >= opts_.fix_distance || h.turned >= opts_.fix_turn) &&
-		h.meanContradiction() <= opts_.max_contradiction;
+	return h.streak >= opts_.fix_scans && h.meanContradiction() <= opts_.max_contradiction &&
+		(!moved || h.travelled >= opts_.fix_distance || h.turned >= opts_.fix_turn);
 }
 
 bool GlobalLocalizer::distinct(const TPose2D& a, const TPose2D& b) const

@@ -74,23 +74,38 @@ void GlobalLocalizer::track(
 	prune();
 }
 
+double GlobalLocalizer::lead(const LocalizationHypothesis& best, bool all) const
+{
+	// Rivals: the other distinct hypotheses; unless `all`, not those the
+	// map contradicts several times more than the best (they cannot be the
+	// true one).
+	const double ruledOut = opts_.rival_contradiction_ratio * best.meanContradiction() +
+		opts_.rival_contradiction_gap;
+	double lead = 1;
+	for (const auto& h : hyps_)
+		if (&h != &best && distinct(h.pose, best.pose) &&
+			(all || h.meanContradiction() <= ruledOut))
+			lead = std::min(lead, best.meanScore() - h.meanScore());
+	return lead;
+}
+
 std::optional<TPose2D> GlobalLocalizer::checkFix() const
 {
-	const LocalizationHypothesis* best = nullptr;
+	// Confirmed (streak, travel, no contradiction) and ahead of every rival
+	// not ruled out by ambiguity_margin; or, without the travel, ahead of
+	// every other hypothesis by decisive_margin.
+	// In a symmetric building two hypotheses stay alike: wait.
 	for (const auto& h : hyps_)
-		if (confirmed(h) && (!best || h.meanScore() > best->meanScore())) best = &h;
-	if (!best) return std::nullopt;
-	// Any other hypothesis about as good, unless the map contradicts it
-	// several times more than the best (then it cannot be the true one):
-	// ambiguous, wait.
-	const double ruledOut = opts_.rival_contradiction_ratio * best->meanContradiction() +
-		opts_.rival_contradiction_gap;
-	for (const auto& h : hyps_)
-		if (&h != best && distinct(h.pose, best->pose) &&
-			h.meanScore() > best->meanScore() - opts_.ambiguity_margin &&
-			h.meanContradiction() <= ruledOut)
-			return std::nullopt;
-	return best->pose;
+	{
+		if (!confirmed(h, false)) continue;
+		if (confirmed(h, true) && lead(h, false) >= opts_.ambiguity_margin) return h.pose;
+		// A cold start on a robot standing still never travels: far ahead
+		// will do. After a lost track (the map held a look-alike) the
+		// travel is needed.
+		if (!after_lost_ && opts_.decisive_margin > 0 && lead(h, true) >= opts_.decisive_margin)
+			return h.pose;
+	}
+	return std::nullopt;
 }
 
 LocalizationStep GlobalLocalizer::step(

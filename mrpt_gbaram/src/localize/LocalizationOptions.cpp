@@ -26,6 +26,7 @@ void TLocalizationOptions::loadFromConfigFile(
 	fix_scans = static_cast<unsigned>(readWhole(c, s, "fix_scans", fix_scans));
 	fix_min_score = readNumber(c, s, "fix_min_score", fix_min_score);
 	ambiguity_margin = readNumber(c, s, "ambiguity_margin", ambiguity_margin);
+	decisive_margin = readNumber(c, s, "decisive_margin", decisive_margin);
 	fix_distance = readNumber(c, s, "fix_distance", fix_distance);
 	fix_turn = mrpt::DEG2RAD(readNumber(c, s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn)));
 	max_contradiction = readNumber(c, s, "max_contradiction", max_contradiction);
@@ -71,6 +72,7 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "fix_scans", fix_scans, np, vp, "Scans that must agree before a fix");
 	c.write(s, "fix_min_score", fix_min_score, np, vp, "Score (fitness/beams) a fix needs");
 	c.write(s, "ambiguity_margin", ambiguity_margin, np, vp, "Lead over any other hypothesis");
+	c.write(s, "decisive_margin", decisive_margin, np, vp, "Lead that needs no travel (0: none)");
 	c.write(s, "fix_distance", fix_distance, np, vp, "A fix needs this travel [m] ...");
 	c.write(s, "fix_turn_deg", mrpt::RAD2DEG(fix_turn), np, vp, "... or this turn [deg]");
 	c.write(s, "max_contradiction", max_contradiction, np, vp, "Max. beams contradicting the map");
@@ -112,6 +114,7 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "fix_scans", fix_scans, 1, 1000);
 	requireIn(kSec, "fix_min_score", fix_min_score, 0, 1);
 	requireIn(kSec, "ambiguity_margin", ambiguity_margin, 0, 1);
+	requireIn(kSec, "decisive_margin", decisive_margin, 0, 1);
 	requireIn(kSec, "fix_distance", fix_distance, 0, 100, "m");
 	requireIn(kSec, "fix_turn_deg", fix_turn, 0, 2 * M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "max_contradiction", max_contradiction, 0, 1);

@@ -16,7 +16,9 @@
  * the open space), and every other live hypothesis far from it scores
  * clearly less unless the map contradicts that one several times more: in
  * a symmetric building two hypotheses stay alike and the search waits
- * rather than guesses. No I/O. */
+ * rather than guesses. At a cold start (not after a lost track) a
+ * hypothesis that leads every other one by decisive_margin needs no
+ * travel: a robot standing still in a distinctive spot. No I/O. */
 #pragma once
 
 #include <mrpt/math/TPose2D.h>
@@ -74,8 +76,10 @@ class GlobalLocalizer
 	 * place; a place with no pose keeps its own (topology). Resets. */
 	void setSearchCentres(
 		const Trajectory& traj, const std::vector<long>& scanPlaces, const TopologicalMap& topo);
-	/** Drops every hypothesis: the next step() searches. */
-	void reset();
+	/** Drops every hypothesis: the next step() searches. `afterLostTrack`:
+	 * the robot was localized and lost its track, so a fix needs travel
+	 * (no decisive_margin rule) until the next reset(). */
+	void reset(bool afterLostTrack = false);
 
 	/** One scan (its valid beams, time t, odometry if known). */
 	LocalizationStep step(
@@ -113,8 +117,12 @@ class GlobalLocalizer
 	void addScore(
 		LocalizationHypothesis& h, double score, const GridMapper& map,
 		const ScanBeams& beams) const;
-	/** Whether h may be declared: streak, travel, no contradiction. */
-	bool confirmed(const LocalizationHypothesis& h) const;
+	/** Whether h may be declared: streak, no contradiction, and (`moved`)
+	 * the travel or turn over the streak. */
+	bool confirmed(const LocalizationHypothesis& h, bool moved) const;
+	/** How far h's mean score is ahead of its closest rival (1: none); a
+	 * rival the map contradicts much more than h counts only with `all`. */
+	double lead(const LocalizationHypothesis& h, bool all) const;
 	/** Keeps the better of two hypotheses that are not distinct, then the
 	 * best `hypotheses` ones. */
 	void prune();
@@ -129,6 +137,7 @@ class GlobalLocalizer
 	std::size_t round_next_ = 0;  //!< the next centre of round_ to score
 	unsigned since_search_ = 0;
 	bool searched_once_ = false;
+	bool after_lost_ = false;
 	std::size_t searches_ = 0;
 };
 

@@ -32,6 +32,12 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * distinct_distance [m] or distinct_angle [rad]) scores at least
 	 * ambiguity_margin less on average over those scans. */
 	double ambiguity_margin = 0.08;
+	/** At a cold start (GlobalLocalizer::reset() without afterLostTrack),
+	 * a hypothesis whose mean score is ahead of every other distinct one
+	 * (contradicted or not) by at least this much is declared without
+	 * fix_distance / fix_turn: a robot standing still in a distinctive
+	 * spot. 0: never. */
+	double decisive_margin = 0.25;
 	/** ... and the hypothesis moved at least fix_distance [m] or turned at
 	 * least fix_turn [rad] over those scans (alike corridors agree with a
 	 * few scans taken in one spot) ... */
