@@ -157,17 +157,18 @@ TEST(LocalizeSim, KidnappedColdStartsAreFixedOrWaitNeverWrong)
 	EXPECT_GE(fixed, starts * 3 / 4);
 }
 
-/** An 8 m x 4 m room (walls 0.2 m thick) with square boxes of 0.6 m at
- * `boxes` (their centres): free inside, unknown outside. */
-mrpt::maps::COccupancyGridMap2D room(const std::vector<mrpt::math::TPoint2D>& boxes)
+/** A w x h room (walls 0.2 m thick, corner at the origin) with square
+ * boxes of 0.6 m at `boxes` (their centres): free inside, unknown outside. */
+mrpt::maps::COccupancyGridMap2D room(
+	const std::vector<mrpt::math::TPoint2D>& boxes, float w = 8, float h = 4)
 {
-	mrpt::maps::COccupancyGridMap2D world(-1.0f, 9.0f, -1.0f, 5.0f, 0.05f);
+	mrpt::maps::COccupancyGridMap2D world(-1.0f, w + 1, -1.0f, h + 1, 0.05f);
 	for (unsigned y = 0; y < world.getSizeY(); y++)
 		for (unsigned x = 0; x < world.getSizeX(); x++)
 		{
 			const double wx = world.idx2x(x), wy = world.idx2y(y);
-			const bool inRoom = wx > 0 && wx < 8 && wy > 0 && wy < 4;
-			const bool wall = !inRoom && wx > -0.2 && wx < 8.2 && wy > -0.2 && wy < 4.2;
+			const bool inRoom = wx > 0 && wx < w && wy > 0 && wy < h;
+			const bool wall = !inRoom && wx > -0.2 && wx < w + 0.2 && wy > -0.2 && wy < h + 0.2;
 			bool inBox = false;
 			for (const auto& c : boxes)
 				inBox = inBox || (std::abs(wx - c.x) < 0.3 && std::abs(wy - c.y) < 0.3);
@@ -218,6 +219,39 @@ TEST(LocalizeSim, RobotStandingStillIsFixedWhenOnePoseIsFarAhead)
 		EXPECT_TRUE(standingStill(world, pose, 0)->trajectory().empty())
 			<< "at " << pose.asString() << ": fixed without travel or the rule";
 	}
+}
+
+TEST(LocalizeSim, AfterALostTrackAStandingRobotWaitsForTravel)
+{
+	// Localized at a given pose, then 15 scans of another building (a
+	// 16 m x 12 m hall) lose the track; back in the room, standing still
+	// where a cold start is fixed at once (the test above), the search
+	// after a lost track asks for travel and declares nothing.
+	const auto world = room({{1.5, 0.8}, {5.2, 3.1}, {6.6, 1.2}, {2.4, 3.4}, {7.3, 3.3}});
+	const auto hall = room({}, 16, 12);
+	const mrpt::math::TPose2D pose(3.0, 2.0, 0.3);
+	gbaram_test::ScanSimOptions so;
+	so.beams = 361;
+	auto scansAt = [&](const mrpt::maps::COccupancyGridMap2D& w, double t0, int n) {
+		mrpt_gbaram::Trajectory gt;
+		for (int k = 0; k < n; k++) gt.push_back({t0 + 0.1 * k, pose});
+		return gbaram_test::simulateScans(w, gt, so);
+	};
+	mrpt_gbaram::Trajectory path;
+	for (int k = 0; k < 7; k++) path.push_back({0.0, {1.0 + k, 2.0, 0.0}});
+	CMetricMapBuilderGBARAM b;
+	b.loadMap(world, mrpt::maps::CSimpleMap(), mrpt_gbaram::TopologicalMap(), path, {}, false);
+	b.relocalize(pose);
+	for (const auto& s : scansAt(world, 0.0, 5)) b.processScan(*s);
+	ASSERT_TRUE(b.isLocalized());
+	for (const auto& s : scansAt(hall, 0.5, 15)) b.processScan(*s);
+	ASSERT_EQ(b.localizationStatus().lost_episodes, 1u);
+	ASSERT_FALSE(b.isLocalized());
+	const std::size_t posed = b.trajectory().size();
+	for (const auto& s : scansAt(world, 2.0, 40)) b.processScan(*s);
+	EXPECT_FALSE(b.isLocalized());
+	EXPECT_EQ(b.trajectory().size(), posed);
+	EXPECT_EQ(b.localizationStatus().relocalizations, 0u);
 }
 
 TEST(LocalizeSim, RobotStandingStillInASymmetricRoomWaits)
