@@ -271,6 +271,21 @@ void checkActions(Cursor c, Marks& bad)
 		bad[first] = "an action collection holding a '" + name + "', not an action";
 }
 
+/** The length of a class name in the header byte at `at` whose name
+ * begins `skip` bytes before `i` and holds `name` (at `i`), or 0. MRPT reads
+ * the name as a C string: a longer declared name whose extra bytes follow a
+ * NUL is the same class. */
+std::size_t headerNameLength(
+	const std::vector<std::uint8_t>& d, std::size_t i, std::size_t skip, std::size_t len)
+{
+	if (i < skip + 1) return 0;
+	const std::uint8_t h = d[i - skip - 1];
+	const std::size_t declared = h & 0x7fu;
+	if (!(h & 0x80) || declared < skip + len) return 0;
+	if (declared > skip + len && (i + len >= d.size() || d[i + len] != 0)) return 0;
+	return declared;
+}
+
 /** Calls f(cursor after the name) at each object header named `name`. */
 template <typename F>
 void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
@@ -279,10 +294,14 @@ void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
 	for (std::size_t i = all.find(name); i != std::string_view::npos; i = all.find(name, i + 1))
 	{
 		const std::size_t len = name.size();
-		const bool bare = i >= 1 && d[i - 1] == (0x80 | len);
-		const bool ns = i >= 12 && all.substr(i - 11, 11) == "mrpt::obs::" &&
-			d[i - 12] == (0x80 | (len + 11));
-		if (bare || ns) f(Cursor{d, i + len});
+		const std::size_t bare = headerNameLength(d, i, 0, len);
+		const std::size_t ns = i >= 11 && all.substr(i - 11, 11) == "mrpt::obs::"
+			? headerNameLength(d, i, 11, len)
+			: 0;
+		if (bare && i + bare <= d.size())
+			f(Cursor{d, i + bare});
+		else if (ns && i - 11 + ns <= d.size())
+			f(Cursor{d, i - 11 + ns});
 	}
 }
 }  // namespace

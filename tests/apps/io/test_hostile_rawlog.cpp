@@ -231,6 +231,28 @@ TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
 		<< msg;
 }
 
+TEST(HostileRawlog, ClassNameWithANulStillHasItsCountChecked)
+{
+	// MRPT reads a class name as a C string: "CActionCollection\0\x01\0\0"
+	// declared 21 bytes long is a CActionCollection, and the bytes after
+	// the 21 are its version and count. A huge count there made MRPT grow
+	// a deque to 2 GB (fuzz_rawlog, out of memory).
+	TempDir tmp("hostile_rawlog");
+	Bytes b = senaBytes();
+	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
+	const std::string all(b.begin(), b.end());
+	const std::size_t at = all.find("CActionCollection");
+	ASSERT_NE(at, std::string::npos);
+	ASSERT_EQ(b[at - 1], 0x80 | 17);
+	b[at - 1] = 0x80 | 21;	// the name now runs over the version and count
+	const std::string tail = std::string("\0\xff\xff\xff\x7f", 5);	// version 0, count 2^31-1
+	b.insert(b.begin() + static_cast<std::ptrdiff_t>(at + 21), tail.begin(), tail.end());
+	const std::string p = writeGz(tmp, "actions.rawlog", b);
+	const std::string msg = readError(p);
+	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
+	EXPECT_NE(msg.find("an action collection of 2147483647 actions"), std::string::npos) << msg;
+}
+
 /** Two 2D scans, then a rotating scan made from a third (MRPT 2.5's
  * CObservationRotatingScan, which the reader skips), then a 2D scan. */
 Bytes withRotatingScan()
