@@ -10,8 +10,10 @@ part of ctest): re-run them with another build, the maps and pieces kept.
       where the map has not been).
   measure-relocalize.py seeds BUILD ROOT [CFG]
       the second half of every ROOT/<log>_s1 localized with seeds 1-5,
-      without and with --initial-pose: posed share and cross-relation
-      error, mean and worst.
+      without and with --initial-pose: posed share, cross-relation
+      error and real-time factor (data time / wall time), mean and worst,
+      and the CPU seconds of all five runs (steadier than wall time on a
+      shared machine).
 
 The truth of a kidnapped start is the --initial-pose localization of
 measure-localize.py (loc_pose) where it has a pose, else the whole-log run,
@@ -39,9 +41,13 @@ def traj(p):
 
 def localize(out, mapdir, data, seed, extra=()):
     os.makedirs(out, exist_ok=True)
-    subprocess.run([app("gbaram-localize"), "--quiet", "--seed", seed, *extra, "--out", out, cfg, mapdir, data],
-                   capture_output=True)
-    return json.load(open(f"{out}/localization.json"))
+    p = subprocess.Popen([app("gbaram-localize"), "--quiet", "--seed", seed, *extra, "--out", out, cfg, mapdir, data],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(p.pid, 0)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    js = json.load(open(f"{out}/localization.json"))
+    js["cpu_s"] = usage.ru_utime + usage.ru_stime
+    return js
 
 
 def kidnap():
@@ -112,19 +118,21 @@ def seeds():
                         f.write(" ".join(line.split()[:4]) + "\n")
         r = subprocess.run([app("gbaram-eval"), f"{out}/merged.txt", f"{d}/cross.relations"],
                            capture_output=True, text=True).stdout
-        return j, 100.0 * js["localized_scans"] / max(1, js["scans"]), float(r.split("trans ")[1].split()[0])
+        return j, (100.0 * js["localized_scans"] / max(1, js["scans"]), float(r.split("trans ")[1].split()[0]),
+                   js["realtime_factor"], js["cpu_s"])
 
     with ThreadPoolExecutor(2) as ex:
         results = list(ex.map(one, jobs))
     rows = {}
-    for (d, s, m), posed, err in results:
-        rows.setdefault((os.path.basename(d).split("_s")[0], m), []).append((posed, err))
-    print("| log | initial pose | posed mean / worst | cross error mean / worst (m) | per seed 1-5 (posed, error) |")
-    print("|---|---|---|---|---|")
+    for (d, s, m), v in results:
+        rows.setdefault((os.path.basename(d).split("_s")[0], m), []).append(v)
+    print("| log | initial pose | posed mean / worst | cross error mean / worst (m) | real-time factor mean / worst | CPU s | per seed 1-5 (posed, error) |")
+    print("|---|---|---|---|---|---|---|")
     for (log, m), v in sorted(rows.items()):
-        print(f"| {log} | {m} | {sum(p for p, _ in v) / len(v):.1f}% / {min(p for p, _ in v):.1f}% | "
-              f"{sum(e for _, e in v) / len(v):.3f} / {max(e for _, e in v):.3f} | "
-              + " ".join(f"{p:.0f}% {e:.3f}" for p, e in v) + " |")
+        print(f"| {log} | {m} | {sum(x[0] for x in v) / len(v):.1f}% / {min(x[0] for x in v):.1f}% | "
+              f"{sum(x[1] for x in v) / len(v):.3f} / {max(x[1] for x in v):.3f} | "
+              f"{sum(x[2] for x in v) / len(v):.0f} / {min(x[2] for x in v):.0f} | {sum(x[3] for x in v):.1f} | "
+              + " ".join(f"{x[0]:.0f}% {x[1]:.3f}" for x in v) + " |")
 
 
 kidnap() if mode == "kidnap" else seeds()

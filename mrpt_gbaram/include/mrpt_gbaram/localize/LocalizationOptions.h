@@ -91,9 +91,13 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * overlapping; in the map's frame, never saved). The lost-track test
 	 * then is about contradicting the map, not about leaving it. false:
 	 * the saved map only (a scan off the map scores low, the track is
-	 * lost). */
+	 * lost). map_support is also for a changed or blurred part of the
+	 * map: there the last scans fit better than the saved map, and the
+	 * submap track is steadier (0.55 -> 0.7: FR079 posed 72-100% -> 95-100%
+	 * of its second half, Intel cross error 1.06 -> 0.18 m; docs/ACCURACY.md,
+	 * "Where the saved map fits poorly"). */
 	bool offmap_tracking = true;
-	double map_support = 0.55;
+	double map_support = 0.7;
 	unsigned submap_scans = 40;
 
 	void loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) override;
