@@ -127,7 +127,8 @@ install(TARGETS gbaram-export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # microbenchmarks (Debian libbenchmark-dev).
 if(GBARAM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(gbaram-bench gbaram-bench/main.cpp gbaram-bench/micro.cpp)
+  add_executable(gbaram-bench gbaram-bench/main.cpp gbaram-bench/micro.cpp
+    gbaram-bench/micro_world.cpp gbaram-bench/micro_localize.cpp)
   target_link_libraries(gbaram-bench PRIVATE gbaram_bench mrpt_gbaram_internal benchmark::benchmark gbaram_warnings)
   install(TARGETS gbaram-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -123,6 +123,13 @@ add_dependencies(test_mrpt_tools_open gbaram-slam)
 add_dependencies(test_hostile_config gbaram-slam)
 if(GBARAM_BUILD_BENCH)
   add_dependencies(test_app_cli gbaram-bench)
+  # The whole-scan microbenchmarks (localization and SLAM) run briefly: each
+  # reports an error when its tracked pose leaves the simulated truth by
+  # more than 0.2 m. A check of what they measure, not of their times.
+  add_test(NAME BenchMicro.WholeScansStayOnTheTruth
+    COMMAND gbaram-bench "--benchmark_filter=LocalizeScan|MapScan" --benchmark_min_time=0.01)
+  set_tests_properties(BenchMicro.WholeScansStayOnTheTruth PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 300)
 endif()
 
 add_subdirectory(consumer_check)

@@ -11,6 +11,7 @@
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 
 #include "micro.h"
+#include "micro_world.h"
 
 #include <random>
 
@@ -18,33 +19,9 @@ using namespace mrpt_gbaram;
 
 namespace
 {
-/** A 20 m x 12 m room with a few boxes: occupied walls, free inside. */
-mrpt::maps::COccupancyGridMap2D room()
-{
-	mrpt::maps::COccupancyGridMap2D g(-12, 12, -8, 8, 0.05f);
-	for (int y = 0; y < static_cast<int>(g.getSizeY()); y++)
-		for (int x = 0; x < static_cast<int>(g.getSizeX()); x++)
-		{
-			const double wx = g.idx2x(x), wy = g.idx2y(y);
-			const bool inside = std::abs(wx) < 10 && std::abs(wy) < 6;
-			const bool box = (std::abs(wx - 3) < 0.5 && std::abs(wy - 2) < 0.4) ||
-				(std::abs(wx + 4) < 0.3 && std::abs(wy + 3) < 0.8) ||
-				(std::abs(wx - 7) < 0.2 && std::abs(wy + 1) < 1.5);
-			g.setCell(x, y, inside && !box ? 1.0f : 0.0f);
-		}
-	return g;
-}
-
-mrpt::obs::CObservation2DRangeScan scanIn(
-	const mrpt::maps::COccupancyGridMap2D& g, std::size_t beams, double aperture)
-{
-	mrpt::obs::CObservation2DRangeScan s;
-	s.aperture = static_cast<float>(aperture);
-	s.maxRange = 30.0f;
-	s.resizeScan(beams);
-	g.laserScanSimulator(s, mrpt::poses::CPose2D(0.3, -0.2, 0.1), 0.5f, beams, 0.01f);
-	return s;
-}
+using micro::apertureFor;
+using micro::room;
+using micro::scanIn;
 
 struct Fixture
 {
@@ -58,12 +35,6 @@ const Fixture& fixture()
 	return f;
 }
 
-// Beams (scan shape): 180 over 180 deg (Radish SICK), 361, 1081 over 270
-// deg (Hokuyo UTM-30LX).
-double apertureFor(std::size_t beams)
-{
-	return beams == 1081 ? 4.712389 : 3.141593;
-}
 }  // namespace
 
 /** Eq. 6 on the match field: beams scored per second. */
