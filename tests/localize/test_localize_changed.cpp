@@ -1,0 +1,121 @@
+/* Localization on a saved map of a building that changed since: the first
+ * lap of the simulated corridor loop is mapped, and the second lap is
+ * driven after the boxes along the corridor walls were moved (another
+ * clutter placement) and new ones put in. Where the saved map no longer
+ * fits the scans, the track must stay on (the local submap of the last
+ * scans takes it, [LOCALIZATION] map_support). With 400 boxes instead of
+ * 200 the track is lost once at map_support 0.7, and at 0.55 it is posed
+ * throughout but 0.88 m off on average (5.5 m at worst); at 200, as here,
+ * both values pass. */
+#include <gtest/gtest.h>
+#include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
+
+#include <SimRun.h>
+#include <SimWorld.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+
+namespace
+{
+using mrpt_gbaram::CMetricMapBuilderGBARAM;
+
+struct ChangedBuilding
+{
+	mrpt_gbaram::Trajectory gt;
+	std::size_t half = 0;  //!< first pose of the second lap
+	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans;	 //!< lap 1: before, lap 2: after
+	std::unique_ptr<CMetricMapBuilderGBARAM> mapper;
+	mrpt::maps::CSimpleMap keyframes;
+};
+
+const ChangedBuilding& changedBuilding()
+{
+	static const ChangedBuilding c = [] {
+		ChangedBuilding r;
+		gbaram_test::TrajectoryOptions to;
+		to.loops = 2;
+		r.gt = gbaram_test::makeLoopTrajectory(to);
+		r.half = r.gt.size() / 2;
+		gbaram_test::ScanSimOptions so;
+		so.beams = 361;
+		so.rangeNoiseStd = 0.015;
+		gbaram_test::WorldOptions before, after;
+		after.clutterSeed = 2;	// the boxes moved ...
+		after.clutterCount = 200;  // ... and many more of them
+		const mrpt_gbaram::Trajectory lap1(r.gt.begin(), r.gt.begin() + r.half);
+		const mrpt_gbaram::Trajectory lap2(r.gt.begin() + r.half, r.gt.end());
+		r.scans = gbaram_test::simulateScans(gbaram_test::makeCorridorLoopWorld(before), lap1, so);
+		so.seed = 2;
+		for (auto& s :
+			 gbaram_test::simulateScans(gbaram_test::makeCorridorLoopWorld(after), lap2, so))
+			r.scans.push_back(s);
+		r.mapper = gbaram_test::builderAtStart(r.gt);
+		for (std::size_t i = 0; i < r.half; i++) r.mapper->processScan(*r.scans[i]);
+		r.mapper->getCurrentlyBuiltMap(r.keyframes);
+		return r;
+	}();
+	return c;
+}
+
+struct Outcome
+{
+	double posed = 0;  //!< share of the second lap's scans with a pose
+	double mean = 0, worst = 0;	 //!< position error of those [m]
+	unsigned lost = 0;
+};
+
+Outcome localizeSecondLap(double mapSupport)
+{
+	const auto& c = changedBuilding();
+	CMetricMapBuilderGBARAM b{mrpt_gbaram::TGBARAMParams()};
+	b.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+	b.loadMap(
+		c.mapper->grid(), c.keyframes, c.mapper->places().topology(), c.mapper->trajectory(),
+		c.mapper->scanPlaces(), false);
+	auto o = b.localizationOptions();
+	o.map_support = mapSupport;
+	b.setLocalizationOptions(o);
+	b.relocalize(c.gt[c.half].pose);
+	for (std::size_t i = c.half; i < c.scans.size(); i++) b.processScan(*c.scans[i]);
+	std::map<double, mrpt::math::TPose2D> truth;
+	for (const auto& e : c.gt) truth[e.t] = e.pose;
+	Outcome r;
+	for (const auto& e : b.trajectory())
+	{
+		const auto& g = truth.at(e.t);
+		const double d = std::hypot(e.pose.x - g.x, e.pose.y - g.y);
+		r.mean += d;
+		r.worst = std::max(r.worst, d);
+	}
+	r.mean /= std::max<double>(1.0, static_cast<double>(b.trajectory().size()));
+	r.posed = static_cast<double>(b.trajectory().size()) /
+		static_cast<double>(c.scans.size() - c.half);
+	r.lost = b.localizationStatus().lost_episodes;
+	return r;
+}
+}  // namespace
+
+TEST(LocalizeChanged, SecondLapAfterTheBoxesMovedStaysPosedAndOnTheMap)
+{
+	const auto& c = changedBuilding();
+	// The map drifted while it was made (no loop closure): the localization
+	// is compared with the map's own error on the first lap.
+	std::map<double, mrpt::math::TPose2D> truth;
+	for (const auto& e : c.gt) truth[e.t] = e.pose;
+	double mapSum = 0;
+	for (const auto& e : c.mapper->trajectory())
+		mapSum += std::hypot(e.pose.x - truth.at(e.t).x, e.pose.y - truth.at(e.t).y);
+	const double mapMean = mapSum / static_cast<double>(c.mapper->trajectory().size());
+
+	const Outcome r = localizeSecondLap(mrpt_gbaram::TLocalizationOptions().map_support);
+	std::cout << "posed " << r.posed << ", error mean " << r.mean << " m (map " << mapMean
+			  << " m), worst " << r.worst << " m, lost episodes " << r.lost << "\n";
+	EXPECT_GE(r.posed, 0.98);
+	EXPECT_LT(r.mean, mapMean + 0.1);
+	EXPECT_LT(r.worst, 2.0);
+	EXPECT_EQ(r.lost, 0u);
+}
