@@ -36,23 +36,15 @@ const ChangedBuilding& changedBuilding()
 {
 	static const ChangedBuilding c = [] {
 		ChangedBuilding r;
-		gbaram_test::TrajectoryOptions to;
-		to.loops = 2;
-		r.gt = gbaram_test::makeLoopTrajectory(to);
-		r.half = r.gt.size() / 2;
-		gbaram_test::ScanSimOptions so;
-		so.beams = 361;
-		so.rangeNoiseStd = 0.015;
-		gbaram_test::WorldOptions before, after;
+		gbaram_test::WorldOptions after;
 		after.clutterSeed = 2;	// the boxes moved ...
 		after.clutterCount = 200;  // ... and many more of them
-		const mrpt_gbaram::Trajectory lap1(r.gt.begin(), r.gt.begin() + r.half);
-		const mrpt_gbaram::Trajectory lap2(r.gt.begin() + r.half, r.gt.end());
-		r.scans = gbaram_test::simulateScans(gbaram_test::makeCorridorLoopWorld(before), lap1, so);
-		so.seed = 2;
-		for (auto& s :
-			 gbaram_test::simulateScans(gbaram_test::makeCorridorLoopWorld(after), lap2, so))
-			r.scans.push_back(s);
+		const auto before = gbaram_test::simulateLaps(2);
+		const auto changed = gbaram_test::simulateLaps(2, after);
+		r.gt = before.gt;
+		r.half = r.gt.size() / 2;
+		r.scans.assign(before.scans.begin(), before.scans.begin() + r.half);
+		r.scans.insert(r.scans.end(), changed.scans.begin() + r.half, changed.scans.end());
 		r.mapper = gbaram_test::builderAtStart(r.gt);
 		for (std::size_t i = 0; i < r.half; i++) r.mapper->processScan(*r.scans[i]);
 		r.mapper->getCurrentlyBuiltMap(r.keyframes);

@@ -23,12 +23,13 @@ struct SimLaps
 	std::vector<mrpt::obs::CObservation2DRangeScan::Ptr> scans;	 ///< one per pose of gt
 };
 
-/** `laps` times around makeCorridorLoopWorld() (the other TrajectoryOptions
- * at their defaults), scanned by 361 beams over 270 deg (fewer than a
- * UTM-30LX, to keep the tests fast) with 1.5 cm range noise, seed 1. */
-inline SimLaps simulateLaps(unsigned laps)
+/** `laps` times around makeCorridorLoopWorld(`w`) (the other
+ * TrajectoryOptions at their defaults), scanned by 361 beams over 270 deg
+ * (fewer than a UTM-30LX, to keep the tests fast) with 1.5 cm range noise,
+ * seed 1. */
+inline SimLaps simulateLaps(unsigned laps, const WorldOptions& w = WorldOptions())
 {
-	const auto world = makeCorridorLoopWorld();
+	const auto world = makeCorridorLoopWorld(w);
 	TrajectoryOptions to;
 	to.loops = laps;
 	SimLaps r;
