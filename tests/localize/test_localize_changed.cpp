@@ -3,10 +3,12 @@
  * driven after the boxes along the corridor walls were moved (another
  * clutter placement) and new ones put in. Where the saved map no longer
  * fits the scans, the track must stay on (the local submap of the last
- * scans takes it, [LOCALIZATION] map_support). With 400 boxes instead of
- * 200 the track is lost once at map_support 0.7, and at 0.55 it is posed
- * throughout but 0.88 m off on average (5.5 m at worst); at 200, as here,
- * both values pass. */
+ * scans takes it, [LOCALIZATION] map_support). At 200 boxes, as here, both
+ * map_support 0.7 and the old 0.55 pass. At 400 the outcome depends on the
+ * range noise: with this noise 0.7 keeps the lap posed (0.21 m) and 0.55
+ * loses it twice (83% posed, 1.78 m mean, 8.2 m worst); with another, 0.7
+ * lost it once (90% posed) and 0.55 stayed posed 0.88 m off. So 400 would
+ * test the noise as much as the method. */
 #include <gtest/gtest.h>
 #include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/math/wrap2pi.h>
