@@ -127,6 +127,11 @@ Bytes senaBytes()
 	b.resize(in.Read(b.data(), b.size()));
 	return b;
 }
+/** Where the first serialized class name `name` starts in b (npos: none). */
+std::size_t classAt(const Bytes& b, const std::string& name)
+{
+	return std::string(b.begin(), b.end()).find(name);
+}
 }  // namespace
 
 TEST(HostileRawlog, CorruptBeamCountIsACorruptEntryNotAnAllocation)
@@ -169,8 +174,7 @@ TEST(HostileRawlog, CorruptFrameCountIsACorruptEntry)
 	// set to 4e9.
 	Bytes b = senaBytes();
 	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-	const std::string all(b.begin(), b.end());
-	const std::size_t at = all.find("CSensoryFrame");
+	const std::size_t at = classAt(b, "CSensoryFrame");
 	ASSERT_NE(at, std::string::npos);
 	ASSERT_EQ(b[at + 13], 2) << "SENA's frames are of version 2";
 	putU32(b, at + 14, 4000000000u);
@@ -189,8 +193,7 @@ TEST(HostileRawlog, CorruptFrameCountOfOlderVersionsIsACorruptEntry)
 	TempDir tmp("hostile_rawlog");
 	const Bytes orig = senaBytes();
 	if (orig.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-	const std::string all(orig.begin(), orig.end());
-	const std::size_t at = all.find("CSensoryFrame");
+	const std::size_t at = classAt(orig, "CSensoryFrame");
 	ASSERT_NE(at, std::string::npos);
 	for (const std::uint8_t version : {1, 0})
 	{
@@ -214,12 +217,11 @@ TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
 	TempDir tmp("hostile_rawlog");
 	Bytes b = senaBytes();
 	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-	const std::string all(b.begin(), b.end());
-	const std::size_t at = all.find("CActionCollection");
+	const std::size_t at = classAt(b, "CActionCollection");
 	ASSERT_NE(at, std::string::npos);
 	ASSERT_EQ(b[at + 17], 0) << "SENA's action collections are of version 0";
 	const std::size_t element = at + 17 + 1 + 4;  // name, version, count
-	ASSERT_EQ(all.compare(element + 1, 20, "CActionRobotMovement"), 0);
+	ASSERT_EQ(classAt(b, "CActionRobotMovement"), element + 1);
 	const std::string nullObject = "\x87nullptr";
 	b.insert(
 		b.begin() + static_cast<std::ptrdiff_t>(element), nullObject.begin(), nullObject.end());
@@ -240,8 +242,7 @@ TEST(HostileRawlog, ClassNameWithANulStillHasItsCountChecked)
 	TempDir tmp("hostile_rawlog");
 	Bytes b = senaBytes();
 	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-	const std::string all(b.begin(), b.end());
-	const std::size_t at = all.find("CActionCollection");
+	const std::size_t at = classAt(b, "CActionCollection");
 	ASSERT_NE(at, std::string::npos);
 	ASSERT_EQ(b[at - 1], 0x80 | 17);
 	b[at - 1] = 0x80 | 21;	// the name now runs over the version and count
