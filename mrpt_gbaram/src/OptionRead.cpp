@@ -12,18 +12,6 @@ namespace mrpt_gbaram::options
 {
 namespace
 {
-/** The value text: without a trailing `// comment` and blanks. */
-std::string valueText(
-	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& key)
-{
-	std::string v = c.read_string(s, key, "");
-	if (const auto cut = v.find("//"); cut != std::string::npos) v.resize(cut);
-	while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
-	std::size_t b = 0;
-	while (b < v.size() && std::isspace(static_cast<unsigned char>(v[b]))) ++b;
-	return v.substr(b);
-}
-
 std::string shown(const std::string& text)
 {
 	return text.size() > 40 ? text.substr(0, 40) + "..." : text;
@@ -40,11 +28,22 @@ bool parseDouble(const std::string& text, double& v)
 }
 }  // namespace
 
+std::string readText(
+	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& key)
+{
+	std::string v = c.read_string(s, key, "");
+	if (const auto cut = v.find("//"); cut != std::string::npos) v.resize(cut);
+	while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
+	std::size_t b = 0;
+	while (b < v.size() && std::isspace(static_cast<unsigned char>(v[b]))) ++b;
+	return v.substr(b);
+}
+
 double readNumber(
 	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& key,
 	double def)
 {
-	const std::string text = valueText(c, s, key);
+	const std::string text = readText(c, s, key);
 	if (text.empty()) return def;
 	double v = 0;
 	if (!parseDouble(text, v))
@@ -57,7 +56,7 @@ std::uint64_t readWhole(
 	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& key,
 	std::uint64_t def, std::uint64_t max)
 {
-	const std::string text = valueText(c, s, key);
+	const std::string text = readText(c, s, key);
 	if (text.empty()) return def;
 	// Exact digits first (a 64-bit seed does not survive a double).
 	std::uint64_t u = 0;

@@ -1,4 +1,5 @@
 #include <gbaram_apps/bench/BenchSuite.h>
+#include <mrpt_gbaram/OptionRead.h>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/system/string_utils.h>
 
@@ -31,7 +32,9 @@ class SuiteReader
 	std::string str(const std::string& sec, const std::string& key, bool required) const
 	{
 		if (!ini_.sectionExists(sec)) fail(sec, "", "section missing");
-		const std::string v = mrpt::system::trim(ini_.read_string(sec, key, ""));
+		// A key left empty keeps its comment in MRPT's reading: readText()
+		// drops it, so `rbpf_slam =  // ...` lists nothing.
+		const std::string v = mrpt_gbaram::options::readText(ini_, sec, key);
 		if (required && v.empty()) fail(sec, key, "missing or empty");
 		return v;
 	}

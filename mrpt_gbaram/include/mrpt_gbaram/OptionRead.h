@@ -13,6 +13,12 @@
 
 namespace mrpt_gbaram::options
 {
+/** [s] key's text without a trailing `// comment` and the blanks around it;
+ * "" when the key is absent. MRPT's read_string() drops such a comment only
+ * after a value: for `key =  // comment` it returns the comment itself. */
+std::string readText(
+	const mrpt::config::CConfigFileBase& c, const std::string& s, const std::string& key);
+
 /** [s] key as a number; `def` when the key is absent or empty. "nan" and
  * "inf" are read as such (the range checks refuse them). Throws
  * std::invalid_argument("[s] key: 'text' is not a number"). */

@@ -78,6 +78,27 @@ TEST(BenchSuite, ReadsLogsConfigsAndModes)
 	EXPECT_EQ(s.jobs, 2u);
 }
 
+TEST(BenchSuite, AKeyLeftEmptyWithItsCommentListsNothing)
+{
+	// MRPT's reader returns the comment itself for `key =  // comment`:
+	// without care, "//" became a configuration named "//" ("[RBPF_//]:
+	// section missing"), and the suite could not be run as its README says.
+	TempDir t;
+	t.write("a.clf", "x");
+	t.write("g.ini", "");
+	const auto s = loadBenchSuite(t.write(
+		"s.ini",
+		"[BENCH]\nlogs = a  // the log\ngbaram = g\nicp_slam =  // none\n"
+		"rbpf_slam =\t// MRPT's RBPF, left out\nseeds = 3 4  // two\n"
+		"[LOG_a]\nfile = a.clf\nground_truth = a.clf\n[GBARAM_g]\nconfig = g.ini\n"));
+	ASSERT_EQ(s.configs.size(), 1u);
+	EXPECT_EQ(s.configs[0].method, "gbaram");
+	EXPECT_EQ(s.configs[0].name, "g");
+	EXPECT_EQ(s.seeds, (std::vector<uint64_t>{3, 4}));
+	ASSERT_EQ(s.logs.size(), 1u);
+	EXPECT_EQ(s.logs[0].name, "a");
+}
+
 TEST(BenchSuite, BadSuitesNameTheSectionAndKey)
 {
 	TempDir t;
