@@ -254,6 +254,32 @@ TEST(HostileRawlog, ClassNameWithANulStillHasItsCountChecked)
 	EXPECT_NE(msg.find("an action collection of 2147483647 actions"), std::string::npos) << msg;
 }
 
+TEST(HostileRawlog, ClassNameWithANamespaceStillHasItsCountChecked)
+{
+	// MRPT looks a class up without its namespace when the whole name is
+	// not registered: "::CActionCollection" or "x::y::CActionCollection" is
+	// a CActionCollection. fuzz_rawlog found such a file of 854 bytes that
+	// made gbaram-slam take 71 s and 18 GB before its error.
+	for (const std::string prefix : {"::", "evil::", "a::b::", "mrpt::obs::"})
+	{
+		TempDir tmp("hostile_rawlog");
+		Bytes b = senaBytes();
+		if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
+		const std::size_t at = classAt(b, "CActionCollection");
+		ASSERT_NE(at, std::string::npos);
+		ASSERT_EQ(b[at - 1], 0x80 | 17);
+		b[at - 1] = static_cast<std::uint8_t>(0x80 | (17 + prefix.size()));
+		b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), prefix.begin(), prefix.end());
+		const std::string tail = std::string("\0\xff\xff\xff\x7f", 5);	// version 0, count 2^31-1
+		const std::size_t after = at + prefix.size() + 17;
+		b.insert(b.begin() + static_cast<std::ptrdiff_t>(after), tail.begin(), tail.end());
+		const std::string msg = readError(writeGz(tmp, "actions.rawlog", b));
+		EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << prefix << ": " << msg;
+		EXPECT_NE(msg.find("an action collection of 2147483647 actions"), std::string::npos)
+			<< prefix << ": " << msg;
+	}
+}
+
 /** Two 2D scans, then a rotating scan made from a third (MRPT 2.5's
  * CObservationRotatingScan, which the reader skips), then a 2D scan. */
 Bytes withRotatingScan()
