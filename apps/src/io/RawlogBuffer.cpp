@@ -286,39 +286,21 @@ std::size_t headerNameLength(
 	return declared;
 }
 
-/** How many bytes of namespace come before the class name at `i`
- * ("mrpt::obs::", "::", "x::y::"), with the header byte before them, or
- * npos. MRPT looks a name up without its namespace when the whole name is
- * not registered, so any prefix that ends in "::" names the same class. */
-std::size_t namespaceLength(
-	const std::vector<std::uint8_t>& d, std::string_view all, std::size_t i, std::size_t len)
-{
-	if (i < 3 || all.substr(i - 2, 2) != "::") return std::string_view::npos;
-	for (std::size_t skip = 2; skip + 1 <= i && skip + len <= 0x7f; skip++)
-	{
-		if (d[i - skip] == 0) break;  // a C string holds no NUL
-		if (headerNameLength(d, i, skip, len)) return skip;
-	}
-	return std::string_view::npos;
-}
-
-/** Calls f(cursor after the name) at each object header named `name`. */
+/** Calls f(cursor after the name) at each object header named `name`, bare
+ * or after any namespace ("mrpt::obs::", "::", "x::y::"): MRPT looks a name
+ * up without its namespace when the whole name is not registered. */
 template <typename F>
 void eachHeader(const std::vector<std::uint8_t>& d, std::string_view name, F f)
 {
 	const std::string_view all(reinterpret_cast<const char*>(d.data()), d.size());
+	const std::size_t len = name.size();
 	for (std::size_t i = all.find(name); i != std::string_view::npos; i = all.find(name, i + 1))
 	{
-		const std::size_t len = name.size();
-		if (const std::size_t bare = headerNameLength(d, i, 0, len); bare && i + bare <= d.size())
-		{
-			f(Cursor{d, i + bare});
-			continue;
-		}
-		const std::size_t skip = namespaceLength(d, all, i, len);
-		if (skip == std::string_view::npos) continue;
-		const std::size_t declared = headerNameLength(d, i, skip, len);
-		if (i - skip + declared <= d.size()) f(Cursor{d, i - skip + declared});
+		std::size_t skip = 0, declared = headerNameLength(d, i, 0, len);
+		if (!declared && i >= 3 && all.substr(i - 2, 2) == "::")
+			for (skip = 2; skip < i && skip + len <= 0x7f && d[i - skip] != 0; skip++)
+				if ((declared = headerNameLength(d, i, skip, len)) != 0) break;
+		if (declared && i - skip + declared <= d.size()) f(Cursor{d, i - skip + declared});
 	}
 }
 }  // namespace

@@ -233,23 +233,37 @@ TEST(HostileRawlog, ActionCollectionOfANonActionIsACorruptEntry)
 		<< msg;
 }
 
+namespace
+{
+/** The reader's error on SENA's log whose first CActionCollection is
+ * renamed `prefix` + "CActionCollection", declared `extra` bytes longer,
+ * with version 0 and a count of 2^31-1 after the declared name; "" when
+ * the log is missing. */
+std::string hugeActionCountError(const std::string& prefix, std::size_t extra)
+{
+	TempDir tmp("hostile_rawlog");
+	Bytes b = senaBytes();
+	if (b.empty()) return "";
+	const std::size_t at = classAt(b, "CActionCollection");
+	EXPECT_NE(at, std::string::npos);
+	if (at == std::string::npos || b[at - 1] != (0x80 | 17)) return "(no CActionCollection header)";
+	b[at - 1] = static_cast<std::uint8_t>(0x80 | (17 + prefix.size() + extra));
+	b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), prefix.begin(), prefix.end());
+	const std::string tail = std::string("\0\xff\xff\xff\x7f", 5);	// version 0, count 2^31-1
+	const std::size_t after = at + prefix.size() + 17 + extra;
+	b.insert(b.begin() + static_cast<std::ptrdiff_t>(after), tail.begin(), tail.end());
+	return readError(writeGz(tmp, "actions.rawlog", b));
+}
+}  // namespace
+
 TEST(HostileRawlog, ClassNameWithANulStillHasItsCountChecked)
 {
 	// MRPT reads a class name as a C string: "CActionCollection\0\x01\0\0"
 	// declared 21 bytes long is a CActionCollection, and the bytes after
 	// the 21 are its version and count. A huge count there made MRPT grow
 	// a deque to 2 GB (fuzz_rawlog, out of memory).
-	TempDir tmp("hostile_rawlog");
-	Bytes b = senaBytes();
-	if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-	const std::size_t at = classAt(b, "CActionCollection");
-	ASSERT_NE(at, std::string::npos);
-	ASSERT_EQ(b[at - 1], 0x80 | 17);
-	b[at - 1] = 0x80 | 21;	// the name now runs over the version and count
-	const std::string tail = std::string("\0\xff\xff\xff\x7f", 5);	// version 0, count 2^31-1
-	b.insert(b.begin() + static_cast<std::ptrdiff_t>(at + 21), tail.begin(), tail.end());
-	const std::string p = writeGz(tmp, "actions.rawlog", b);
-	const std::string msg = readError(p);
+	const std::string msg = hugeActionCountError("", 4);
+	if (msg.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
 	EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << msg;
 	EXPECT_NE(msg.find("an action collection of 2147483647 actions"), std::string::npos) << msg;
 }
@@ -262,18 +276,8 @@ TEST(HostileRawlog, ClassNameWithANamespaceStillHasItsCountChecked)
 	// made gbaram-slam take 71 s and 18 GB before its error.
 	for (const std::string prefix : {"::", "evil::", "a::b::", "mrpt::obs::"})
 	{
-		TempDir tmp("hostile_rawlog");
-		Bytes b = senaBytes();
-		if (b.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
-		const std::size_t at = classAt(b, "CActionCollection");
-		ASSERT_NE(at, std::string::npos);
-		ASSERT_EQ(b[at - 1], 0x80 | 17);
-		b[at - 1] = static_cast<std::uint8_t>(0x80 | (17 + prefix.size()));
-		b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), prefix.begin(), prefix.end());
-		const std::string tail = std::string("\0\xff\xff\xff\x7f", 5);	// version 0, count 2^31-1
-		const std::size_t after = at + prefix.size() + 17;
-		b.insert(b.begin() + static_cast<std::ptrdiff_t>(after), tail.begin(), tail.end());
-		const std::string msg = readError(writeGz(tmp, "actions.rawlog", b));
+		const std::string msg = hugeActionCountError(prefix, 0);
+		if (msg.empty()) GTEST_SKIP() << "no " << gbaram_test::senaRawlog();
 		EXPECT_NE(msg.find(": corrupt entry "), std::string::npos) << prefix << ": " << msg;
 		EXPECT_NE(msg.find("an action collection of 2147483647 actions"), std::string::npos)
 			<< prefix << ": " << msg;
