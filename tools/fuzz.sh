@@ -31,7 +31,13 @@ fuzz_one() {
   [ -f "tests/fuzz/dict/$t.dict" ] && dict=(-dict="tests/fuzz/dict/$t.dict")
   [ -n "${GBARAM_FUZZ_SEED:-}" ] && seed=(-seed="$GBARAM_FUZZ_SEED")
   # First folder: where new inputs go; second: the seeds (read only).
-  "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+  # `timeout`: libFuzzer's own timeout handling can hang under ASan (seen
+  # once: after its 10 s alarm the target waited on a futex for good, its
+  # llvm-symbolizer child still running), and a hung target must fail the
+  # run, not stall it: exit 124 after 3 x SECONDS + 60 s (137 if the TERM
+  # is ignored).
+  timeout --kill-after=10 $((3 * secs + 60)) \
+    "$exe" -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     "${seed[@]}" "${dict[@]}" -artifact_prefix="$work/artifacts/" "$work/corpus" \
     "tests/fuzz/corpus/$t" > "$work/last.log" 2>&1 || rc=$?
   echo "$rc" > "$work/rc"
@@ -73,6 +79,7 @@ for t in "${targets[@]}"; do
     continue
   fi
   what=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-z-]+|runtime error: .*|gbaram fuzz property failed: .*' "$log" || echo "exit $rc")
+  case "$rc" in 124 | 137) what="hung, killed after $((3 * secs + 60)) s; last input not saved; $what" ;; esac
   echo "--- fuzz $t FAILED ($what); the input is in $work/artifacts/:"
   ls "$work/artifacts/" | tail -n 3
   grep -B2 -A25 -m1 -E 'ERROR: |runtime error:|property failed' "$log" | head -n 40
