@@ -16,6 +16,8 @@ KnownKeys localizationKnownKeys()
 	std::set<std::string> out;
 	for (auto k : keys)
 	{
+		// saveToConfigFile() pads the names.
+		k = k.substr(0, k.find_last_not_of(" \t") + 1);
 		for (auto& c : k) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
 		out.insert(k);
 	}

@@ -9,6 +9,7 @@
 #include <TempDir.h>
 #include <gbaram_apps/run/AppBase.h>
 #include <gbaram_apps/run/CliOptions.h>
+#include <gbaram_apps/run/LocalizationConfig.h>
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt_gbaram/version.h>
@@ -225,6 +226,17 @@ TEST(AppBase, RunAppExitCodesAndOneLineErrors)
 		runToy({"extra"}),
 		std::make_pair(
 			2, std::string("gbaram-toy: error: unexpected argument 'extra' (see --help)\n")));
+}
+
+TEST(AppBase, LocalizationKeysAreKnownAndAMisspeltOneIsNot)
+{
+	mrpt::config::CConfigFileMemory ini;
+	ini.setContent(
+		std::string("[LOCALIZATION]\nsearch_budget = 16\nwhole_map_poses = 0\nFix_Scans = 4\n"
+					"serch_budget = 3\n"));
+	EXPECT_EQ(
+		gbaram_apps::warnUnknownKeys(ini, "a.ini", gbaram_apps::localizationKnownKeys()),
+		(std::vector<std::string>{"a.ini: [LOCALIZATION] unknown key 'serch_budget' (ignored)"}));
 }
 
 TEST(AppBase, UnknownKeysOfTheAppsOwnSections)
