@@ -37,6 +37,7 @@ add_library(mrpt_gbaram
   src/localize/ScanAgreement.cpp
   src/localize/LocalSubmap.cpp
   src/localize/MapTrack.cpp
+  src/localize/WholeMapSearch.cpp
   src/eval/PoseHelpers.cpp
   src/eval/RelationMetric.cpp
   src/eval/TrajectoryError.cpp

@@ -97,7 +97,7 @@ foreach(t
     builder/test_builder_sim.cpp builder/test_config.cpp builder/test_corridor.cpp
     localize/test_localize_sim.cpp apps/localize/test_localize_app.cpp
     localize/test_localize_offmap.cpp localize/test_localize_changed.cpp
-    localize/test_scan_agreement.cpp
+    localize/test_scan_agreement.cpp localize/test_whole_map_search.cpp
     localize/test_gap_relocalize.cpp
     localize/test_localize_beyond_map.cpp localize/test_local_submap.cpp
     builder/test_builder_people.cpp builder/test_builder_loops.cpp

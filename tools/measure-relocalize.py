@@ -17,7 +17,10 @@ part of ctest): re-run them with another build, the maps and pieces kept.
 
 The truth of a kidnapped start is the --initial-pose localization of
 measure-localize.py (loc_pose) where it has a pose, else the whole-log run,
-as in measure-localize.py. CFG: default config/gbaram-slam-loops.ini."""
+as in measure-localize.py. That run can itself slide along a bare corridor:
+a wrong fix that the whole-log run agrees with (within 0.5 m and 5 deg) is
+still counted wrong, and also reported apart.
+CFG: default config/gbaram-slam-loops.ini."""
 import bisect, glob, json, math, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
@@ -65,7 +68,7 @@ def kidnap():
     with ThreadPoolExecutor(2) as ex:
         results = list(ex.map(one, jobs))
     cache = {}
-    tot = {"all": [0, 0, 0, 0], "on-map": [0, 0, 0, 0]}  # starts, fixed, within 5 s, wrong
+    tot = {"all": [0] * 5, "on-map": [0] * 5}  # starts, fixed, within 5 s, wrong, disputed
     for (d, key, k), js, tr in results:
         if d not in cache:
             full, lp, mp = traj(f"{d}/full/trajectory.txt"), traj(f"{d}/loc_pose/trajectory.txt"), traj(f"{d}/map/trajectory.txt")
@@ -89,15 +92,24 @@ def kidnap():
             continue
         t, x, y, th = tr[0]
         g = truth(t)
-        wrong = math.hypot(x - g[1], y - g[2]) > 0.5 or abs(math.degrees(math.remainder(th - g[3], 2 * math.pi))) > 5
+        off = lambda r: math.hypot(x - r[1], y - r[2]) > 0.5 or abs(math.degrees(math.remainder(th - r[3], 2 * math.pi))) > 5
+        wrong = off(g)
+        # The truth is itself an estimate: where the whole-log run agrees
+        # with the fix and not with the --initial-pose run, one of the two
+        # references slid (e.g. along a bare corridor); such a fix is
+        # counted wrong but also reported apart.
+        disputed = wrong and not off(full[min(bisect.bisect_left(ft, t), len(ft) - 1)])
         for grp in groups:
             tot[grp][1] += 1
             tot[grp][2] += js["first_fix_s"] is not None and js["first_fix_s"] <= 5.0
             tot[grp][3] += wrong
+            tot[grp][4] += disputed
         if wrong:
-            print(f"wrong fix: {key} kid{k} after {js['first_fix_s']:.1f} s")
-    for g, (n, fixed, ok5, wrong) in tot.items():
-        print(f"{g}: {n} starts, {fixed} fixed, {ok5} within 5 s, {wrong} wrong")
+            print(f"wrong fix: {key} kid{k} after {js['first_fix_s']:.1f} s" +
+                  (" (the whole-log run agrees with it)" if disputed else ""))
+    for g, (n, fixed, ok5, wrong, disputed) in tot.items():
+        print(f"{g}: {n} starts, {fixed} fixed, {ok5} within 5 s, {wrong} wrong"
+              f" ({disputed} of them where the whole-log run agrees with the fix)")
 
 
 def seeds():

@@ -157,6 +157,61 @@ TEST(LocalizeSim, KidnappedColdStartsAreFixedOrWaitNeverWrong)
 	EXPECT_GE(fixed, starts * 3 / 4);
 }
 
+/** Cold starts on the first lap's map, the robot driving the loop the
+ * other way (clockwise; the map was made counter-clockwise): 5 s pieces at
+ * `starts` places of the second lap, reversed. Returns fixed, wrong. */
+std::pair<int, int> reversedColdStarts(unsigned wholeMapPoses, int starts)
+{
+	const auto& m = mappedLap();
+	mrpt_gbaram::Trajectory back;
+	for (std::size_t i = m.sim.gt.size(); i-- > m.half;)
+	{
+		auto p = m.sim.gt[i].pose;
+		p.phi = mrpt::math::wrapToPi(p.phi + M_PI);
+		back.push_back({100.0 + 0.1 * static_cast<double>(back.size()), p});
+	}
+	gbaram_test::ScanSimOptions so;
+	so.beams = 361;
+	so.rangeNoiseStd = 0.015;
+	so.seed = 3;
+	const auto scans = gbaram_test::simulateScans(gbaram_test::makeCorridorLoopWorld(), back, so);
+	int fixed = 0, wrong = 0;
+	for (int k = 0; k < starts; k++)
+	{
+		const std::size_t s = static_cast<std::size_t>(k) * (back.size() - 50) / starts;
+		auto b = onSavedMap(m, false);
+		auto o = b->localizationOptions();
+		o.whole_map_poses = wholeMapPoses;
+		b->setLocalizationOptions(o);
+		for (std::size_t i = s; i < s + 50 && b->trajectory().empty(); i++)
+			b->processScan(*scans[i]);
+		if (b->trajectory().empty()) continue;
+		fixed++;
+		const auto& e = b->trajectory().front();
+		const auto err = errorOf(
+			e.pose, back[s + static_cast<std::size_t>(std::lround((e.t - back[s].t) / 0.1))].pose);
+		if (err.d > 0.5 || err.a > mrpt::DEG2RAD(5.0)) wrong++;
+	}
+	return {fixed, wrong};
+}
+
+TEST(LocalizeSim, RobotDrivingTheLoopTheOtherWayIsFoundByTheWholeMapSearch)
+{
+	// The places' laser signatures are in the robot's frame: a robot that
+	// drives the loop the other way than when it was mapped looks like no
+	// place. The whole-map search (every heading) finds it within 5 s.
+	const int starts = 8;
+	const auto [fixed, wrong] = reversedColdStarts(4, starts);
+	const auto [fixedOff, wrongOff] = reversedColdStarts(0, starts);
+	std::cout << "reversed cold starts fixed within 5 s: " << fixed << " of " << starts << " ("
+			  << wrong << " wrong); without the whole-map search " << fixedOff << " (" << wrongOff
+			  << " wrong)\n";
+	EXPECT_EQ(wrong, 0);
+	EXPECT_GE(fixed, starts * 3 / 4);
+	EXPECT_GT(fixed, fixedOff);	 // what the whole-map search adds
+	EXPECT_EQ(wrongOff, 0);
+}
+
 /** A w x h room (walls 0.2 m thick, corner at the origin) with square
  * boxes of 0.6 m at `boxes` (their centres): free inside, unknown outside. */
 mrpt::maps::COccupancyGridMap2D room(

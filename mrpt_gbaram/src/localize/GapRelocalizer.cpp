@@ -102,6 +102,7 @@ void GapRelocalizer::setOptions(const TLocalizationOptions& o, unsigned localSca
 	near.rival_contradiction_gap = std::min(o.rival_contradiction_gap, 0.05);
 	near.hypotheses = 2 * o.hypotheses;
 	near.search_interval = std::max(1u, o.search_interval / 2);
+	near.whole_map_poses = 0;  // near the last pose only
 	global_.setOptions(o);
 	local_.setOptions(near);
 	local_scans_ = localScans;

@@ -17,6 +17,13 @@ using mrpt::poses::CPose2D;
 /** At most this many beams score the coarse search. */
 constexpr std::size_t kCoarseBeams = 60;
 
+/** The beams a coarse search scores: at most kCoarseBeams, evenly spread. */
+ScanBeams coarseOf(const ScanBeams& beams)
+{
+	return beams.decimated(
+		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
+}
+
 struct Scored
 {
 	TPose2D pose;
@@ -128,8 +135,7 @@ void GlobalLocalizer::searchSlice(
 	const std::size_t last = std::min(round_.size(), first + opts_.search_budget);
 	round_next_ = last;
 	if (first >= last) return;
-	const ScanBeams coarse = beams.decimated(
-		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
+	const ScanBeams coarse = coarseOf(beams);
 	const double n = static_cast<double>(coarse.size());
 	std::vector<Scored> cands;
 	const int turns = static_cast<int>(std::ceil(2 * M_PI / opts_.coarse_heading_step));
@@ -152,7 +158,7 @@ void GlobalLocalizer::searchSlice(
 	});
 	// The best distinct coarse poses (2 x hypotheses per round, spread over
 	// its slices), refined by the SSGA (twice: the coarse grid can be a
-	// quarter of a step off).
+	// quarter of a step off; addRefined).
 	const std::size_t picks = std::max<std::size_t>(
 		1, (2 * opts_.hypotheses * (last - first) + round_.size() - 1) / round_.size());
 	std::vector<TPose2D> picked;
@@ -164,18 +170,43 @@ void GlobalLocalizer::searchSlice(
 			}))
 			picked.push_back(c.pose);
 	}
-	for (const auto& p : picked)
-	{
-		MatchResult m = matcher.match(map, beams, p, rng);
-		m = matcher.match(map, beams, m.pose, rng);
-		if (m.score < opts_.drop_score) continue;
-		LocalizationHypothesis h;
-		h.pose = m.pose;
-		h.t = t;
-		h.odometry = odometry;
-		addScore(h, m.score, map, beams);
-		hyps_.push_back(std::move(h));
-	}
+	for (const auto& p : picked) addRefined(map, matcher, beams, p, t, odometry, rng);
+	prune();
+}
+
+void GlobalLocalizer::addRefined(
+	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, const TPose2D& p,
+	double t, const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	MatchResult m = matcher.match(map, beams, p, rng);
+	m = matcher.match(map, beams, m.pose, rng);
+	if (m.score < opts_.drop_score) return;
+	LocalizationHypothesis h;
+	h.pose = m.pose;
+	h.t = t;
+	h.odometry = odometry;
+	addScore(h, m.score, map, beams);
+	hyps_.push_back(std::move(h));
+}
+
+void GlobalLocalizer::searchWholeMap(
+	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
+	const std::optional<CPose2D>& odometry, std::mt19937_64& rng)
+{
+	// Only at a cold start: after a lost track the map held a look-alike
+	// of the robot's surroundings, and poses from anywhere at any heading
+	// brought more wrong re-fixes on Intel than they saved (measured).
+	if (opts_.whole_map_poses == 0 || after_lost_) return;
+	whole_.prepare(map);
+	WholeMapQuery q;
+	q.heading_step = opts_.whole_map_heading_step;
+	q.min_score = opts_.whole_map_min_score;
+	q.best = opts_.whole_map_poses;
+	q.distinct_distance = opts_.distinct_distance;
+	q.distinct_angle = opts_.distinct_angle;
+	const ScanBeams coarse = coarseOf(beams);
+	const auto found = whole_.search(coarse, q);
+	for (const auto& c : found) addRefined(map, matcher, beams, c.pose, t, odometry, rng);
 	prune();
 }
 
@@ -208,7 +239,18 @@ bool GlobalLocalizer::distinct(const TPose2D& a, const TPose2D& b) const
 
 void GlobalLocalizer::prune()
 {
-	std::sort(hyps_.begin(), hyps_.end(), [](const auto& a, const auto& b) {
+	// With the whole-map search at a cold start, those the fix test could
+	// declare first (the map contradicts them at most max_contradiction):
+	// a long-tracked pose the map keeps contradicting must not hold the
+	// place of a new, better one the search found. Then the longest
+	// streak, then the best score. (After a lost track the contradicted
+	// ones stay: they are the rivals that keep a look-alike from being
+	// declared; docs/ACCURACY.md, "The whole map at every heading".)
+	const bool fixableFirst = opts_.whole_map_poses > 0 && !after_lost_;
+	const double maxC = fixableFirst ? opts_.max_contradiction : 2.0;
+	std::sort(hyps_.begin(), hyps_.end(), [maxC](const auto& a, const auto& b) {
+		const bool fa = a.meanContradiction() <= maxC, fb = b.meanContradiction() <= maxC;
+		if (fa != fb) return fa;
 		return a.streak != b.streak ? a.streak > b.streak : a.meanScore() > b.meanScore();
 	});
 	std::vector<LocalizationHypothesis> kept;
@@ -226,8 +268,7 @@ MatchResult GlobalLocalizer::searchNear(
 	const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, const TPose2D& hint,
 	std::mt19937_64& rng) const
 {
-	const ScanBeams coarse = beams.decimated(
-		std::max<std::size_t>(1, (beams.size() + kCoarseBeams - 1) / kCoarseBeams));
+	const ScanBeams coarse = coarseOf(beams);
 	// Steps of a quarter metre and 5 degrees: within the SSGA's reach.
 	const int nxy = static_cast<int>(std::ceil(opts_.hint_radius / 0.25));
 	const int nphi = static_cast<int>(std::ceil(opts_.hint_angle / mrpt::DEG2RAD(5.0)));

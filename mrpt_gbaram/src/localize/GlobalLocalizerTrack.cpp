@@ -123,6 +123,7 @@ LocalizationStep GlobalLocalizer::step(
 	if (due)
 	{
 		startRound(places, scan);
+		searchWholeMap(map, matcher, beams, t, odometry, rng);
 		out.searched = true;
 	}
 	if (due || inRound) searchSlice(map, matcher, beams, t, odometry, rng);

@@ -22,6 +22,10 @@ void TLocalizationOptions::loadFromConfigFile(
 	coarse_offset = readNumber(c, s, "coarse_offset", coarse_offset);
 	coarse_heading_step = mrpt::DEG2RAD(
 		readNumber(c, s, "coarse_heading_step_deg", mrpt::RAD2DEG(coarse_heading_step)));
+	whole_map_poses = static_cast<unsigned>(readWhole(c, s, "whole_map_poses", whole_map_poses));
+	whole_map_heading_step = mrpt::DEG2RAD(
+		readNumber(c, s, "whole_map_heading_step_deg", mrpt::RAD2DEG(whole_map_heading_step)));
+	whole_map_min_score = readNumber(c, s, "whole_map_min_score", whole_map_min_score);
 	hypotheses = static_cast<unsigned>(readWhole(c, s, "hypotheses", hypotheses));
 	fix_scans = static_cast<unsigned>(readWhole(c, s, "fix_scans", fix_scans));
 	fix_min_score = readNumber(c, s, "fix_min_score", fix_min_score);
@@ -68,6 +72,11 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(
 		s, "coarse_heading_step_deg", mrpt::RAD2DEG(coarse_heading_step), np, vp,
 		"Coarse search heading step [deg]");
+	c.write(s, "whole_map_poses", whole_map_poses, np, vp, "Whole-map poses a round (0: off)");
+	c.write(
+		s, "whole_map_heading_step_deg", mrpt::RAD2DEG(whole_map_heading_step), np, vp,
+		"Whole-map search heading step [deg]");
+	c.write(s, "whole_map_min_score", whole_map_min_score, np, vp, "... min. score per beam");
 	c.write(s, "hypotheses", hypotheses, np, vp, "Hypotheses tracked");
 	c.write(s, "fix_scans", fix_scans, np, vp, "Scans that must agree before a fix");
 	c.write(s, "fix_min_score", fix_min_score, np, vp, "Score (fitness/beams) a fix needs");
@@ -110,6 +119,11 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "coarse_offset", coarse_offset, 0, 10, "m");
 	requireIn(
 		kSec, "coarse_heading_step_deg", coarse_heading_step, M_PI / 180, M_PI, "deg", M_PI / 180);
+	requireIn(kSec, "whole_map_poses", whole_map_poses, 0, 100);
+	requireIn(
+		kSec, "whole_map_heading_step_deg", whole_map_heading_step, M_PI / 1800, M_PI / 4, "deg",
+		M_PI / 180);
+	requireIn(kSec, "whole_map_min_score", whole_map_min_score, 0, 1);
 	requireIn(kSec, "hypotheses", hypotheses, 1, 100);
 	requireIn(kSec, "fix_scans", fix_scans, 1, 1000);
 	requireIn(kSec, "fix_min_score", fix_min_score, 0, 1);

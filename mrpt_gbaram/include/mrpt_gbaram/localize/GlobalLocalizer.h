@@ -6,8 +6,10 @@
  * candidate_places, and around poses of the map's trajectory that those
  * places won scores the scan on a coarse grid of offsets and every heading;
  * the best distinct coarse poses are refined by the SSGA (ScanMatcher) and
- * become hypotheses. Each later scan is matched around every hypothesis
- * moved by its own motion since (or by odometry when given); a hypothesis
+ * become hypotheses. At a cold start, with whole_map_poses > 0, each round
+ * also adds the best poses of a search of the whole map at every heading
+ * (WholeMapSearch), which needs no place. Each later scan is matched
+ * around every hypothesis moved by its own motion since (or by odometry when given); a hypothesis
  * that scores poorly or whose match jumps away from its prediction is
  * dropped. A fix is declared only when one hypothesis scored well on the
  * last fix_scans scans, moved fix_distance (or turned fix_turn) over them,
@@ -26,6 +28,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt_gbaram/eval/Trajectory.h>
 #include <mrpt_gbaram/localize/LocalizationOptions.h>
+#include <mrpt_gbaram/localize/WholeMapSearch.h>
 #include <mrpt_gbaram/metric/GridMapper.h>
 #include <mrpt_gbaram/metric/ScanBeams.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
@@ -109,6 +112,18 @@ class GlobalLocalizer
 	void searchSlice(
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
+	/** The whole map at every heading (whole_map_poses > 0, at a cold
+	 * start): its best distinct poses refined by the SSGA into hypotheses. */
+	void searchWholeMap(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
+	/** A hypothesis from a coarse pose: refined by the SSGA (twice: the
+	 * coarse pose can be a quarter of a step off), kept unless it scores
+	 * below drop_score. */
+	void addRefined(
+		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams,
+		const mrpt::math::TPose2D& coarse, double t,
+		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
 	void track(
 		const GridMapper& map, const ScanMatcher& matcher, const ScanBeams& beams, double t,
 		const std::optional<mrpt::poses::CPose2D>& odometry, std::mt19937_64& rng);
@@ -133,6 +148,7 @@ class GlobalLocalizer
 	std::vector<std::vector<mrpt::math::TPose2D>> centres_;	 //!< per place
 	std::vector<mrpt::math::TPose2D> unplaced_;	 //!< poses with no place
 	std::vector<LocalizationHypothesis> hyps_;
+	WholeMapSearch whole_;
 	std::vector<mrpt::math::TPose2D> round_;  //!< centres of the search round
 	std::size_t round_next_ = 0;  //!< the next centre of round_ to score
 	unsigned since_search_ = 0;

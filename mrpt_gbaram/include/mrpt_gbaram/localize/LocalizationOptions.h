@@ -22,6 +22,23 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	 * (3 x 3) and every heading_step [rad] over the full turn. */
 	double coarse_offset = 0.5;
 	double coarse_heading_step = mrpt::DEG2RAD(10.0);
+	/** At a cold start (not after a lost track), each search round also
+	 * searches the whole map at every heading (WholeMapSearch.h: branch and
+	 * bound on the match field) and adds its best whole_map_poses distinct
+	 * poses, refined by the SSGA, as hypotheses: a robot driving a
+	 * corridor the other way than when it was mapped is not among the
+	 * candidate places, whose laser signature is in the robot's frame.
+	 * Headings in steps of whole_map_heading_step [rad]; a pose scoring
+	 * below whole_map_min_score (per beam, on the coarse scan) is not
+	 * taken. 0 (the default): off, the places only. 4 fixes far more
+	 * kidnapped starts within 5 s (docs/ACCURACY.md, "The whole map at
+	 * every heading"), but is not the default yet: in the simulated run
+	 * through an unmapped part and back it changes the first fix by 2.5 cm,
+	 * and the track later lost at the map's edge is re-fixed in the
+	 * mirror-image corner (test_localize_beyond_map). */
+	unsigned whole_map_poses = 0;
+	double whole_map_heading_step = mrpt::DEG2RAD(2.0);
+	double whole_map_min_score = 0.5;
 	/** Hypotheses refined by the SSGA and tracked over the next scans. */
 	unsigned hypotheses = 8;
 	/** A fix needs fix_scans consecutive scans on which the hypothesis
