@@ -225,6 +225,7 @@ std::optional<ScanOutcome> CMetricMapBuilderGBARAM::localizeScan(
 		loc_.localized = false;
 		low_score_run_ = 0;
 		reloc_.reset(true);
+		reloc_.lostAt(pose_, t);
 		track_.reset();
 	}
 	return out;

@@ -115,3 +115,24 @@ TEST(LocalizeBeyondMap, WithoutTheLocalSubmapTheTrackIsLostOffTheMap)
 	EXPECT_LT(r.posed, static_cast<std::size_t>(0.9 * static_cast<double>(r.scans)));
 	EXPECT_EQ(r.offmapScans, 0u);
 }
+
+TEST(LocalizeBeyondMap, ALostTrackIsNotReFixedWhereTheRobotCannotHaveGone)
+{
+	// With the whole-map search at the cold start the first fix is 2.5 cm
+	// from the one without, and the track is lost where it comes back onto
+	// the map. The corners of the loop look alike: the re-fix took the
+	// mirror-image corner, 16 m from where the track was lost 2.2 s before
+	// (docs/ACCURACY.md, "The whole map at every heading"). Far from there
+	// a re-fix needs decisive_margin of lead: the robot waits instead.
+	TLocalizationOptions o;
+	o.whole_map_poses = 4;
+	const auto gated = localizeSecondLap(o, false);
+	o.refix_radius = 0;	 // off
+	const auto open = localizeSecondLap(o, false);
+	ASSERT_GE(open.lost, 1u) << "the scenario no longer loses the track";
+	EXPECT_GT(open.worstOn, 5.0) << "the scenario no longer re-fixes far off";
+	EXPECT_GE(gated.lost, 1u);
+	EXPECT_LT(gated.worstOn, 0.4);
+	EXPECT_LT(gated.worstOff, 0.6);
+	EXPECT_LT(gated.worstAngle, mrpt::DEG2RAD(5.0));
+}

@@ -57,11 +57,18 @@ void GlobalLocalizer::setOptions(const TLocalizationOptions& o)
 void GlobalLocalizer::reset(bool afterLostTrack)
 {
 	after_lost_ = afterLostTrack;
+	lost_pose_.reset();
 	hyps_.clear();
 	since_search_ = 0;
 	searched_once_ = false;
 	round_.clear();
 	round_next_ = 0;
+}
+
+void GlobalLocalizer::lostAt(const TPose2D& pose, double t)
+{
+	lost_pose_ = pose;
+	lost_t_ = t;
 }
 
 void GlobalLocalizer::setSearchCentres(

@@ -98,7 +98,14 @@ std::optional<TPose2D> GlobalLocalizer::checkFix() const
 	for (const auto& h : hyps_)
 	{
 		if (!confirmed(h, false)) continue;
-		if (confirmed(h, true) && lead(h, false) >= opts_.ambiguity_margin) return h.pose;
+		// After a lost track, far from where it was lost (further than the
+		// robot can have gone): a look-alike is likelier, so far ahead only.
+		const bool reachable = !lost_pose_ || opts_.refix_radius <= 0 ||
+			std::hypot(h.pose.x - lost_pose_->x, h.pose.y - lost_pose_->y) <=
+				opts_.refix_radius + opts_.refix_speed * std::max(0.0, h.t - lost_t_);
+		const double margin = reachable ? opts_.ambiguity_margin
+										: std::max(opts_.ambiguity_margin, opts_.decisive_margin);
+		if (confirmed(h, true) && lead(h, false) >= margin) return h.pose;
 		// A cold start on a robot standing still never travels: far ahead
 		// will do. After a lost track (the map held a look-alike) the
 		// travel is needed.

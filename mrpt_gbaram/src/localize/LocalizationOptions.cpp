@@ -50,6 +50,8 @@ void TLocalizationOptions::loadFromConfigFile(
 	hint_radius = readNumber(c, s, "hint_radius", hint_radius);
 	hint_angle = mrpt::DEG2RAD(readNumber(c, s, "hint_angle_deg", mrpt::RAD2DEG(hint_angle)));
 	search_interval = static_cast<unsigned>(readWhole(c, s, "search_interval", search_interval));
+	refix_radius = readNumber(c, s, "refix_radius", refix_radius);
+	refix_speed = readNumber(c, s, "refix_speed", refix_speed);
 	lost_score = readNumber(c, s, "lost_score", lost_score);
 	lost_contradiction = readNumber(c, s, "lost_contradiction", lost_contradiction);
 	lost_scans = static_cast<unsigned>(readWhole(c, s, "lost_scans", lost_scans));
@@ -101,6 +103,8 @@ void TLocalizationOptions::saveToConfigFile(
 	c.write(s, "hint_radius", hint_radius, np, vp, "A given pose may be this far off [m]");
 	c.write(s, "hint_angle_deg", mrpt::RAD2DEG(hint_angle), np, vp, "... and turned [deg]");
 	c.write(s, "search_interval", search_interval, np, vp, "Scans between global searches");
+	c.write(s, "refix_radius", refix_radius, np, vp, "Re-fix beyond this from the loss [m] ...");
+	c.write(s, "refix_speed", refix_speed, np, vp, "... + speed x time since [m/s]: far ahead");
 	c.write(s, "lost_score", lost_score, np, vp, "Track lost below this score ...");
 	c.write(s, "lost_contradiction", lost_contradiction, np, vp, "... or contradicted above this");
 	c.write(s, "lost_scans", lost_scans, np, vp, "... for this many scans");
@@ -145,6 +149,8 @@ void TLocalizationOptions::validate() const
 	requireIn(kSec, "hint_radius", hint_radius, 0, 100, "m");
 	requireIn(kSec, "hint_angle_deg", hint_angle, 0, M_PI, "deg", M_PI / 180);
 	requireIn(kSec, "search_interval", search_interval, 1, 100000);
+	requireIn(kSec, "refix_radius", refix_radius, 0, 1000, "m");
+	requireIn(kSec, "refix_speed", refix_speed, 0, 100, "m/s");
 	requireIn(kSec, "lost_score", lost_score, 0, 1);
 	requireIn(kSec, "lost_contradiction", lost_contradiction, 0, 1);
 	requireIn(kSec, "lost_scans", lost_scans, 1, 100000);

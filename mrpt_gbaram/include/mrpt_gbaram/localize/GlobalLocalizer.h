@@ -83,6 +83,11 @@ class GlobalLocalizer
 	 * the robot was localized and lost its track, so a fix needs travel
 	 * (no decisive_margin rule) until the next reset(). */
 	void reset(bool afterLostTrack = false);
+	/** After reset(true): where and when the track was lost. A re-fix
+	 * farther from there than refix_radius + refix_speed x (time since)
+	 * needs decisive_margin of lead (the robot cannot have gone there; a
+	 * look-alike elsewhere in the map is likelier). */
+	void lostAt(const mrpt::math::TPose2D& pose, double t);
 
 	/** One scan (its valid beams, time t, odometry if known). */
 	LocalizationStep step(
@@ -154,6 +159,8 @@ class GlobalLocalizer
 	unsigned since_search_ = 0;
 	bool searched_once_ = false;
 	bool after_lost_ = false;
+	std::optional<mrpt::math::TPose2D> lost_pose_;
+	double lost_t_ = 0;
 	std::size_t searches_ = 0;
 };
 

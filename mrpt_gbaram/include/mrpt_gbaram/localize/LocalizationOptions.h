@@ -90,6 +90,12 @@ struct TLocalizationOptions : public mrpt::config::CLoadableOptions
 	/** While not localized, a new global search every this many scans
 	 * (when no hypothesis is close to a fix). */
 	unsigned search_interval = 10;
+	/** After a lost track, a fix farther than refix_radius [m] +
+	 * refix_speed [m/s] x (time since the loss) from the pose where the
+	 * track was lost needs decisive_margin of lead, not ambiguity_margin.
+	 * refix_radius 0: off. */
+	double refix_radius = 2.0;
+	double refix_speed = 1.0;
 	/** Lost track: this many consecutive scans below lost_score. */
 	double lost_score = 0.35;
 	/** ... or above lost_contradiction contradicting beams (with at least
