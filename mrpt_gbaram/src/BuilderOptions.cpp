@@ -19,6 +19,7 @@ void TBuilderOptions::loadFromConfigFile(
 	cv_max_dt = options::readNumber(c, s, "cv_max_dt", cv_max_dt);
 	cv_max_speed = options::readNumber(c, s, "cv_max_speed", cv_max_speed);
 	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
+	cv_median_velocity = c.read_bool(s, "cv_median_velocity", cv_median_velocity);
 	cv_max_turn_rate = mrpt::DEG2RAD(
 		options::readNumber(c, s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
 	insertion_lin_distance = options::readNumber(
@@ -132,6 +133,9 @@ void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
 		"Constant-velocity prior: turn rate cap [deg/s]");
+	c.write(
+		s, "cv_median_velocity", cv_median_velocity, np, vp,
+		"Constant-velocity prior: median of the last 3 steps' velocity (off: the last step's)");
 	c.write(
 		s, "insertion_lin_distance", insertion_lin_distance, np, vp,
 		"Insert into the grid after moving this far [m]");

@@ -24,6 +24,11 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	/** Caps of the constant-velocity estimate [m/s], [rad/s]. */
 	double cv_max_speed = 1.5;
 	double cv_max_turn_rate = mrpt::DEG2RAD(120.0);
+	/** Constant-velocity prior: the translation velocity is the median of
+	 * the last three steps' instead of the last step's, so one match that
+	 * slid (a person close to the laser, a corridor) is not extrapolated
+	 * into the next searches. Off by default (docs/ACCURACY.md). */
+	bool cv_median_velocity = false;
 	/** Also seed the SSGA with the last pose (the robot stopped). */
 	bool seed_zero_motion = true;
 	/** Insert a scan into the grid only after moving this much since the

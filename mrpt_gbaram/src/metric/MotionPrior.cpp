@@ -9,6 +9,7 @@ namespace mrpt_gbaram
 void MotionPrior::reset()
 {
 	n_ = 0;
+	steps_n_ = 0;
 	has_vel_ = false;
 	last_odo_.reset();
 }
@@ -54,12 +55,30 @@ void MotionPrior::update(
 			vel_[1] *= max_speed_ / v;
 		}
 		vel_[2] = std::clamp(vel_[2], -max_turn_rate_, max_turn_rate_);
+		if (median_xy_) medianOfSteps();
 		has_vel_ = true;
 		ref_ = pose;
 		t_ref_ = t;
 	}
 	n_ = 1;
 	if (odo) last_odo_ = odo;
+}
+
+void MotionPrior::medianOfSteps()
+{
+	for (int j = 0; j < 2; j++)
+	{
+		steps_[2][j] = steps_[1][j];
+		steps_[1][j] = steps_[0][j];
+		steps_[0][j] = vel_[j];
+	}
+	if (steps_n_ < 3) steps_n_++;
+	if (steps_n_ < 3) return;
+	for (int j = 0; j < 2; j++)
+	{
+		const double a = steps_[0][j], b = steps_[1][j], c = steps_[2][j];
+		vel_[j] = std::max(std::min(a, b), std::min(std::max(a, b), c));
+	}
 }
 
 void MotionPrior::relocate(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to)

@@ -17,15 +17,20 @@ class MotionPrior
 	 * the extrapolation after a gap in the data. */
 	MotionPrior() = default;
 	/** max_speed [m/s] and max_turn_rate [rad/s] cap the velocity estimate:
-	 * one bad match must not throw the next prediction metres away. */
+	 * one bad match must not throw the next prediction metres away. With
+	 * median_xy, the translation velocity is the median (per axis, robot
+	 * frame) of the last three measured steps' ([GBARAM]
+	 * cv_median_velocity), so a single slid match is not extrapolated. */
 	void configure(
-		bool use_odometry, double damping, double max_dt, double max_speed, double max_turn_rate)
+		bool use_odometry, double damping, double max_dt, double max_speed, double max_turn_rate,
+		bool median_xy = false)
 	{
 		use_odo_ = use_odometry;
 		damping_ = damping;
 		max_dt_ = max_dt;
 		max_speed_ = max_speed;
 		max_turn_rate_ = max_turn_rate;
+		median_xy_ = median_xy;
 	}
 	void reset();
 
@@ -51,6 +56,10 @@ class MotionPrior
 	}
 
    private:
+	/** Records the new step (vel_) and replaces vel_'s translation by the
+	 * median of the last three once there are three. */
+	void medianOfSteps();
+
 	bool use_odo_ = false;
 	double damping_ = 1.0, max_dt_ = 1.0, max_speed_ = 2.0, max_turn_rate_ = M_PI;
 	int n_ = 0;
@@ -64,6 +73,10 @@ class MotionPrior
 	mrpt::math::TPose2D ref_;
 	double vel_[3] = {0, 0, 0};
 	bool has_vel_ = false;
+	bool median_xy_ = false;
+	/** The last three measured translation velocities (newest first). */
+	double steps_[3][2] = {};
+	int steps_n_ = 0;
 	std::optional<mrpt::poses::CPose2D> last_odo_;
 };
 
