@@ -19,7 +19,8 @@ void TBuilderOptions::loadFromConfigFile(
 	cv_max_dt = options::readNumber(c, s, "cv_max_dt", cv_max_dt);
 	cv_max_speed = options::readNumber(c, s, "cv_max_speed", cv_max_speed);
 	seed_zero_motion = c.read_bool(s, "seed_zero_motion", seed_zero_motion);
-	cv_median_velocity = c.read_bool(s, "cv_median_velocity", cv_median_velocity);
+	cv_velocity_median_steps = options::readWhole(
+		c, s, "cv_velocity_median_steps", cv_velocity_median_steps);
 	cv_max_turn_rate = mrpt::DEG2RAD(
 		options::readNumber(c, s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate)));
 	insertion_lin_distance = options::readNumber(
@@ -134,8 +135,8 @@ void TBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const s
 		s, "cv_max_turn_rate_deg", mrpt::RAD2DEG(cv_max_turn_rate), np, vp,
 		"Constant-velocity prior: turn rate cap [deg/s]");
 	c.write(
-		s, "cv_median_velocity", cv_median_velocity, np, vp,
-		"Constant-velocity prior: median of the last 3 steps' velocity (off: the last step's)");
+		s, "cv_velocity_median_steps", cv_velocity_median_steps, np, vp,
+		"Constant-velocity prior: median of the last N steps' speed (1: the last step's)");
 	c.write(
 		s, "insertion_lin_distance", insertion_lin_distance, np, vp,
 		"Insert into the grid after moving this far [m]");
@@ -174,6 +175,7 @@ void TBuilderOptions::validate() const
 	// Motion bounds far above any robot (100 m/s, 10 turns per second), so
 	// that a prediction never leaves the range the maps can index.
 	requireIn(S, "cv_damping", cv_damping, 0, 1);
+	requireIn(S, "cv_velocity_median_steps", cv_velocity_median_steps, 1, 9);
 	requireIn(S, "cv_max_dt", cv_max_dt, 0, 3600, "s");
 	requirePositive(S, "cv_max_speed", cv_max_speed, 100, "m/s");
 	requirePositive(S, "cv_max_turn_rate_deg", cv_max_turn_rate, 3600 * deg, "deg/s", deg);

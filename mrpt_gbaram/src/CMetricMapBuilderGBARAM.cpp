@@ -40,7 +40,7 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 	places_.setOptions(p.topology, p.aram);
 	prior_.configure(
 		p.builder.use_odometry, p.builder.cv_damping, p.builder.cv_max_dt, p.builder.cv_max_speed,
-		p.builder.cv_max_turn_rate, p.builder.cv_median_velocity);
+		p.builder.cv_max_turn_rate, p.builder.cv_velocity_median_steps);
 	gate_.configure(
 		p.builder.odometry_gate_xy, p.builder.odometry_gate_phi,
 		p.builder.odometry_jump_factor * p.builder.cv_max_speed,

@@ -109,6 +109,7 @@ TGBARAMParams TGBARAMParams::paperPreset()
 	p.builder.insertion_lin_distance = 0;
 	p.builder.insertion_ang_distance = 0;
 	p.builder.seed_zero_motion = false;
+	p.builder.cv_velocity_median_steps = 1;	 // the last step's velocity, no filtering
 	p.loop.enabled = false;
 	p.aram = paperARAMOptions();  // the paper's S_MAX = 1, sigma2_init = 0.01
 	return p;

@@ -1,7 +1,6 @@
 // The constant-velocity motion prior (MotionPrior.h): what it predicts
-// from the poses it was given, with the last step's velocity (the default)
-// and with the median of the last three steps' ([GBARAM]
-// cv_median_velocity).
+// from the poses it was given, with the last step's velocity and with the
+// median of the last N steps' ([GBARAM] cv_velocity_median_steps).
 #include <gtest/gtest.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt_gbaram/metric/MotionPrior.h>
@@ -13,10 +12,10 @@ using mrpt_gbaram::MotionPrior;
 
 namespace
 {
-MotionPrior makePrior(bool median)
+MotionPrior makePrior(unsigned medianSteps)
 {
 	MotionPrior m;
-	m.configure(false, 1.0, 1.0, 1.5, mrpt::DEG2RAD(120.0), median);
+	m.configure(false, 1.0, 1.0, 1.5, mrpt::DEG2RAD(120.0), medianSteps);
 	return m;
 }
 
@@ -31,7 +30,7 @@ double driveStraight(MotionPrior& m, int n)
 
 TEST(MotionPrior, SteadyMotionIsPredictedTheSameEitherWay)
 {
-	for (const bool median : {false, true})
+	for (const unsigned median : {1u, 3u, 5u, 9u})
 	{
 		auto m = makePrior(median);
 		const double t = driveStraight(m, 6);
@@ -45,7 +44,7 @@ TEST(MotionPrior, SteadyMotionIsPredictedTheSameEitherWay)
 TEST(MotionPrior, OneSlidMatchIsNotExtrapolatedWithTheMedian)
 {
 	// Five steps of 0.05 m, then one match that slid 0.40 m in 0.1 s.
-	auto run = [](bool median) {
+	auto run = [](unsigned median) {
 		auto m = makePrior(median);
 		double t = driveStraight(m, 5);
 		t += 0.1;
@@ -53,14 +52,40 @@ TEST(MotionPrior, OneSlidMatchIsNotExtrapolatedWithTheMedian)
 		return m.predict(t + 0.1, std::nullopt).x - 0.60;
 	};
 	// The last step alone: 4 m/s, capped at cv_max_speed (1.5 m/s).
-	EXPECT_NEAR(run(false), 0.15, 1e-9);
-	// The median of (0.5, 0.5, 4) m/s: the robot's own speed.
-	EXPECT_NEAR(run(true), 0.05, 1e-9);
+	EXPECT_NEAR(run(1), 0.15, 1e-9);
+	// The median of (0.5, 0.5, 4) m/s, or of five: the robot's own speed.
+	EXPECT_NEAR(run(3), 0.05, 1e-9);
+	EXPECT_NEAR(run(5), 0.05, 1e-9);
+}
+
+TEST(MotionPrior, TwoSlidMatchesInARowPassAMedianOfThreeButNotOfFive)
+{
+	// Steps of 0.05 m, then two matches in a row that each slid 0.08 m
+	// (0.8 m/s, under the speed cap).
+	auto run = [](unsigned median) {
+		auto m = makePrior(median);
+		double t = driveStraight(m, 6);
+		m.update(t + 0.1, {0.25 + 0.08, 0, 0}, std::nullopt);
+		m.update(t + 0.2, {0.33 + 0.08, 0, 0}, std::nullopt);
+		return m.predict(t + 0.3, std::nullopt).x - 0.41;
+	};
+	EXPECT_NEAR(run(3), 0.08, 1e-9);
+	EXPECT_NEAR(run(5), 0.05, 1e-9);
+}
+
+TEST(MotionPrior, AnEvenNumberOfStepsTakesTheMeanOfTheMiddleTwo)
+{
+	auto m = makePrior(4);
+	for (int i = 0; i < 4; i++) m.update(0.1 * i, {0.02 * i * (i + 1) / 2, 0, 0}, std::nullopt);
+	m.update(0.4, {0.12 + 0.10, 0, 0}, std::nullopt);
+	// Steps of 0.02, 0.04, 0.06, 0.10 m in 0.1 s: the middle two are 0.4
+	// and 0.6 m/s.
+	EXPECT_NEAR(m.predict(0.5, std::nullopt).x - 0.22, 0.05, 1e-9);
 }
 
 TEST(MotionPrior, TheMedianNeedsThreeStepsAndResetForgetsThem)
 {
-	auto m = makePrior(true);
+	auto m = makePrior(3);
 	m.update(0.0, {0, 0, 0}, std::nullopt);
 	m.update(0.1, {0.05, 0, 0}, std::nullopt);
 	m.update(0.2, {0.25, 0, 0}, std::nullopt);	// 2 m/s, capped to 1.5
@@ -77,7 +102,7 @@ TEST(MotionPrior, TurningIsNotDelayedByTheMedian)
 	// Straight, then the robot starts turning at 30 deg/s: the rotation
 	// velocity is the last step's, so the first turning step is predicted
 	// on at once.
-	auto m = makePrior(true);
+	auto m = makePrior(5);
 	double t = driveStraight(m, 5);
 	t += 0.1;
 	m.update(t, {0.25, 0, mrpt::DEG2RAD(3.0)}, std::nullopt);

@@ -25,10 +25,12 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	double cv_max_speed = 1.5;
 	double cv_max_turn_rate = mrpt::DEG2RAD(120.0);
 	/** Constant-velocity prior: the translation velocity is the median of
-	 * the last three steps' instead of the last step's, so one match that
-	 * slid (a person close to the laser, a corridor) is not extrapolated
-	 * into the next searches. Off by default (docs/ACCURACY.md). */
-	bool cv_median_velocity = false;
+	 * the last this many steps' (1: the last step's), so one match that
+	 * slid (a person close to the laser, a bare corridor) is not
+	 * extrapolated into the next searches. In [1, 9]. 1 by default: 5 is
+	 * better on the Radish logs without odometry, but not yet measured in
+	 * localization (docs/ACCURACY.md). */
+	unsigned cv_velocity_median_steps = 1;
 	/** Also seed the SSGA with the last pose (the robot stopped). */
 	bool seed_zero_motion = true;
 	/** Insert a scan into the grid only after moving this much since the

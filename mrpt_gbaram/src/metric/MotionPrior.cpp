@@ -55,7 +55,7 @@ void MotionPrior::update(
 			vel_[1] *= max_speed_ / v;
 		}
 		vel_[2] = std::clamp(vel_[2], -max_turn_rate_, max_turn_rate_);
-		if (median_xy_) medianOfSteps();
+		if (median_steps_ > 1) medianOfSteps();
 		has_vel_ = true;
 		ref_ = pose;
 		t_ref_ = t;
@@ -66,18 +66,28 @@ void MotionPrior::update(
 
 void MotionPrior::medianOfSteps()
 {
-	for (int j = 0; j < 2; j++)
+	const unsigned n = median_steps_;
+	for (unsigned k = n - 1; k > 0; k--)
 	{
-		steps_[2][j] = steps_[1][j];
-		steps_[1][j] = steps_[0][j];
-		steps_[0][j] = vel_[j];
+		steps_[k][0] = steps_[k - 1][0];
+		steps_[k][1] = steps_[k - 1][1];
 	}
-	if (steps_n_ < 3) steps_n_++;
-	if (steps_n_ < 3) return;
+	steps_[0][0] = vel_[0];
+	steps_[0][1] = vel_[1];
+	if (steps_n_ < n) steps_n_++;
+	if (steps_n_ < n) return;
 	for (int j = 0; j < 2; j++)
 	{
-		const double a = steps_[0][j], b = steps_[1][j], c = steps_[2][j];
-		vel_[j] = std::max(std::min(a, b), std::min(std::max(a, b), c));
+		// Insertion sort: n <= 9 (std::sort on a small array trips GCC's
+		// -Warray-bounds).
+		double v[kMaxMedianSteps];
+		for (unsigned k = 0; k < n; k++)
+		{
+			unsigned i = k;
+			for (; i > 0 && v[i - 1] > steps_[k][j]; i--) v[i] = v[i - 1];
+			v[i] = steps_[k][j];
+		}
+		vel_[j] = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 	}
 }
 

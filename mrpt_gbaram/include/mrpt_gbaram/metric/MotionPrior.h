@@ -16,21 +16,29 @@ class MotionPrior
 	/** damping in [0, 1] scales the constant-velocity step; max_dt [s] caps
 	 * the extrapolation after a gap in the data. */
 	MotionPrior() = default;
+	/** Most steps median_steps may name. */
+	static constexpr unsigned kMaxMedianSteps = 9;
+
 	/** max_speed [m/s] and max_turn_rate [rad/s] cap the velocity estimate:
-	 * one bad match must not throw the next prediction metres away. With
-	 * median_xy, the translation velocity is the median (per axis, robot
-	 * frame) of the last three measured steps' ([GBARAM]
-	 * cv_median_velocity), so a single slid match is not extrapolated. */
+	 * one bad match must not throw the next prediction metres away. The
+	 * translation velocity is the median (per axis, robot frame) of the
+	 * last `median_steps` measured steps' ([GBARAM]
+	 * cv_velocity_median_steps; 1: the last step's), so a single slid
+	 * match is not extrapolated; the turn rate is always the last step's,
+	 * so a turn is predicted from its first step. median_steps is clamped
+	 * to [1, kMaxMedianSteps]. */
 	void configure(
 		bool use_odometry, double damping, double max_dt, double max_speed, double max_turn_rate,
-		bool median_xy = false)
+		unsigned median_steps = 1)
 	{
 		use_odo_ = use_odometry;
 		damping_ = damping;
 		max_dt_ = max_dt;
 		max_speed_ = max_speed;
 		max_turn_rate_ = max_turn_rate;
-		median_xy_ = median_xy;
+		median_steps_ = median_steps < 1	 ? 1
+			: median_steps > kMaxMedianSteps ? kMaxMedianSteps
+											 : median_steps;
 	}
 	void reset();
 
@@ -56,8 +64,8 @@ class MotionPrior
 	}
 
    private:
-	/** Records the new step (vel_) and replaces vel_'s translation by the
-	 * median of the last three once there are three. */
+	/** Records the new step (vel_) and, once there are median_steps_ of
+	 * them, replaces vel_'s translation by their median. */
 	void medianOfSteps();
 
 	bool use_odo_ = false;
@@ -73,10 +81,10 @@ class MotionPrior
 	mrpt::math::TPose2D ref_;
 	double vel_[3] = {0, 0, 0};
 	bool has_vel_ = false;
-	bool median_xy_ = false;
-	/** The last three measured translation velocities (newest first). */
-	double steps_[3][2] = {};
-	int steps_n_ = 0;
+	unsigned median_steps_ = 1;
+	/** The last measured translation velocities (newest first). */
+	double steps_[kMaxMedianSteps][2] = {};
+	unsigned steps_n_ = 0;
 	std::optional<mrpt::poses::CPose2D> last_odo_;
 };
 
