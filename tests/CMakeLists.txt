@@ -22,8 +22,11 @@ gbaram_pch_reuse(gbaram_test_support gbaram_io)
 # .ci/run runs them; its sanitizer run leaves them out (ctest -LE heavy),
 # to keep .ci/run under 30 minutes (Intel alone takes 24 s under ASan, the
 # loop-closure runs about 4x that); they exercise no code that the rest of
-# the suite does not reach on smaller inputs.
-set(GBARAM_HEAVY_TESTS test_datasets)
+# the suite does not reach on smaller inputs. The people world
+# (test_builder_people: 4 configurations x 3 seeds of a 2-lap simulation,
+# 34 s in Release) is heavy for the same reason: test_field_erase and
+# test_grid_update reach its code under the sanitizers.
+set(GBARAM_HEAVY_TESTS test_datasets test_builder_people)
 
 # Tests that open a MRPT CDisplayWindowGUI (nanogui). Under ASan, closing it
 # reports alloc-dealloc-mismatch (operator new vs free) inside MRPT alone:
@@ -48,7 +51,7 @@ set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 # 10 times; about 3 minutes of the sanitizer suite), so these run as one
 # CTest test per file. Their cases are still reported one by one in the
 # output; run one alone with `tests/<file> --gtest_filter=Suite.Case`.
-set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_loop_attempts test_places_sim
+set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_builder_people test_loop_attempts test_places_sim
   test_localize_sim test_localize_offmap test_localize_beyond_map test_corridor
   test_matcher_bias)
 

@@ -47,7 +47,7 @@ const ChangedBuilding& changedBuilding()
 		r.half = r.gt.size() / 2;
 		r.scans.assign(before.scans.begin(), before.scans.begin() + r.half);
 		r.scans.insert(r.scans.end(), changed.scans.begin() + r.half, changed.scans.end());
-		r.mapper = gbaram_test::builderAtStart(r.gt);
+		r.mapper = gbaram_test::builderAtStart(r.gt, gbaram_test::savedMapParams());
 		for (std::size_t i = 0; i < r.half; i++) r.mapper->processScan(*r.scans[i]);
 		r.mapper->getCurrentlyBuiltMap(r.keyframes);
 		return r;

@@ -35,7 +35,7 @@ const MappedLap& mappedLap()
 		MappedLap r;
 		r.sim = gbaram_test::simulateLaps(2);
 		r.half = r.sim.scans.size() / 2;
-		r.mapper = gbaram_test::builderAtStart(r.sim.gt);
+		r.mapper = gbaram_test::builderAtStart(r.sim.gt, gbaram_test::savedMapParams());
 		for (std::size_t i = 0; i < r.half; i++) r.mapper->processScan(*r.sim.scans[i]);
 		r.mapper->getCurrentlyBuiltMap(r.keyframes);
 		return r;

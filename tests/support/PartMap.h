@@ -30,7 +30,7 @@ inline const PartMap& partMap()
 		r.sim = simulateLaps(2);
 		r.lap = r.sim.scans.size() / 2;
 		r.mapped = r.lap * 2 / 5;
-		r.mapper = builderAtStart(r.sim.gt);
+		r.mapper = builderAtStart(r.sim.gt, savedMapParams());
 		for (std::size_t i = 0; i < r.mapped; i++) r.mapper->processScan(*r.sim.scans[i]);
 		r.mapper->getCurrentlyBuiltMap(r.keyframes);
 		return r;

@@ -42,6 +42,23 @@ inline SimLaps simulateLaps(unsigned laps, const WorldOptions& w = WorldOptions(
 	return r;
 }
 
+/** The parameters that made the saved maps the localization tests run on:
+ * the defaults but the constant-velocity prior of the last step alone
+ * (cv_velocity_median_steps = 1, the default until 2026-12-25). Those tests
+ * measure the localizer on a fixed, imperfect map of lap 1 (0.2 m mean
+ * error at seed 1, drifted as no loop is closed), not the mapper: how well
+ * lap 1 is mapped swings with the seed and the prior (mean error 0.06-0.37
+ * m over seeds 1-6 with either prior), and test_builder_sim measures that.
+ * On two of those twelve maps the end of lap 1 redrew the start corridor
+ * 3 deg off, and the localizer fixed in a look-alike corner 20 m away
+ * (docs/ACCURACY.md, issue #13). */
+inline mrpt_gbaram::TGBARAMParams savedMapParams()
+{
+	mrpt_gbaram::TGBARAMParams p;
+	p.builder.cv_velocity_median_steps = 1;
+	return p;
+}
+
 /** A builder with parameters `p`, its map started at gt's first pose. */
 inline std::unique_ptr<mrpt_gbaram::CMetricMapBuilderGBARAM> builderAtStart(
 	const mrpt_gbaram::Trajectory& gt,

@@ -27,11 +27,9 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	/** Constant-velocity prior: the translation velocity is the median of
 	 * the last this many steps' (1: the last step's), so one match that
 	 * slid (a person close to the laser, a bare corridor) is not
-	 * extrapolated into the next searches. In [1, 9]. 1 by default: 5 is
-	 * better on the Radish logs without odometry, but the tests that check
-	 * seed-1 figures of the default do not hold with it yet
-	 * (docs/ACCURACY.md). */
-	unsigned cv_velocity_median_steps = 1;
+	 * extrapolated into the next searches. In [1, 9]. 5 by default (the
+	 * paper preset: 1); docs/ACCURACY.md has the figures. */
+	unsigned cv_velocity_median_steps = 5;
 	/** Also seed the SSGA with the last pose (the robot stopped). */
 	bool seed_zero_motion = true;
 	/** Insert a scan into the grid only after moving this much since the

@@ -193,13 +193,26 @@ TEST_F(ViewScreenshot, ExploreShowsTheRoute)
 	mrpt::img::CImage img;
 	ASSERT_TRUE(img.loadFromFile(shot));
 	const Mapping at = mappingOf(m);
-	// Orange at the middle of each leg of the route.
+	// Orange at the middle of each leg of the route, where no place's disc
+	// (ViewScene.cpp: 5 px radius, 9 px for the two selected ends) covers it:
+	// where the robot turned, places lie closer than that on the screen.
+	const auto underAPlace = [&](double x, double y) {
+		for (std::size_t k = 0; k < m.topology.numPlaces(); k++)
+		{
+			const auto& p = m.topology.place(k);
+			const double radius = (k == 0 || k == last) ? 9 : 5;
+			if (std::hypot(at.col(p.x) - at.col(x), at.row(p.y) - at.row(y)) < radius + 3)
+				return true;
+		}
+		return false;
+	};
 	Counts legs;
 	for (std::size_t i = 1; i < route.places.size(); i++)
 	{
 		const auto &a = m.topology.place(route.places[i - 1]),
 				   &b = m.topology.place(route.places[i]);
 		const double x = 0.5 * (a.x + b.x), y = 0.5 * (a.y + b.y);
+		if (underAPlace(x, y)) continue;
 		bool orange = false;
 		for (int dy = -2; dy <= 2; dy++)
 			for (int dx = -2; dx <= 2; dx++)
@@ -209,6 +222,7 @@ TEST_F(ViewScreenshot, ExploreShowsTheRoute)
 			}
 		legs.add(orange);
 	}
+	ASSERT_GE(legs.n, 5) << "too few legs clear of the places to judge";
 	EXPECT_GT(legs.rate(), 0.8) << legs.ok << " / " << legs.n;
 }
 
