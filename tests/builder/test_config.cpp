@@ -62,6 +62,10 @@ TEST(Config, LoopsIniIsTheDefaultsWithLoopClosure)
 	EXPECT_DOUBLE_EQ(p.loop.min_conditioning, 0.3);
 	TGBARAMParams expected;
 	expected.loop.enabled = true;
+	// With loop closure the last step's velocity (docs/ACCURACY.md, "5 by
+	// default": with 5, one ACES seed slid 10 m and stayed off).
+	EXPECT_EQ(p.builder.cv_velocity_median_steps, 1u);
+	expected.builder.cv_velocity_median_steps = 1;
 	EXPECT_EQ(dump(p), dump(expected));	 // nothing else differs
 	EXPECT_FALSE(TGBARAMParams().loop.enabled);	 // and it is not the default
 	mrpt::config::CConfigFile f(file);
