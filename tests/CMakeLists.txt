@@ -89,7 +89,7 @@ endfunction()
 foreach(t
     metric/test_grid_update.cpp metric/test_fitness.cpp metric/test_ssga.cpp
     metric/test_scan_matcher.cpp metric/test_ssga_matcher.cpp metric/test_robust_pose_graph.cpp
-    metric/test_field_erase.cpp metric/test_loop_attempts.cpp metric/test_loop_verification.cpp
+    metric/test_field_erase.cpp metric/test_freeness_update.cpp metric/test_loop_attempts.cpp metric/test_loop_verification.cpp
     metric/test_robust_score.cpp metric/test_matcher_bias.cpp metric/test_motion_prior.cpp
     topology/test_aram_learning.cpp topology/test_aram_competition.cpp
     topology/test_aram_options.cpp topology/test_topological_map.cpp

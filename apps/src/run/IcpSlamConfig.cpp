@@ -58,6 +58,9 @@ const std::vector<Mapping>& mappings()
 		{kGridInsert, "maxOccupancyUpdateCertainty", "GRID", "occupancy_certainty", false,
 		 [](double v) { return v > 0.5 && v < 1; }, "must be in (0.5, 1)",
 		 [](P& p, double v) { p.grid.occupancy_certainty = v; }},
+		{kGridInsert, "maxFreenessUpdateCertainty", "GRID", "freeness_certainty", false,
+		 [](double v) { return v == 0 || (v > 0.5 && v < 1); }, "must be 0 or in (0.5, 1)",
+		 [](P& p, double v) { p.grid.freeness_certainty = v; }},
 	};
 	return m;
 }

@@ -43,6 +43,7 @@ void TGridOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, co
 	field_confirm_hits = options::readWhole(c, s, "field_confirm_hits", field_confirm_hits);
 	max_insert_range = options::readNumber(c, s, "max_insert_range", max_insert_range);
 	occupancy_certainty = options::readNumber(c, s, "occupancy_certainty", occupancy_certainty);
+	freeness_certainty = options::readNumber(c, s, "freeness_certainty", freeness_certainty);
 	min_range = options::readNumber(c, s, "min_range", min_range);
 	validate();
 }
@@ -81,6 +82,9 @@ void TGridOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 	c.write(
 		s, "occupancy_certainty", occupancy_certainty, np, vp,
 		"bayes: MRPT maxOccupancyUpdateCertainty (0.5,1)");
+	c.write(
+		s, "freeness_certainty", freeness_certainty, np, vp,
+		"bayes: MRPT maxFreenessUpdateCertainty, 0 or (0.5,1) (0: as occupancy_certainty)");
 	c.write(s, "min_range", min_range, np, vp, "Shorter beams ignored [m]");
 }
 
@@ -115,6 +119,8 @@ void TGridOptions::validate() const
 		throw std::invalid_argument("[GRID] max_insert_range: must be in (0, 1000] m");
 	if (!(occupancy_certainty > 0.5 && occupancy_certainty < 1))
 		throw std::invalid_argument("[GRID] occupancy_certainty: must be in (0.5, 1)");
+	if (!(freeness_certainty == 0 || (freeness_certainty > 0.5 && freeness_certainty < 1)))
+		throw std::invalid_argument("[GRID] freeness_certainty: must be 0 or in (0.5, 1)");
 	requireIn(S, "min_range", min_range, 0, 1000, "m");
 }
 
@@ -190,6 +196,7 @@ void GridMapper::clear()
 	auto& io = grid_->insertionOptions;
 	io.maxDistanceInsertion = static_cast<float>(opts_.max_insert_range);
 	io.maxOccupancyUpdateCertainty = static_cast<float>(opts_.occupancy_certainty);
+	io.maxFreenessUpdateCertainty = static_cast<float>(opts_.freeness_certainty);
 	io.considerInvalidRangesAsFreeSpace = false;
 	field_ = std::make_unique<MatchField>(opts_.field_sigma);
 	field_->syncGeometry(*grid_);

@@ -74,6 +74,13 @@ struct TGridOptions : public mrpt::config::CLoadableOptions
 	 * maxOccupancyUpdateCertainty. */
 	double max_insert_range = 50.0;
 	double occupancy_certainty = 0.65;
+	/** Bayes mode: MRPT's maxFreenessUpdateCertainty, how far one ray
+	 * moves a cell it crosses towards free; 0 (the default): as
+	 * occupancy_certainty. Lower, a pass that drifted erases fewer of the
+	 * walls it looks across. 0 or in (0.5, 1). 0.6 helps mapping without
+	 * odometry and hurts it with odometry (docs/ACCURACY.md), so it is
+	 * off. */
+	double freeness_certainty = 0.0;
 	/** Beams shorter than this are ignored (robot body) [m]. */
 	double min_range = 0.05;
 
