@@ -32,10 +32,10 @@ mrpt::obs::CObservation2DRangeScan wallScan(float r)
 }
 
 /** MRPT's free probability of the cell at (2, 0) after a wall 2 m ahead is
- * seen 5 times from the origin, then 15 times (1.5 m of driving at one
- * insertion per 0.1 m) from a pose that drifted 0.3 m forward: those rays
- * end 0.3 m beyond the wall and cross its cell. */
-float wallAfterDriftedPass(double freeness)
+ * seen 5 times from the origin, then `drifted` times (15: 1.5 m of driving
+ * at one insertion per 0.1 m) from a pose that drifted 0.3 m forward: those
+ * rays end 0.3 m beyond the wall and cross its cell. */
+float wallAfterDriftedPass(double freeness, int drifted = 15)
 {
 	TGridOptions o;	 // Bayes
 	o.freeness_certainty = freeness;
@@ -43,7 +43,7 @@ float wallAfterDriftedPass(double freeness)
 	const auto scan = wallScan(2.0f);
 	const ScanBeams b = makeScanBeams(scan, static_cast<float>(o.min_range));
 	for (int k = 0; k < 5; k++) m.insert(scan, b, TPose2D(0, 0, 0));
-	for (int k = 0; k < 15; k++) m.insert(scan, b, TPose2D(0.3, 0, 0));
+	for (int k = 0; k < drifted; k++) m.insert(scan, b, TPose2D(0.3, 0, 0));
 	return m.grid().getCell(m.grid().x2idx(2.0), m.grid().y2idx(0.0));
 }
 }  // namespace
@@ -62,12 +62,7 @@ TEST(FreenessCertainty, AWeakerFreeUpdateKeepsTheWall)
 	// The wall was occupied before the drifted pass, and the default free
 	// update erases it (else this proves nothing; measured 0.81); 0.55
 	// keeps it (measured 0.006).
-	TGridOptions o;
-	GridMapper m(o);
-	const auto scan = wallScan(2.0f);
-	const ScanBeams b = makeScanBeams(scan, static_cast<float>(o.min_range));
-	for (int k = 0; k < 5; k++) m.insert(scan, b, TPose2D(0, 0, 0));
-	ASSERT_LT(m.grid().getCell(m.grid().x2idx(2.0), m.grid().y2idx(0.0)), 0.2f);
+	ASSERT_LT(wallAfterDriftedPass(0.0, 0), 0.2f);
 	ASSERT_GT(asOccupancy, 0.5f);
 	EXPECT_LT(weak, 0.1f) << "free probability " << weak << " vs " << asOccupancy;
 }
