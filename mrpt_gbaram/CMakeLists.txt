@@ -30,6 +30,7 @@ add_library(mrpt_gbaram
   src/CMetricMapBuilderGBARAM.cpp
   src/CMetricMapBuilderGBARAMLocalize.cpp
   src/CMetricMapBuilderGBARAMGap.cpp
+  src/CMetricMapBuilderGBARAMMrpt.cpp
   src/localize/LocalizationOptions.cpp
   src/localize/GlobalLocalizer.cpp
   src/localize/GapRelocalizer.cpp

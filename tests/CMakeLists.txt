@@ -53,7 +53,7 @@ set(GBARAM_NANOGUI_WINDOW_TESTS test_view_screenshot)
 # output; run one alone with `tests/<file> --gtest_filter=Suite.Case`.
 set(GBARAM_WHOLE_FILE_TESTS test_builder_sim test_builder_people test_loop_attempts test_places_sim
   test_localize_sim test_localize_offmap test_localize_beyond_map test_corridor
-  test_matcher_bias)
+  test_matcher_bias test_odometry_recheck)
 
 # One executable per file; each test is discovered and run by CTest. The
 # first test hosts the PCH (with gtest.h) that the others reuse
@@ -91,6 +91,7 @@ foreach(t
     metric/test_scan_matcher.cpp metric/test_ssga_matcher.cpp metric/test_robust_pose_graph.cpp
     metric/test_field_erase.cpp metric/test_freeness_update.cpp metric/test_loop_attempts.cpp metric/test_loop_verification.cpp
     metric/test_robust_score.cpp metric/test_matcher_bias.cpp metric/test_motion_prior.cpp
+    metric/test_odometry_recheck.cpp
     topology/test_aram_learning.cpp topology/test_aram_competition.cpp
     topology/test_aram_options.cpp topology/test_topological_map.cpp
     topology/test_topology_io.cpp topology/test_topology_dot.cpp topology/test_places_sim.cpp

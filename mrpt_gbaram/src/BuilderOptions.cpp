@@ -74,6 +74,11 @@ void TBuilderOptions::loadTrackingKeys(const mrpt::config::CConfigFileBase& c, c
 	odometry_gate_phi = mrpt::DEG2RAD(
 		options::readNumber(c, s, "odometry_gate_phi_deg", mrpt::RAD2DEG(odometry_gate_phi)));
 	odometry_jump_factor = options::readNumber(c, s, "odometry_jump_factor", odometry_jump_factor);
+	odometry_recheck_drop = options::readNumber(
+		c, s, "odometry_recheck_drop", odometry_recheck_drop);
+	odometry_recheck_share = options::readNumber(
+		c, s, "odometry_recheck_share", odometry_recheck_share);
+	odometry_recheck_gap = options::readNumber(c, s, "odometry_recheck_gap", odometry_recheck_gap);
 	odometry_max_time_offset = options::readNumber(
 		c, s, "odometry_max_time_offset", odometry_max_time_offset);
 	relocalize_after_gap_s = options::readNumber(
@@ -104,6 +109,15 @@ void TBuilderOptions::saveTrackingKeys(mrpt::config::CConfigFileBase& c, const s
 	c.write(
 		s, "odometry_jump_factor", odometry_jump_factor, np, vp,
 		"Odometry faster than this x cv_max_speed/turn rate is refused");
+	c.write(
+		s, "odometry_recheck_drop", odometry_recheck_drop, np, vp,
+		"Re-match without odometry when the score falls this far below recent (0: never)");
+	c.write(
+		s, "odometry_recheck_share", odometry_recheck_share, np, vp,
+		"... and keep it if it removes this share of the misfit (1 - score)");
+	c.write(
+		s, "odometry_recheck_gap", odometry_recheck_gap, np, vp,
+		"Re-match also when odometry and constant velocity predict this far apart [m]");
 	c.write(
 		s, "odometry_max_time_offset", odometry_max_time_offset, np, vp,
 		"Odometry-scan time offset searched within +-this [s]");
@@ -193,6 +207,9 @@ void TBuilderOptions::validate() const
 	requirePositive(S, "odometry_gate_xy", odometry_gate_xy, 100, "m");
 	requirePositive(S, "odometry_gate_phi_deg", odometry_gate_phi, M_PI, "deg", deg);
 	requireIn(S, "odometry_jump_factor", odometry_jump_factor, 1, 1000);
+	requireIn(S, "odometry_recheck_drop", odometry_recheck_drop, 0, 1);
+	requireIn(S, "odometry_recheck_share", odometry_recheck_share, 0, 1);
+	requireIn(S, "odometry_recheck_gap", odometry_recheck_gap, 0, 100, "m");
 	requireIn(S, "odometry_max_time_offset", odometry_max_time_offset, 0, 10, "s");
 	requireIn(S, "relocalize_after_gap_s", relocalize_after_gap_s, 0, 3600, "s");
 	requireIn(S, "relocalize_local_scans", relocalize_local_scans, 0, 100000);

@@ -46,6 +46,9 @@ void CMetricMapBuilderGBARAM::setParams(const TGBARAMParams& p)
 		p.builder.odometry_jump_factor * p.builder.cv_max_speed,
 		p.builder.odometry_jump_factor * p.builder.cv_max_turn_rate);
 	offset_.configure(p.builder.odometry_max_time_offset);
+	recheck_.configure(
+		p.builder.odometry_recheck_drop, p.builder.odometry_recheck_share,
+		p.builder.odometry_recheck_gap);
 	gap_.setOptions(reloc_.options(), p.builder.relocalize_local_scans);
 	initialize();
 }
@@ -59,6 +62,7 @@ void CMetricMapBuilderGBARAM::initialize(
 	metric_map_.maps.push_back(mapper_.gridPtr());
 	prior_.reset();
 	gate_.reset();
+	recheck_.reset();
 	offset_.reset();
 	rng_.seed(params_.builder.seed);
 	graph_.clear();
@@ -204,6 +208,26 @@ MatchResult CMetricMapBuilderGBARAM::matchScan(
 	if (b.seed_zero_motion && (!useOdo || trust < 1.0)) seeds.push_back(prior_.lastPose());
 	if (useOdo && trust < 1.0) seeds.push_back(prior_.predict(t, std::nullopt));
 	MatchResult m = matcher_.match(map, beams, predicted, rng_, seeds, useOdo, trust);
+	const auto cv = useOdo ? prior_.predict(t, std::nullopt) : predicted;
+	if (useOdo && recheck_.needed(m.score, std::hypot(cv.x - predicted.x, cv.y - predicted.y)))
+	{
+		// The laser alone, from the same centre and the odometry-free guesses;
+		// on its own random stream, so that a recheck not taken changes nothing.
+		seeds.push_back(cv);
+		seeds.push_back(prior_.lastPose());
+		std::mt19937_64 rng = rng_;
+		MatchResult laser = matcher_.match(map, beams, predicted, rng, seeds, false);
+		const bool take = recheck_.prefer(laser.score, m.score);
+		MRPT_LOG_DEBUG_FMT(
+			"scan %zu: odometry recheck, held %.3f laser %.3f%s", scans_, m.score, laser.score,
+			take ? " (laser kept)" : "");
+		if (take)
+		{
+			m = std::move(laser);
+			rng_ = rng;
+		}
+	}
+	recheck_.observe(m.score);
 	// Along a degenerate scan's flat direction the prediction is trusted.
 	const Degeneracy d = measureDegeneracy(
 		map, beams, m.pose, params_.grid.field_sigma, b.degeneracy_ratio);
@@ -319,68 +343,6 @@ void CMetricMapBuilderGBARAM::syncMetricMap()
 		metric_map_.maps.clear();
 		metric_map_.maps.push_back(mapper_.gridPtr());
 	}
-}
-
-void CMetricMapBuilderGBARAM::processActionObservation(
-	mrpt::obs::CActionCollection& action, mrpt::obs::CSensoryFrame& observations)
-{
-	if (auto mv = action.getBestMovementEstimation(); mv)
-	{
-		const auto inc = mv->poseChange->getMeanVal();
-		odometry_ = odometry_ ? (*odometry_ + inc) : inc;
-	}
-	for (const auto& o : observations)
-		if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
-			processScan(*scan, odometry_);
-}
-
-void CMetricMapBuilderGBARAM::processObservation(const mrpt::obs::CObservation::Ptr& obs)
-{
-	if (!obs) return;
-	if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs))
-		odometry_ = odo->odometry;
-	else if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs))
-		processScan(*scan, odometry_);
-}
-
-mrpt::poses::CPose3DPDF::Ptr CMetricMapBuilderGBARAM::getCurrentPoseEstimation() const
-{
-	auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
-	pdf->copyFrom(mrpt::poses::CPosePDFGaussian(mrpt::poses::CPose2D(pose_), cov_));
-	return pdf;
-}
-
-void CMetricMapBuilderGBARAM::getCurrentlyBuiltMap(mrpt::maps::CSimpleMap& out_map) const
-{
-	out_map.clear();
-	for (const auto& kf : graph_.keyframes())
-	{
-		auto sf = mrpt::obs::CSensoryFrame::Create();
-		sf->insert(kf.scan);
-		auto pdf = mrpt::poses::CPose3DPDFGaussian::Create();
-		pdf->copyFrom(mrpt::poses::CPosePDFGaussian(mrpt::poses::CPose2D(kf.pose), cov_));
-		out_map.insert(pdf, sf);
-	}
-}
-
-unsigned int CMetricMapBuilderGBARAM::getCurrentlyBuiltMapSize()
-{
-	return static_cast<unsigned int>(graph_.size());
-}
-
-const mrpt::maps::CMultiMetricMap* CMetricMapBuilderGBARAM::getCurrentlyBuiltMetricMap() const
-{
-	return &metric_map_;
-}
-
-void CMetricMapBuilderGBARAM::saveCurrentEstimationToImage(
-	const std::string& file, [[maybe_unused]] bool formatEMF_BMP)
-{
-	// The base class makes this builder's one file output; the format
-	// follows the file extension (EMF is a Windows-only format: not made).
-	const auto img = trajectoryPicture(mapper_.grid(), trajectory_).image();
-	if (!img.saveToFile(file))
-		THROW_EXCEPTION_FMT("saveCurrentEstimationToImage: cannot write '%s'", file.c_str());
 }
 
 void CMetricMapBuilderGBARAM::logOptions()

@@ -5,18 +5,16 @@
  * path. Also: degenerate scans are counted where the fitness is flat, and
  * hardly anywhere in the feature-rich SimWorld loop. */
 #include <gtest/gtest.h>
-#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt_gbaram/CMetricMapBuilderGBARAM.h>
 #include <mrpt_gbaram/eval/TrajectoryError.h>
 
+#include <BadOptions.h>
 #include <SimCorridors.h>
 #include <SimRun.h>
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
-#include <string>
 
 using mrpt_gbaram::TGBARAMParams;
 
@@ -116,24 +114,13 @@ TEST(Corridor, FeatureRichWorldIsHardlyDegenerate)
 
 TEST(Corridor, NewOptionsAreValidated)
 {
-	const std::pair<const char*, const char*> bad[] = {
-		{"degeneracy_ratio", "-0.1"},	  {"degeneracy_ratio", "1.5"},
-		{"odometry_gate_xy", "0"},		  {"odometry_gate_phi_deg", "-2"},
-		{"odometry_jump_factor", "0.5"},  {"odometry_max_time_offset", "nan"},
-		{"degeneracy_prior", "sometimes"}};
-	for (const auto& [key, value] : bad)
-	{
-		mrpt::config::CConfigFileMemory ini;
-		ini.write("GBARAM", key, value);
-		mrpt_gbaram::TBuilderOptions o;
-		try
-		{
-			o.loadFromConfigFile(ini, "GBARAM");
-			ADD_FAILURE() << key << " = " << value << " was accepted";
-		}
-		catch (const std::invalid_argument& e)
-		{
-			EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-		}
-	}
+	gbaram_test::expectRefusedNamingTheKey<mrpt_gbaram::TBuilderOptions>(
+		"GBARAM",
+		{{"degeneracy_ratio", "-0.1"},
+		 {"degeneracy_ratio", "1.5"},
+		 {"odometry_gate_xy", "0"},
+		 {"odometry_gate_phi_deg", "-2"},
+		 {"odometry_jump_factor", "0.5"},
+		 {"odometry_max_time_offset", "nan"},
+		 {"degeneracy_prior", "sometimes"}});
 }

@@ -43,6 +43,8 @@ std::string RunSummary::toJson() const
 	j["odometry"] = odometry;
 	j["odometry_rejected"] = odometry_rejected;
 	j["odometry_distrusted"] = odometry_distrusted;
+	j["odometry_rechecks"] = odometry_rechecks;
+	j["odometry_overruled"] = odometry_overruled;
 	if (std::isnan(odometry_time_offset_s))
 		j["odometry_time_offset_s"] = nullptr;
 	else

@@ -35,8 +35,10 @@ std::string odometryLine(const RunSummary& s)
 		? std::string("not found")
 		: strprintf("%+.2f s", s.odometry_time_offset_s);
 	return strprintf(
-		"  odometry: %zu jumps refused, %zu scans weighed down; time offset %s\n",
-		s.odometry_rejected, s.odometry_distrusted, off.c_str());
+		"  odometry: %zu jumps refused, %zu scans weighed down, %zu overruled by the laser (of "
+		"%zu rechecked); time offset %s\n",
+		s.odometry_rejected, s.odometry_distrusted, s.odometry_overruled, s.odometry_rechecks,
+		off.c_str());
 }
 }  // namespace
 
@@ -60,6 +62,8 @@ RunSummary summarizeRun(
 	s.degenerate_scans = builder.degenerateScans();
 	s.odometry_rejected = builder.odometryGate().rejected();
 	s.odometry_distrusted = builder.odometryGate().distrusted();
+	s.odometry_rechecks = builder.odometryRecheck().rechecks();
+	s.odometry_overruled = builder.odometryRecheck().taken();
 	if (const auto off = builder.odometryTimeOffset(); off) s.odometry_time_offset_s = *off;
 	s.nodes = builder.places().topology().numPlaces();
 	s.edges = builder.places().topology().numEdges();

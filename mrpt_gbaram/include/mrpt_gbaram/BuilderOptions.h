@@ -83,6 +83,15 @@ struct TBuilderOptions : public mrpt::config::CLoadableOptions
 	double odometry_gate_xy = 0.15;
 	double odometry_gate_phi = mrpt::DEG2RAD(2.0);
 	double odometry_jump_factor = 4.0;
+	/** Odometry recheck (OdometryRecheck.h): a match held by the odometry
+	 * prior that scores odometry_recheck_drop below the recent level is
+	 * matched again without it (0: never), and that match is kept when it
+	 * removes the share odometry_recheck_share of the held one's misfit. */
+	double odometry_recheck_drop = 0.03;
+	double odometry_recheck_share = 0.5;
+	/** ... and also when the odometry and the constant-velocity predictions
+	 * are this far apart [m] (0: only on a score drop). */
+	double odometry_recheck_gap = 0.1;
 	/** The odometry-scan time offset is searched within +-this [s]. */
 	double odometry_max_time_offset = 1.0;
 	/** A gap longer than this [s] between two scans (a link outage; the

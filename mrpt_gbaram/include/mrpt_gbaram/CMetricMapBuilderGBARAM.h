@@ -23,6 +23,7 @@
 #include <mrpt_gbaram/metric/KeyframeGraph.h>
 #include <mrpt_gbaram/metric/MotionPrior.h>
 #include <mrpt_gbaram/metric/OdometryGate.h>
+#include <mrpt_gbaram/metric/OdometryRecheck.h>
 #include <mrpt_gbaram/metric/OdometryTimeOffset.h>
 #include <mrpt_gbaram/metric/ScanMatcher.h>
 #include <mrpt_gbaram/topology/PlaceLayer.h>
@@ -100,6 +101,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	/** The odometry gate: increments refused as jumps, scans matched with
 	 * the odometry prior weighed down. */
 	const OdometryGate& odometryGate() const { return gate_; }
+	const OdometryRecheck& odometryRecheck() const { return recheck_; }
 	/** The constant odometry-scan time offset [s] seen so far (positive:
 	 * the odometry lags); none without odometry or without enough turns. */
 	std::optional<double> odometryTimeOffset() const { return offset_.estimate(); }
@@ -233,6 +235,7 @@ class CMetricMapBuilderGBARAM : public mrpt::slam::CMetricMapBuilder
 	ScanMatcher matcher_;
 	MotionPrior prior_;
 	OdometryGate gate_;
+	OdometryRecheck recheck_;
 	OdometryTimeOffset offset_;
 	std::mt19937_64 rng_;
 	mrpt::maps::CMultiMetricMap metric_map_;  //!< holds mapper_'s grid

@@ -149,10 +149,12 @@ TEST(HostileConfig, AMapOutgrowingTheMemoryLimitStopsWithOutputsWritten)
 	if (!built()) GTEST_SKIP() << "gbaram-slam not built";
 	TempDir tmp("hostile_cfg");
 	// Scan 20's odometry jumps 90 km (inside the readers' 100 km bound):
-	// with odometry on, the map would grow to 90 km x 20 m.
+	// with odometry on, the map would grow to 90 km x 20 m. The odometry
+	// recheck would let the laser overrule the jump, so it is off here.
 	const std::string log = roomLog(
 		[](int i) { return i >= 20 ? scanLine(100 + 0.2 * i, 0, 0, 0, 90000, 0) : std::string(); });
-	const SlamRun run = slam(tmp, "[GBARAM]\nseed = 3\n", log, {"--odometry", "on"});
+	const SlamRun run = slam(
+		tmp, "[GBARAM]\nseed = 3\nodometry_recheck_drop = 0\n", log, {"--odometry", "on"});
 	expectOneLineError(run.r, "log.clf:21: the map would grow to ");
 	EXPECT_NE(run.r.err.find("memory_limit_mb = 2048"), std::string::npos) << run.r.err;
 	const std::string traj = gbaram_test::readFile(run.out + "/trajectory.txt");

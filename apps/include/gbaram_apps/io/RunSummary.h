@@ -24,6 +24,9 @@ struct RunSummary
 	/** Scans with a flat fitness direction; odometry increments refused as
 	 * jumps; scans matched with the odometry prior weighed down. */
 	std::size_t degenerate_scans = 0, odometry_rejected = 0, odometry_distrusted = 0;
+	/** Odometry-held matches re-matched without odometry, and of those the
+	 * laser-only match kept (OdometryRecheck.h). */
+	std::size_t odometry_rechecks = 0, odometry_overruled = 0;
 	/** The odometry-scan time offset [s] (positive: odometry lags); NaN
 	 * when none was found (null in JSON). */
 	double odometry_time_offset_s = std::numeric_limits<double>::quiet_NaN();
